@@ -1,0 +1,18 @@
+// sandpile: one executable, one subcommand per job (see `sandpile --help`).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sandpile: DEM of spheres with rolling friction, and heap analysis"};
+  app.require_subcommand(1);
+  sandpile::cli::add_run_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return sandpile::cli::exit_code();
+}

@@ -1,0 +1,16 @@
+#pragma once
+// Tsuji-type normal damping of MODEL.md: F_dn = c_n sqrt(6 m* E* sqrt(R* d_n)) |V.n|.
+// The coefficient grows with d_n^(1/4) like sqrt(k_n m*), which makes the restitution
+// coefficient independent of the impact speed.
+#include <cmath>
+
+namespace sandpile::normal_damping {
+
+// The factor beta with F_dn = beta |V.n|, acting against the normal relative motion.
+inline double coefficient(double damping, double reduced_mass, double effective_modulus,
+                          double reduced_radius, double overlap) {
+  if (overlap <= 0.0) return 0.0;
+  return damping * std::sqrt(6.0 * reduced_mass * effective_modulus * std::sqrt(reduced_radius * overlap));
+}
+
+}  // namespace sandpile::normal_damping

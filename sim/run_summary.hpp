@@ -1,0 +1,32 @@
+#pragma once
+// What a finished run reports (summary.json, and the last lines printed).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace sandpile {
+
+struct RunSummary {
+  std::string scene_path;
+  std::string effects;
+  std::string time_step_choice;
+  int threads = 1;
+  std::uint64_t steps = 0;
+  std::uint64_t rebuilds = 0;
+  double time_step = 0.0;
+  double simulated_time = 0.0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+  std::size_t initial_particles = 0;
+  std::size_t final_particles = 0;
+  std::size_t particles_on_plate = 0;
+  std::size_t frames = 0;
+  bool at_rest = false;
+  std::optional<double> rest_time;  // when the watched particles became (and stayed) slow
+  double final_kinetic_energy = 0.0;
+};
+
+void write_summary_json(const RunSummary& summary, const std::filesystem::path& path);
+
+}  // namespace sandpile

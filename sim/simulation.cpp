@@ -1,0 +1,115 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+
+#include "sim/contact_history.hpp"
+#include "sim/integrator.hpp"
+#include "sim/neighbor_search.hpp"
+
+namespace sandpile {
+namespace {
+
+Effects effects_of(const Scene& scene) {
+  Effects e;
+  e.particle_particle = ContactEffects::from(scene.particle_particle);
+  e.particle_wall = ContactEffects::from(scene.particle_wall);
+  e.gravity = !scene.gravity.isZero(0.0);
+  e.wall_count = int(scene.walls.size());
+  return e;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& particles,
+                       double time_step)
+    : scene_(scene),
+      effects_(effects_of(scene)),
+      particle_particle_(ContactParameters::from(scene.material, scene.particle_particle)),
+      particle_wall_(ContactParameters::from(scene.material, scene.particle_wall)),
+      forces_(effects_, particle_particle_, particle_wall_, scene.gravity),
+      walls_(scene.walls),
+      time_step_(time_step),
+      skin_(scene.neighbor_skin) {
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const ParticleSpec& s = particles[k];
+    particles_.add(std::uint32_t(k), s.position, s.velocity, s.angular_velocity, 0.5 * s.diameter,
+                   scene.material.density);
+  }
+  initial_count_ = particles_.size();
+  link_coplanar_rectangles(walls_);
+  update_edge_cover(walls_, time_);
+  active_walls_ = std::count_if(walls_.begin(), walls_.end(),
+                                [&](const Wall& w) { return is_active(w, time_); });
+  compute_forces();  // Verlet's first kick needs the forces at t = 0
+}
+
+void Simulation::request_rebuild() { rebuild_requested_ = true; }
+
+void Simulation::advance() {
+  const double half = 0.5 * time_step_;
+  const bool rolling = effects_.particle_particle.rolling || effects_.particle_wall.rolling;
+  kick(particles_, half, rolling);
+  drift(particles_, time_step_);
+  time_ += time_step_;
+  ++step_;
+  remove_expired_walls();
+  compute_forces();
+  kick(particles_, half, rolling);
+}
+
+void Simulation::remove_expired_walls() {
+  const std::size_t active = std::count_if(walls_.begin(), walls_.end(),
+                                           [&](const Wall& w) { return is_active(w, time_); });
+  if (active == active_walls_) return;
+  active_walls_ = active;
+  update_edge_cover(walls_, time_);
+  rebuild_requested_ = true;  // a removed wall is never visited again
+}
+
+bool Simulation::moved_half_skin() const {
+  const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
+  const std::int64_t n = std::int64_t(particles_.size());
+  bool moved = false;
+#pragma omp parallel for reduction(|| : moved) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    moved = moved || (particles_.position[i] - positions_at_rebuild_[i]).squaredNorm() > limit;
+  }
+  return moved;
+}
+
+void Simulation::compute_forces() {
+  if (rebuild_requested_ || moved_half_skin()) rebuild();
+  forces_.compute(particles_, pairs_, wall_contacts_, walls_, time_step_);
+}
+
+void Simulation::rebuild() {
+  const SavedHistory pair_history = SavedHistory::of_pairs(pairs_, particles_);
+  const SavedHistory wall_history = SavedHistory::of_walls(wall_contacts_, particles_);
+
+  std::vector<bool> keep(particles_.size(), true);
+  if (scene_.sink_below_height) {
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      keep[i] = particles_.position[i].z() >= *scene_.sink_below_height;
+    }
+  }
+  double largest_radius = 0.0;
+  for (double r : particles_.radius) largest_radius = std::max(largest_radius, r);
+  sort_by_cell(particles_, 2.0 * largest_radius + skin_, keep);
+
+  find_pair_candidates(particles_, skin_, pairs_);
+  pairs_.prepare(effects_.particle_particle.tangential);
+  pairs_.index_by_particle(particles_.size());
+  pairs_.index_by_other(particles_.size());
+  pair_history.restore_pairs(pairs_, particles_);
+
+  find_wall_candidates(particles_, walls_, time_, skin_, wall_contacts_);
+  wall_contacts_.prepare(effects_.particle_wall.tangential);
+  wall_contacts_.index_by_particle(particles_.size());
+  wall_history.restore_walls(wall_contacts_, particles_);
+
+  positions_at_rebuild_ = particles_.position;
+  rebuild_requested_ = false;
+  ++rebuilds_;
+}
+
+}  // namespace sandpile

@@ -1,0 +1,62 @@
+#pragma once
+// One DEM run's state and its time loop step. Owns the particles, the walls, the Verlet lists
+// with their contact history, and the force computation instantiated for the scene's effects.
+#include <cstdint>
+#include <vector>
+
+#include "sim/contact/contact_parameters.hpp"
+#include "sim/contact_list.hpp"
+#include "sim/effects.hpp"
+#include "sim/force_computation.hpp"
+#include "sim/particles.hpp"
+#include "sim/scene.hpp"
+#include "sim/wall.hpp"
+
+namespace sandpile {
+
+class Simulation {
+ public:
+  // `particles` are the initial spheres (initial_particles(scene)); ids follow their order.
+  Simulation(const Scene& scene, const std::vector<ParticleSpec>& particles, double time_step);
+
+  void advance();          // one velocity-Verlet step
+  void request_rebuild();  // rebuild the lists before the next force computation
+
+  double time() const { return time_; }
+  double time_step() const { return time_step_; }
+  std::uint64_t step() const { return step_; }
+  std::uint64_t rebuilds() const { return rebuilds_; }
+  std::size_t initial_count() const { return initial_count_; }
+  const Effects& effects() const { return effects_; }
+  const Scene& scene() const { return scene_; }
+  const ParticleArrays& particles() const { return particles_; }
+  const ContactList& pair_contacts() const { return pairs_; }
+  const ContactList& wall_contacts() const { return wall_contacts_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const ContactParameters& particle_particle() const { return particle_particle_; }
+  const ContactParameters& particle_wall() const { return particle_wall_; }
+
+  // For tests and experiments that set up a state by hand (rows are current rows).
+  ParticleArrays& mutable_particles() { return particles_; }
+
+ private:
+  void rebuild();
+  void compute_forces();
+  bool moved_half_skin() const;
+  void remove_expired_walls();
+
+  Scene scene_;  // a copy: the run outlives whoever parsed it
+  Effects effects_;
+  ContactParameters particle_particle_, particle_wall_;
+  ForceComputation forces_;
+  std::vector<Wall> walls_;
+  ParticleArrays particles_;
+  ContactList pairs_, wall_contacts_;
+  std::vector<Vec3> positions_at_rebuild_;
+  double time_step_, time_ = 0.0, skin_;
+  std::uint64_t step_ = 0, rebuilds_ = 0;
+  std::size_t initial_count_ = 0, active_walls_ = 0;
+  bool rebuild_requested_ = true;
+};
+
+}  // namespace sandpile
