@@ -4,9 +4,33 @@
 #include <cmath>
 
 #include "sim/contact/hertz_normal.hpp"
+#include "sim/contact/mindlin_tangential.hpp"
 #include "sim/simulation.hpp"
 
 namespace sandpile {
+
+namespace {
+
+// Hertz normal springs plus Mindlin tangential springs of the touching contacts.
+double stored_energy(const ContactList& contacts, const ParticleArrays& p,
+                     const ContactParameters& params, bool pairs) {
+  double energy = 0.0;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const double overlap = contacts.overlap[c];
+    if (overlap <= 0.0) continue;
+    const double ri = p.radius[contacts.particle[c]];
+    const double reduced_radius = pairs ? ri * p.radius[contacts.other[c]] / (ri + p.radius[contacts.other[c]]) : ri;
+    energy += hertz::stored_energy(params.effective_modulus, reduced_radius, overlap);
+    if (contacts.tangential_displacement.empty()) continue;
+    const double max_displacement = params.sliding_onset_ratio * overlap;
+    const double x = std::min(1.0, contacts.tangential_displacement[c].norm() / max_displacement);
+    const double normal = hertz::normal_force(params.effective_modulus, reduced_radius, overlap);
+    energy += mindlin::stored_energy(params.sliding_friction * normal, max_displacement, x);
+  }
+  return energy;
+}
+
+}  // namespace
 
 double max_watched_speed(const Simulation& sim) {
   const auto& region = sim.scene().heap_region;
@@ -38,17 +62,8 @@ Observables observe(const Simulation& sim) {
   if (!p.size()) return o;
   o.mean_speed = speed_sum / double(p.size());
 
-  const ContactList& pairs = sim.pair_contacts();
-  const double pp_modulus = sim.particle_particle().effective_modulus;
-  for (std::size_t c = 0; c < pairs.size(); ++c) {
-    const double ri = p.radius[pairs.particle[c]], rj = p.radius[pairs.other[c]];
-    o.elastic_energy += hertz::stored_energy(pp_modulus, ri * rj / (ri + rj), pairs.overlap[c]);
-  }
-  const ContactList& walls = sim.wall_contacts();
-  const double pw_modulus = sim.particle_wall().effective_modulus;
-  for (std::size_t c = 0; c < walls.size(); ++c) {
-    o.elastic_energy += hertz::stored_energy(pw_modulus, p.radius[walls.particle[c]], walls.overlap[c]);
-  }
+  o.elastic_energy = stored_energy(sim.pair_contacts(), p, sim.particle_particle(), true) +
+                     stored_energy(sim.wall_contacts(), p, sim.particle_wall(), false);
   return o;
 }
 

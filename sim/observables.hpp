@@ -10,7 +10,7 @@ struct Observables {
   double translational_energy = 0.0;  // J
   double rotational_energy = 0.0;     // J
   double potential_energy = 0.0;      // J, gravity, relative to the origin
-  double elastic_energy = 0.0;        // J, stored in Hertz normal springs
+  double elastic_energy = 0.0;        // J, in Hertz normal and Mindlin tangential springs
   std::size_t particle_count = 0;
   std::size_t particles_above_plate = 0;  // inside the heap region (all, without a plate)
   double mean_speed = 0.0;                // m/s over all particles

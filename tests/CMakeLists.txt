@@ -1,1 +1,29 @@
+# One executable per test family; each registers its cases with CTest via gtest_discover_tests.
+include(GoogleTest)
 
+function(sandpile_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE sandpile_sim GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+sandpile_test(test_contact_law)
+sandpile_test(test_normal_impact)
+#sandpile_test(test_rolling)
+#sandpile_test(test_tangential_history)
+#sandpile_test(test_energy)
+#sandpile_test(test_walls)
+#sandpile_test(test_scene_parser)
+#sandpile_test(test_time_step)
+#sandpile_test(test_determinism)
+#sandpile_test(test_snapshot)
+#target_link_libraries(test_snapshot PRIVATE ${HDF5_C_LIBRARIES})
+#target_include_directories(test_snapshot PRIVATE ${HDF5_C_INCLUDE_DIRS})
+
+# The reference scene at CI size, run through the command line as a user would.
+add_test(NAME reference_scene_ci_size
+         COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
+                 -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference_ci
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_scene_check.cmake)
+set_tests_properties(reference_scene_ci_size PROPERTIES LABELS integration TIMEOUT 900)

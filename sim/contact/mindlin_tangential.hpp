@@ -29,6 +29,12 @@ inline void rotate_into_tangent_plane(Vec3& displacement, const Vec3& normal) {
   }
 }
 
+// Energy stored in the tangential spring at fraction x of the sliding displacement: the integral
+// of F_ct over d_t at fixed F_cn, mu_s F_cn d_tmax [x - (1 - (1 - x)^(5/2)) / (5/2)].
+inline double stored_energy(double coulomb_limit, double max_displacement, double x) {
+  return coulomb_limit * max_displacement * (x + std::expm1(2.5 * std::log1p(-x)) / 2.5);
+}
+
 struct ContactState {
   double overlap;                 // d_n > 0
   double normal_elastic_force;    // F_cn > 0

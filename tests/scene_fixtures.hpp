@@ -1,0 +1,52 @@
+#pragma once
+// Scenes built in code for the physics tests: the base material of the paper, every effect
+// off unless a test turns it on, no walls, no gravity.
+#include <cmath>
+#include <numbers>
+
+#include "sim/scene.hpp"
+#include "sim/simulation.hpp"
+
+namespace sandpile::testing {
+
+inline Scene bare_scene() {
+  Scene s;
+  s.source_path = "test scene";
+  s.end_time = 1.0;
+  s.material = Material{2500.0, 2.16e6, 0.3};
+  s.neighbor_skin = 0.003;
+  s.output_interval = 1.0;
+  s.observables_interval = 0.1;
+  return s;
+}
+
+inline ParticleSpec sphere(const Vec3& x, double diameter = 0.01, const Vec3& v = Vec3::Zero(),
+                           const Vec3& w = Vec3::Zero()) {
+  return ParticleSpec{x, v, w, diameter};
+}
+
+inline double sphere_mass(const Scene& s, double diameter) {
+  return s.material.density * std::numbers::pi * diameter * diameter * diameter / 6.0;
+}
+
+// Advances until `done(sim)` or `max_steps`; returns the steps taken.
+template <class Done>
+std::uint64_t run_until(Simulation& sim, std::uint64_t max_steps, Done done) {
+  std::uint64_t k = 0;
+  while (k < max_steps && !done(sim)) {
+    sim.advance();
+    ++k;
+  }
+  return k;
+}
+
+// Row of the particle with this id (rows move at rebuilds).
+inline std::size_t row_of(const Simulation& sim, std::uint32_t id) {
+  const auto& ids = sim.particles().id;
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    if (ids[r] == id) return r;
+  }
+  return ids.size();
+}
+
+}  // namespace sandpile::testing
