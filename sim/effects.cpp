@@ -17,14 +17,13 @@ std::string describe_contact(const ContactEffects& e) {
 std::string Effects::describe() const {
   std::string s;
   if (particle_particle == particle_wall) {
-    s = describe_contact(particle_particle);
+    s = describe_contact(particle_particle) + ", ";
   } else {
     s = "particle-particle: " + describe_contact(particle_particle) +
-        "; particle-wall: " + describe_contact(particle_wall) + ";";
+        "; particle-wall: " + describe_contact(particle_wall) + "; ";
   }
-  if (gravity) s += ", gravity";
-  s += ", walls=" + std::to_string(wall_count);
-  return s;
+  if (gravity) s += "gravity, ";
+  return s + "walls=" + std::to_string(wall_count);
 }
 
 }  // namespace sandpile
