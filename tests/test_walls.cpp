@@ -105,12 +105,19 @@ TEST(Walls, SphereOnPlateGateSeamCarriesItsWeightOnce) {
   scene.particle_wall = ContactCoefficients{0.6, 1e-4, 0.8};
   scene.walls.push_back(Wall::rectangle("plate", Vec3(-0.1, 0, 0), Vec3(0.1, 0, 0), Vec3(0, 0.05, 0)));
   scene.walls.push_back(Wall::rectangle("gate", Vec3(0, 0, 0), Vec3(0.05, 0, 0), Vec3(0, 0.05, 0)));
-  // Centre just over the gate, 0.3 R from the seam at x = 0: within reach of the plate's edge.
-  Simulation sim(scene, {sphere(Vec3(0.3 * kRadius, 0.025, kRadius), kDiameter)}, 2e-5);
-  run_until(sim, 50000, [](const Simulation&) { return false; });
-  double vertical = 0.0;
-  for (std::size_t c = 0; c < sim.wall_contacts().size(); ++c) vertical += sim.wall_contacts().normal_force[c].z();
+  // Static Hertz overlap under the sphere's own weight on one flat surface.
   const double weight = sphere_mass(scene, kDiameter) * 9.81;
-  EXPECT_NEAR(vertical, weight, 1e-3 * weight);
-  EXPECT_LT(std::abs(sim.particles().position[0].x() - 0.3 * kRadius), 1e-5) << "no sideways push from a phantom edge";
+  const double overlap = std::pow(weight / (4.0 / 3.0 * scene.material.effective_modulus() * std::sqrt(kRadius)), 2.0 / 3.0);
+  // Centre over the gate, so close to the seam x = 0 that the plate's edge would overlap it
+  // by most of `overlap` if that edge were treated as real: sqrt(x^2 + (R - overlap)^2) < R.
+  const double offset = 0.03 * kRadius;
+  ASSERT_LT(std::hypot(offset, kRadius - overlap), kRadius - 0.5 * overlap);
+  Simulation sim(scene, {sphere(Vec3(offset, 0.025, kRadius - overlap), kDiameter)}, 2e-5);
+  run_until(sim, 50000, [](const Simulation&) { return false; });
+  // One surface carries it: its height is that of a sphere resting on a single flat face.
+  EXPECT_NEAR(sim.particles().position[0].z(), kRadius - overlap, 0.02 * overlap);
+  EXPECT_LT(std::abs(sim.particles().position[0].x() - offset), 1e-3 * kRadius) << "no sideways push from a phantom edge";
+  std::size_t touching = 0;
+  for (double o : sim.wall_contacts().overlap) touching += o > 0.0;
+  EXPECT_EQ(touching, 1u);
 }
