@@ -134,6 +134,7 @@ class TableReader {
     if (n.is_table()) s << "a table";
     else if (n.is_array()) s << "an array of " << n.as_array()->size();
     else if (n.is_string()) s << "\"" << *n.value<std::string>() << "\"";
+    else if (n.is_floating_point() || n.is_integer()) s << *n.value<double>();
     else n.visit([&](auto&& v) { s << v; });
     return s.str();
   }
@@ -147,7 +148,8 @@ class TableReader {
 TableReader required_table(TableReader& root, const std::string& key) {
   const toml::table* t = root.subtable(key);
   if (!t) root.fail("", "missing table [" + key + "]");
-  return TableReader(*t, key, root.file());
+  const std::string name = root.name() == "top level" ? key : root.name() + "." + key;
+  return TableReader(*t, name, root.file());
 }
 
 void read_run(TableReader t, Scene& scene) {
