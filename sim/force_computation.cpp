@@ -1,3 +1,4 @@
+#include "sim/parallel.hpp"
 #include "sim/force_computation.hpp"
 
 #include "sim/contact/contact_law.hpp"
@@ -28,7 +29,7 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
                  double time_step) {
   using Law = ContactLaw<kDamping, kTangential, kRolling>;
   const std::int64_t n = std::int64_t(pairs.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t c = 0; c < n; ++c) {
     const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
     const Vec3 delta = p.position[j] - p.position[i];
@@ -56,7 +57,7 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
                  const std::vector<Wall>& walls, double time_step) {
   using Law = ContactLaw<kDamping, kTangential, kRolling>;
   const std::int64_t n = std::int64_t(contacts.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t c = 0; c < n; ++c) {
     const std::uint32_t i = contacts.particle[c];
     const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
@@ -112,7 +113,7 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
   wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
 
   const std::int64_t n = std::int64_t(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t i = 0; i < n; ++i) {
     Vec3 force = p.mass[i] * gravity_;
     Vec3 moment = Vec3::Zero();  // sum of n x F_t; times R_i it is the torque

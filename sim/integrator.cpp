@@ -1,3 +1,4 @@
+#include "sim/parallel.hpp"
 #include "sim/integrator.hpp"
 
 #include <cstdint>
@@ -8,7 +9,7 @@ namespace sandpile {
 
 void kick(ParticleArrays& p, double half_step, bool rolling_friction) {
   const std::int64_t n = std::int64_t(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t i = 0; i < n; ++i) {
     p.velocity[i] += (half_step / p.mass[i]) * p.force[i];
     p.angular_velocity[i] += (half_step / p.inertia[i]) * p.torque[i];
@@ -21,7 +22,7 @@ void kick(ParticleArrays& p, double half_step, bool rolling_friction) {
 
 void drift(ParticleArrays& p, double time_step) {
   const std::int64_t n = std::int64_t(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t i = 0; i < n; ++i) p.position[i] += time_step * p.velocity[i];
 }
 

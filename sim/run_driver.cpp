@@ -102,7 +102,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
     const std::uint64_t s = sim.step();
     if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));
     if (s % observe_every == 0) writer.write_observables(sim, observe(sim));
-    if (s % frame_every == 0 && s != last_step && !at_rest) writer.write_frame(sim);
+    // A periodic frame this close to the end would nearly repeat the final one.
+    if (s % frame_every == 0 && s + frame_every / 2 < last_step && !at_rest) writer.write_frame(sim);
     if (options.progress_every_seconds > 0.0 &&
         std::chrono::duration<double>(Clock::now() - last_progress).count() >=
             options.progress_every_seconds) {

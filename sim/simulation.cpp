@@ -1,3 +1,4 @@
+#include "sim/parallel.hpp"
 #include "sim/simulation.hpp"
 
 #include <algorithm>
@@ -70,7 +71,7 @@ bool Simulation::moved_half_skin() const {
   const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
   const std::int64_t n = std::int64_t(particles_.size());
   bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static)
+#pragma omp parallel for reduction(|| : moved) schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t i = 0; i < n; ++i) {
     moved = moved || (particles_.position[i] - positions_at_rebuild_[i]).squaredNorm() > limit;
   }

@@ -1,11 +1,17 @@
 # One executable per test family; each registers its cases with CTest via gtest_discover_tests.
 include(GoogleTest)
 
+# sandpile_test(NAME [SERIAL]): SERIAL tests choose their own thread counts and run alone.
 function(sandpile_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+  add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE sandpile_sim GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SANDPILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  if("SERIAL" IN_LIST ARGN)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit RUN_SERIAL TRUE)
+  else()
+    # One thread each: ctest runs two tests at once on two cores.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+  endif()
 endfunction()
 
 sandpile_test(test_contact_law)
@@ -16,10 +22,10 @@ sandpile_test(test_energy)
 sandpile_test(test_walls)
 sandpile_test(test_scene_parser)
 sandpile_test(test_time_step)
-#sandpile_test(test_determinism)
-#sandpile_test(test_snapshot)
-#target_link_libraries(test_snapshot PRIVATE ${HDF5_C_LIBRARIES})
-#target_include_directories(test_snapshot PRIVATE ${HDF5_C_INCLUDE_DIRS})
+sandpile_test(test_determinism SERIAL)
+sandpile_test(test_snapshot)
+target_link_libraries(test_snapshot PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(test_snapshot PRIVATE ${HDF5_C_INCLUDE_DIRS})
 
 # The reference scene at CI size, run through the command line as a user would.
 add_test(NAME reference_scene_ci_size
@@ -27,4 +33,4 @@ add_test(NAME reference_scene_ci_size
                  -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference_ci
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_scene_check.cmake)
-set_tests_properties(reference_scene_ci_size PROPERTIES LABELS integration TIMEOUT 900)
+set_tests_properties(reference_scene_ci_size PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
