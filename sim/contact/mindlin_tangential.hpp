@@ -11,8 +11,14 @@
 
 namespace sandpile::mindlin {
 
-// 1 - (1 - x)^(3/2) without cancellation for small x (it tends to 1.5 x) and finite at x = 1.
-inline double loading_fraction(double x) { return -std::expm1(1.5 * std::log1p(-x)); }
+// 1 - (1 - x)^(3/2) = 1 - s^3 with s = sqrt(1 - x), written as x (1 + s + s^2) / (1 + s) since
+// 1 - s = x / (1 + s): no cancellation for small x (it tends to 1.5 x), exact 1 at x = 1, and one
+// square root that the tangential damping reuses.
+inline double loading_fraction(double x, double root_of_remaining) {
+  const double s = root_of_remaining;
+  return x * (1.0 + s + s * s) / (1.0 + s);
+}
+inline double loading_fraction(double x) { return loading_fraction(x, std::sqrt(1.0 - x)); }
 
 // Keeps the stored displacement in the current tangent plane with its length unchanged, so a
 // rotating contact carries its spring along instead of losing part of it.
@@ -63,10 +69,13 @@ inline Vec3 tangential_force(const ContactParameters& p, const ContactState& c, 
     length = max_displacement;
   }
   const double x = max_displacement > 0.0 ? length / max_displacement : 0.0;
+  const double root_of_remaining = std::sqrt(1.0 - x);  // sqrt(1 - x), in [0, 1]
   const double coulomb_limit = p.sliding_friction * c.normal_elastic_force;
 
   Vec3 force = Vec3::Zero();
-  if (length > 0.0) force = (coulomb_limit * loading_fraction(x) / length) * displacement;
+  if (length > 0.0) {
+    force = (coulomb_limit * loading_fraction(x, root_of_remaining) / length) * displacement;
+  }
 
   if constexpr (kDamping) {
     // F_cn / d_tmax written out as (4/3) E* sqrt(R* d_n) / ratio: finite as d_n -> 0.
@@ -74,7 +83,7 @@ inline Vec3 tangential_force(const ContactParameters& p, const ContactState& c, 
                                           std::sqrt(c.reduced_radius * c.overlap) /
                                           p.sliding_onset_ratio;
     const double beta = p.damping * std::sqrt(6.0 * c.reduced_mass * p.sliding_friction *
-                                              force_per_displacement * std::sqrt(1.0 - x));
+                                              force_per_displacement * root_of_remaining);
     force += beta * c.tangential_velocity;
   }
 
