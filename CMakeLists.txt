@@ -16,8 +16,10 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(GSL REQUIRED)
 
 add_subdirectory(sim)
+add_subdirectory(analysis)
 add_subdirectory(cli)
 
 include(CTest)

@@ -2,9 +2,15 @@
 // Each subcommand registers itself on the app and runs from its callback.
 #include <CLI/CLI.hpp>
 
+#include <functional>
+
 namespace sandpile::cli {
 
 void add_run_command(CLI::App& app);
+void add_angle_commands(CLI::App& app);  // angle, profile
+
+// Runs a subcommand's work; errors become a message on stderr and a non-zero exit code.
+void run_reporting_errors(const std::function<void()>& work);
 // The exit code the subcommand that ran asked for.
 int exit_code();
 void set_exit_code(int code);

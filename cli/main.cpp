@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sandpile: DEM of spheres with rolling friction, and heap analysis"};
   app.require_subcommand(1);
   sandpile::cli::add_run_command(app);
+  sandpile::cli::add_angle_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -24,6 +24,18 @@ struct RunArguments {
 int exit_code() { return code; }
 void set_exit_code(int c) { code = c; }
 
+void run_reporting_errors(const std::function<void()>& work) {
+  try {
+    work();
+  } catch (const SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    set_exit_code(2);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    set_exit_code(1);
+  }
+}
+
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* run = app.add_subcommand("run", "simulate a scene, writing OUT/run.h5 and OUT/summary.json");
@@ -33,7 +45,7 @@ void add_run_command(CLI::App& app) {
   run->add_option("--progress", args->progress, "seconds of wall time between progress lines (0: none)")
       ->capture_default_str();
   run->callback([args] {
-    try {
+    run_reporting_errors([&] {
       const Scene scene = load_scene(args->scene);
       const RunSummary s = run_scene(scene, RunOptions{args->out, args->threads, args->progress}, std::cout);
       std::cout << "done: " << s.steps << " steps, " << s.simulated_time << " s simulated in "
@@ -44,13 +56,7 @@ void add_run_command(CLI::App& app) {
                                       : std::string("not at rest at the end time"))
                 << "\nwrote " << args->out << "/run.h5 (" << s.frames << " frames) and "
                 << args->out << "/summary.json\n";
-    } catch (const SceneError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      set_exit_code(2);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      set_exit_code(1);
-    }
+    });
   });
 }
 

@@ -1,0 +1,46 @@
+#pragma once
+// The one in-memory snapshot every analysis and viz function takes. Readers (our run.h5,
+// LIGGGHTS/LAMMPS dumps) produce Frames; nothing downstream knows where one came from.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/vector.hpp"
+
+namespace sandpile {
+
+struct FrameContact {
+  std::int64_t a = -1;           // particle id
+  std::int64_t b = -1;           // particle id, or the wall index when with_wall
+  bool with_wall = false;
+  Vec3 normal_force = Vec3::Zero();      // on a
+  Vec3 tangential_force = Vec3::Zero();  // on a
+  Vec3 rolling_torque_a = Vec3::Zero();
+  Vec3 rolling_torque_b = Vec3::Zero();
+  double overlap = 0.0;
+  Vec3 point = Vec3::Zero();
+};
+
+struct Frame {
+  std::int64_t step = 0;
+  double time = 0.0;
+  std::vector<std::int64_t> id;
+  std::vector<Vec3> position, velocity, angular_velocity;
+  std::vector<double> radius;
+  std::vector<FrameContact> contacts;  // empty where the source has none
+  std::string source;                  // file name, for messages
+
+  std::size_t size() const { return id.size(); }
+};
+
+// Where the heap sits: the middle plate's top and x extent, and the container's front and rear
+// walls. Dumps carry no walls, so this comes from a scene file or the command line.
+struct PlateGeometry {
+  double x_min = 0.0, x_max = 0.0;  // m
+  double top = 0.0;                 // m
+  double y_min = 0.0, y_max = 0.0;  // m, front and rear walls
+  double centre() const { return 0.5 * (x_min + x_max); }
+};
+
+}  // namespace sandpile

@@ -1,0 +1,19 @@
+#pragma once
+// Reads Frames from our run.h5 (docs/FORMAT.md), including files of runs still going or killed
+// (opened in SWMR read mode).
+#include <filesystem>
+#include <optional>
+
+#include "analysis/frame.hpp"
+
+namespace sandpile {
+
+std::size_t count_run_frames(const std::filesystem::path& file);
+// Frame `index`; negative counts from the end (-1 is the last). Throws naming file and problem.
+Frame read_run_frame(const std::filesystem::path& file, long index);
+// The frame whose time is closest to `time`.
+long frame_index_at_time(const std::filesystem::path& file, double time);
+// The plate of the run's scene (stored in the file), when the scene had a container.
+std::optional<PlateGeometry> read_run_plate(const std::filesystem::path& file);
+
+}  // namespace sandpile

@@ -1,0 +1,42 @@
+#include "analysis/surface_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sandpile {
+
+bool on_plate(const PlateGeometry& plate, const Vec3& x) {
+  return x.z() > plate.top && x.x() >= plate.x_min && x.x() <= plate.x_max;
+}
+
+SurfaceProfile surface_profile(const Frame& frame, const PlateGeometry& plate, double bin_width) {
+  if (!(bin_width > 0.0)) throw std::invalid_argument("profile bin width must be positive");
+  SurfaceProfile profile;
+  profile.bin_width = bin_width;
+  const double half = 0.5 * (plate.x_max - plate.x_min);
+  // Bins start at each edge; a partial last bin next to the centre is dropped.
+  const std::size_t bins = std::size_t(std::floor(half / bin_width + 1e-9));
+  std::vector<double> left(bins, -1.0), right(bins, -1.0);
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    const Vec3& x = frame.position[i];
+    if (!on_plate(plate, x)) continue;
+    ++profile.heap_particles;
+    const double top = x.z() + frame.radius[i] - plate.top;
+    profile.heap_height = std::max(profile.heap_height, top);
+    const bool is_left = x.x() < plate.centre();
+    const double distance = is_left ? x.x() - plate.x_min : plate.x_max - x.x();
+    const std::size_t bin = std::size_t(distance / bin_width);
+    if (bin >= bins) continue;
+    auto& side = is_left ? left : right;
+    side[bin] = std::max(side[bin], top);
+  }
+  for (std::size_t b = 0; b < bins; ++b) {
+    const double distance = (double(b) + 0.5) * bin_width;
+    if (left[b] >= 0.0) profile.left.push_back({distance, plate.x_min + distance, left[b]});
+    if (right[b] >= 0.0) profile.right.push_back({distance, plate.x_max - distance, right[b]});
+  }
+  return profile;
+}
+
+}  // namespace sandpile

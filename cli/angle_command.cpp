@@ -1,0 +1,135 @@
+// `sandpile angle` (JSON) and `sandpile profile` (CSV): the heap's repose angle and surface.
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "analysis/repose_angle.hpp"
+#include "cli/commands.hpp"
+#include "cli/frame_source.hpp"
+#include "sim/json_writer.hpp"
+
+namespace sandpile::cli {
+namespace {
+
+struct AngleArguments {
+  FrameSource source;
+  double bin = 1.0;                     // units of d
+  std::vector<double> window_fraction;  // lower upper
+  std::vector<double> window_distance;  // lower upper, units of d
+  std::string out;
+};
+
+JsonObject side_json(const SideFit& s) {
+  JsonObject j;
+  j.add("ok", s.ok);
+  if (!s.ok) return j.add("problem", s.problem).add("points", s.points);
+  return j.add("angle_degrees", s.angle_degrees)
+      .add("angle_error_degrees", s.angle_error_degrees)
+      .add("slope", s.slope)
+      .add("slope_error", s.slope_error)
+      .add("intercept_m", s.intercept)
+      .add("r_squared", s.r_squared)
+      .add("points", s.points);
+}
+
+JsonObject angle_json(const AngleResult& r) {
+  JsonObject j;
+  j.add("ok", r.ok).add("sides_used", r.sides_used);
+  if (r.ok) j.add("angle_degrees", r.angle_degrees).add("angle_error_degrees", r.angle_error_degrees);
+  else j.add_null("angle_degrees");
+  if (!r.problem.empty()) j.add("problem", r.problem);
+  return j.add("window", r.window.describe()).add("left", side_json(r.left)).add("right", side_json(r.right));
+}
+
+FitWindow chosen_window(const AngleArguments& a, double diameter) {
+  FitWindow w;
+  if (!a.window_distance.empty()) {
+    w.kind = FitWindow::Kind::distance_from_edge;
+    w.lower = a.window_distance[0] * diameter;
+    w.upper = a.window_distance[1] * diameter;
+  } else if (!a.window_fraction.empty()) {
+    w.lower = a.window_fraction[0];
+    w.upper = a.window_fraction[1];
+  }
+  if (!(w.upper > w.lower)) throw std::runtime_error("the fit window's upper bound must exceed its lower bound");
+  return w;
+}
+
+void write_output(const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    std::cout << text;
+    return;
+  }
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  out << text;
+}
+
+void add_common(CLI::App* c, AngleArguments& a) {
+  a.source.add_options(*c);
+  c->add_option("--bin", a.bin, "profile bin width in sphere diameters")->capture_default_str();
+  c->add_option("--out", a.out, "write to this file instead of standard output");
+}
+
+}  // namespace
+
+void add_angle_commands(CLI::App& app) {
+  auto args = std::make_shared<AngleArguments>();
+  CLI::App* angle = app.add_subcommand("angle", "angle of repose of the heap on the plate (JSON)");
+  add_common(angle, *args);
+  angle->add_option("--window-fraction", args->window_fraction,
+                    "fit the slope between these fractions of each side's height (default 0.2 0.8)")
+      ->expected(2);
+  angle->add_option("--window-distance", args->window_distance,
+                    "fit the slope between these distances from the plate edge, in diameters")
+      ->expected(2);
+  angle->callback([args] {
+    run_reporting_errors([&] {
+      const Frame frame = args->source.load();
+      const PlateGeometry plate = args->source.plate_geometry();
+      const double d = typical_diameter(frame, plate);
+      const SurfaceProfile profile = surface_profile(frame, plate, args->bin * d);
+      const FitWindow window = chosen_window(*args, d);
+      const AngleResult result = repose_angle(profile, window);
+      std::vector<JsonObject> sensitivity;
+      double lowest = 1e300, highest = -1e300;
+      for (const SensitivityEntry& e : window_sensitivity(profile)) {
+        if (e.result.ok) {
+          lowest = std::min(lowest, e.result.angle_degrees);
+          highest = std::max(highest, e.result.angle_degrees);
+        }
+        JsonObject s;
+        s.add("lower_fraction", e.window.lower).add("upper_fraction", e.window.upper);
+        if (e.result.ok) s.add("angle_degrees", e.result.angle_degrees);
+        else s.add_null("angle_degrees");
+        sensitivity.push_back(s);
+      }
+      JsonObject j;
+      j.add("input", args->source.input).add("time", frame.time).add("step", (long long)frame.step)
+          .add("diameter_m", d).add("bin_width_m", profile.bin_width)
+          .add("heap_particles", profile.heap_particles).add("heap_height_m", profile.heap_height)
+          .add("result", angle_json(result)).add("window_sensitivity", sensitivity);
+      if (lowest <= highest) j.add("sensitivity_range_degrees", highest - lowest);
+      write_output(args->out, j.str() + "\n");
+    });
+  });
+
+  auto profile_args = std::make_shared<AngleArguments>();
+  CLI::App* profile = app.add_subcommand("profile", "surface profile of the heap on the plate (CSV)");
+  add_common(profile, *profile_args);
+  profile->callback([profile_args] {
+    run_reporting_errors([&] {
+      const Frame frame = profile_args->source.load();
+      const PlateGeometry plate = profile_args->source.plate_geometry();
+      const SurfaceProfile p = surface_profile(frame, plate, profile_args->bin * typical_diameter(frame, plate));
+      std::ostringstream csv;
+      csv << "side,distance_from_edge_m,x_m,height_m\n";
+      for (const auto& [name, side] : {std::pair{"left", &p.left}, std::pair{"right", &p.right}}) {
+        for (const ProfilePoint& q : *side) csv << name << "," << q.distance_from_edge << "," << q.x << "," << q.height << "\n";
+      }
+      write_output(profile_args->out, csv.str());
+    });
+  });
+}
+
+}  // namespace sandpile::cli

@@ -1,0 +1,144 @@
+// Repose angle on synthetic heaps built here: spheres stacked under two straight slopes of known
+// angle with random jitter. Both sides' fits recover the angle, their standard errors cover it,
+// and heaps the fit cannot use give clear answers, not NaN.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "analysis/repose_angle.hpp"
+
+using namespace sandpile;
+
+namespace {
+
+constexpr double kDiameter = 0.01;
+
+PlateGeometry plate() {
+  PlateGeometry p;
+  p.x_min = -0.30;  // 60 d: each side's slope spans 30 d of profile
+  p.x_max = 0.30;
+  p.top = 0.2;
+  p.y_min = 0.0;
+  p.y_max = 0.04;
+  return p;
+}
+
+// A close-packed-looking heap: columns of spheres every 0.5 d in x (staggered in y), each column
+// filled up to the surface line h(s) = tan(angle) s + foot measured from its plate edge; the
+// left side, the right side or both.
+Frame synthetic_heap(double angle_degrees, bool left, bool right, unsigned seed) {
+  std::mt19937 engine(seed);
+  std::uniform_real_distribution<double> jitter(-0.1 * kDiameter, 0.1 * kDiameter);
+  const PlateGeometry p = plate();
+  const double slope = std::tan(angle_degrees * std::numbers::pi / 180.0), foot = 1.0 * kDiameter;
+  Frame f;
+  std::int64_t id = 0;
+  for (double x = p.x_min + 0.5 * kDiameter; x < p.x_max - 0.25 * kDiameter; x += 0.5 * kDiameter) {
+    const bool is_left = x < p.centre();
+    if ((is_left && !left) || (!is_left && !right)) continue;
+    const double s = is_left ? x - p.x_min : p.x_max - x;
+    const double surface = foot + slope * s;
+    for (double y = 0.5 * kDiameter; y < 0.04; y += kDiameter) {
+      // Sphere tops land anywhere up to half a diameter below the surface: a rough heap face.
+      for (double top = surface - 0.5 * kDiameter * std::uniform_real_distribution<double>(0.0, 1.0)(engine); top > 0.5 * kDiameter;
+           top -= kDiameter) {
+        f.id.push_back(id++);
+        f.position.emplace_back(x + jitter(engine), y, p.top + top - 0.5 * kDiameter + jitter(engine));
+        f.velocity.push_back(Vec3::Zero());
+        f.angular_velocity.push_back(Vec3::Zero());
+        f.radius.push_back(0.5 * kDiameter);
+      }
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+class SyntheticHeap : public ::testing::TestWithParam<double> {};
+
+TEST_P(SyntheticHeap, BothSidesRecoverTheSlopeAngle) {
+  const double truth = GetParam();
+  const SurfaceProfile profile = surface_profile(synthetic_heap(truth, true, true, 11), plate(), kDiameter);
+  const AngleResult r = repose_angle(profile, FitWindow{});
+  ASSERT_TRUE(r.ok) << r.problem;
+  EXPECT_EQ(r.sides_used, 2);
+  EXPECT_NEAR(r.left.angle_degrees, truth, 1.0);
+  EXPECT_NEAR(r.right.angle_degrees, truth, 1.0);
+  EXPECT_NEAR(r.angle_degrees, truth, 0.5);
+  // The fit's own error bar (3 standard errors) covers the truth.
+  EXPECT_LT(std::abs(r.angle_degrees - truth), 3.0 * r.angle_error_degrees + 1e-9);
+  EXPECT_GT(r.left.r_squared, 0.95);
+}
+
+INSTANTIATE_TEST_SUITE_P(KnownAngles, SyntheticHeap, ::testing::Values(20.0, 30.0, 38.0));
+
+TEST(ReposeAngle, DistanceWindowGivesTheSameAngleOnAStraightHeap) {
+  const SurfaceProfile profile = surface_profile(synthetic_heap(30.0, true, true, 5), plate(), kDiameter);
+  const AngleResult r = repose_angle(profile, FitWindow{FitWindow::Kind::distance_from_edge, 2 * kDiameter, 12 * kDiameter});
+  ASSERT_TRUE(r.ok);
+  EXPECT_NEAR(r.angle_degrees, 30.0, 0.5);
+  EXPECT_EQ(r.left.points, 10u);  // bin centres 2.5 d .. 11.5 d
+}
+
+TEST(ReposeAngle, OneSidedHeapReportsTheSideItHas) {
+  const SurfaceProfile profile = surface_profile(synthetic_heap(30.0, true, false, 3), plate(), kDiameter);
+  const AngleResult r = repose_angle(profile, FitWindow{});
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.sides_used, 1);
+  EXPECT_TRUE(r.left.ok);
+  EXPECT_FALSE(r.right.ok);
+  EXPECT_NEAR(r.angle_degrees, 30.0, 0.5);
+  EXPECT_NE(r.problem.find("only the left side"), std::string::npos) << r.problem;
+  EXPECT_TRUE(std::isfinite(r.angle_error_degrees));
+}
+
+TEST(ReposeAngle, EmptyPlateSaysThereIsNoHeap) {
+  Frame empty;
+  const SurfaceProfile profile = surface_profile(empty, plate(), kDiameter);
+  const AngleResult r = repose_angle(profile, FitWindow{});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.sides_used, 0);
+  EXPECT_NE(r.problem.find("no spheres on the plate"), std::string::npos) << r.problem;
+  EXPECT_EQ(r.angle_degrees, 0.0);
+}
+
+TEST(ReposeAngle, SingleLayerIsRefusedForTooFewPoints) {
+  // Three spheres on the plate: no slope can be fitted with an error.
+  Frame f;
+  for (int k = 0; k < 3; ++k) {
+    f.id.push_back(k);
+    f.position.emplace_back(-0.29 + 0.1 * k, 0.02, 0.205);
+    f.velocity.push_back(Vec3::Zero());
+    f.angular_velocity.push_back(Vec3::Zero());
+    f.radius.push_back(0.005);
+  }
+  const AngleResult r = repose_angle(surface_profile(f, plate(), kDiameter), FitWindow{});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.problem.find("profile points in the window"), std::string::npos) << r.problem;
+}
+
+TEST(SurfaceProfile, HighestSphereTopPerBinFromEachEdge) {
+  Frame f;
+  auto add = [&](double x, double z) {
+    f.id.push_back(std::int64_t(f.id.size()));
+    f.position.emplace_back(x, 0.02, z);
+    f.velocity.push_back(Vec3::Zero());
+    f.angular_velocity.push_back(Vec3::Zero());
+    f.radius.push_back(0.005);
+  };
+  add(-0.298, 0.205);  // left bin 0
+  add(-0.296, 0.215);  // left bin 0, higher
+  add(0.293, 0.205);   // right bin 0
+  add(-0.31, 0.3);     // beyond the plate: not part of the heap
+  add(0.0, 0.19);      // below the plate top
+  const SurfaceProfile p = surface_profile(f, plate(), kDiameter);
+  ASSERT_EQ(p.left.size(), 1u);
+  EXPECT_NEAR(p.left[0].height, 0.02, 1e-12);  // 0.215 + 0.005 - 0.2
+  EXPECT_NEAR(p.left[0].distance_from_edge, 0.005, 1e-12);
+  ASSERT_EQ(p.right.size(), 1u);
+  EXPECT_NEAR(p.right[0].height, 0.01, 1e-12);
+  EXPECT_EQ(p.heap_particles, 3u);
+}
