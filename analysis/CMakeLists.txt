@@ -1,7 +1,9 @@
 # The analysis library: readers into Frame, heap profile and repose angle (GSL fits).
 add_library(sandpile_analysis
   dump_reader.cpp
+  heap_forces.cpp
   repose_angle.cpp
+  scene_plate.cpp
   run_file_reader.cpp
   surface_profile.cpp
 )

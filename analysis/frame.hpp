@@ -18,6 +18,7 @@ struct FrameContact {
   Vec3 tangential_force = Vec3::Zero();  // on a
   Vec3 rolling_torque_a = Vec3::Zero();
   Vec3 rolling_torque_b = Vec3::Zero();
+  double rolling_resistance = 0.0;  // mu_r F_cn (N m): the rolling torque's size, spinning or not
   double overlap = 0.0;
   Vec3 point = Vec3::Zero();
 };

@@ -3,7 +3,6 @@
 #include <hdf5.h>
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -117,11 +116,12 @@ void read_contacts(const RunFile& file, const std::string& group, hsize_t frame,
   const auto ra = file.rows<double>(group + (walls ? "/rolling_torque" : "/rolling_torque_a"), H5T_NATIVE_DOUBLE, f, n);
   const auto rb = walls ? std::vector<double>(3 * n, 0.0)
                         : file.rows<double>(group + "/rolling_torque_b", H5T_NATIVE_DOUBLE, f, n);
+  const auto resistance = file.rows<double>(group + "/rolling_resistance", H5T_NATIVE_DOUBLE, f, n);
   const auto overlap = file.rows<double>(group + "/overlap", H5T_NATIVE_DOUBLE, f, n);
   const auto point = file.rows<double>(group + "/contact_point", H5T_NATIVE_DOUBLE, f, n);
   for (hsize_t k = 0; k < n; ++k) {
     out.contacts.push_back(FrameContact{a[k], b[k], walls, vec3_at(fn, k), vec3_at(ft, k), vec3_at(ra, k),
-                                        vec3_at(rb, k), overlap[k], vec3_at(point, k)});
+                                        vec3_at(rb, k), resistance[k], overlap[k], vec3_at(point, k)});
   }
 }
 
@@ -175,24 +175,10 @@ Frame read_run_frame(const std::filesystem::path& path, long index) {
   return out;
 }
 
-std::optional<PlateGeometry> read_run_plate(const std::filesystem::path& path) {
+std::optional<Scene> read_run_scene(const std::filesystem::path& path) {
   const std::string text = RunFile(path).string_attribute("parameters", "scene_toml");
   if (text.empty()) return std::nullopt;
-  const Scene scene = parse_scene(text, path.string() + " (stored scene)");
-  if (!scene.heap_region) return std::nullopt;
-  PlateGeometry plate;
-  plate.x_min = scene.heap_region->x_min;
-  plate.x_max = scene.heap_region->x_max;
-  plate.top = scene.heap_region->plate_top;
-  // Front and rear: the innermost planes facing +y and -y.
-  plate.y_min = -std::numeric_limits<double>::infinity();
-  plate.y_max = std::numeric_limits<double>::infinity();
-  for (const Wall& w : scene.walls) {
-    if (w.shape != WallShape::plane || std::abs(std::abs(w.normal.y()) - 1.0) > 1e-12) continue;
-    if (w.normal.y() > 0) plate.y_min = std::max(plate.y_min, w.point.y());
-    else plate.y_max = std::min(plate.y_max, w.point.y());
-  }
-  return plate;
+  return parse_scene(text, path.string() + " (stored scene)");
 }
 
 }  // namespace sandpile

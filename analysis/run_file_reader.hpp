@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "analysis/frame.hpp"
+#include "sim/scene.hpp"
 
 namespace sandpile {
 
@@ -13,7 +14,7 @@ std::size_t count_run_frames(const std::filesystem::path& file);
 Frame read_run_frame(const std::filesystem::path& file, long index);
 // The frame whose time is closest to `time`.
 long frame_index_at_time(const std::filesystem::path& file, double time);
-// The plate of the run's scene (stored in the file), when the scene had a container.
-std::optional<PlateGeometry> read_run_plate(const std::filesystem::path& file);
+// The scene the run was made from (stored in the file as text), parsed again.
+std::optional<Scene> read_run_scene(const std::filesystem::path& file);
 
 }  // namespace sandpile

@@ -5,6 +5,7 @@
 
 #include "analysis/dump_reader.hpp"
 #include "analysis/run_file_reader.hpp"
+#include "analysis/scene_plate.hpp"
 #include "analysis/surface_profile.hpp"
 #include "sim/scene_parser.hpp"
 
@@ -64,16 +65,14 @@ PlateGeometry FrameSource::plate_geometry() const {
     return p;
   }
   if (!scene.empty()) {
-    const Scene s = load_scene(scene);
-    if (!s.heap_region) throw std::runtime_error(scene + ": the scene has no [container], so no plate");
-    PlateGeometry p;
-    p.x_min = s.heap_region->x_min;
-    p.x_max = s.heap_region->x_max;
-    p.top = s.heap_region->plate_top;
-    return p;
+    if (auto p = plate_of_scene(load_scene(scene))) return *p;
+    throw std::runtime_error(scene + ": the scene has no [container], so no plate");
   }
   if (is_run_file(input)) {
-    if (auto p = read_run_plate(input)) return *p;
+    const auto stored = read_run_scene(input);
+    if (stored) {
+      if (auto p = plate_of_scene(*stored)) return *p;
+    }
     throw std::runtime_error(input + ": the run's scene has no plate; give --plate x_min x_max top");
   }
   throw std::runtime_error(input + ": a dump carries no walls; give the plate with --plate x_min x_max top "

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   sandpile::cli::add_run_command(app);
   sandpile::cli::add_angle_commands(app);
+  sandpile::cli::add_history_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -147,10 +147,10 @@ struct TimeSeries {
 
 struct ContactDatasets {
   Extendible first, count, id_a, id_b, normal_force, tangential_force, rolling_a, rolling_b,
-      overlap, contact_point;
+      rolling_resistance, overlap, contact_point;
   void close() {
     for (Extendible* e : {&first, &count, &id_a, &id_b, &normal_force, &tangential_force,
-                          &rolling_a, &rolling_b, &overlap, &contact_point}) {
+                          &rolling_a, &rolling_b, &rolling_resistance, &overlap, &contact_point}) {
       e->close();
     }
   }
@@ -195,6 +195,7 @@ struct SnapshotWriter::Impl {
     d.tangential_force = Extendible(g, "tangential_force", H5T_NATIVE_DOUBLE, {3}, 4096, nullptr);
     d.rolling_a = Extendible(g, pair ? "rolling_torque_a" : "rolling_torque", H5T_NATIVE_DOUBLE, {3}, 4096, nullptr);
     if (pair) d.rolling_b = Extendible(g, "rolling_torque_b", H5T_NATIVE_DOUBLE, {3}, 4096, nullptr);
+    d.rolling_resistance = Extendible(g, "rolling_resistance", H5T_NATIVE_DOUBLE, {}, 4096, nullptr);
     d.overlap = Extendible(g, "overlap", H5T_NATIVE_DOUBLE, {}, 4096, nullptr);
     d.contact_point = Extendible(g, "contact_point", H5T_NATIVE_DOUBLE, {3}, 4096, nullptr);
     string_attribute(g, "description",
@@ -357,7 +358,7 @@ void SnapshotWriter::write_frame(const Simulation& sim) {
   if (m.contacts) {
     auto write = [&](const ContactList& list, ContactDatasets& d, bool pair) {
       std::vector<std::int64_t> a, b;
-      std::vector<double> fn, ft, ra, rb, overlap, point;
+      std::vector<double> fn, ft, ra, rb, resistance, overlap, point;
       auto push3 = [](std::vector<double>& out, const Vec3& value) {
         out.insert(out.end(), value.data(), value.data() + 3);
       };
@@ -368,6 +369,7 @@ void SnapshotWriter::write_frame(const Simulation& sim) {
         push3(fn, list.normal_force[c]);
         push3(ft, list.tangential_force[c]);
         push3(ra, rolling_torque(p.angular_velocity[i], list.rolling_resistance[c]));
+        resistance.push_back(list.rolling_resistance[c]);
         overlap.push_back(list.overlap[c]);
         if (pair) {
           const std::uint32_t j = list.other[c];
@@ -390,6 +392,7 @@ void SnapshotWriter::write_frame(const Simulation& sim) {
       d.tangential_force.append(ft.data(), a.size());
       d.rolling_a.append(ra.data(), a.size());
       if (pair) d.rolling_b.append(rb.data(), a.size());
+      d.rolling_resistance.append(resistance.data(), a.size());
       d.overlap.append(overlap.data(), a.size());
       d.contact_point.append(point.data(), a.size());
     };

@@ -153,6 +153,6 @@ TEST(RunFileReader, LastFrameHoldsTheSimulationsFinalState) {
   EXPECT_EQ(wall_contacts, 2u);
   EXPECT_THROW(read_run_frame(dir / "run.h5", 5), std::runtime_error);
   EXPECT_EQ(frame_index_at_time(dir / "run.h5", 0.06), 1);
-  EXPECT_FALSE(read_run_plate(dir / "run.h5").has_value()) << "a scene without a container has no plate";
+  EXPECT_FALSE(read_run_scene(dir / "run.h5").has_value()) << "a scene built in code has no text to store";
   std::filesystem::remove_all(dir);
 }

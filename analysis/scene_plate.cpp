@@ -1,0 +1,25 @@
+#include "analysis/scene_plate.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace sandpile {
+
+std::optional<PlateGeometry> plate_of_scene(const Scene& scene) {
+  if (!scene.heap_region) return std::nullopt;
+  PlateGeometry plate;
+  plate.x_min = scene.heap_region->x_min;
+  plate.x_max = scene.heap_region->x_max;
+  plate.top = scene.heap_region->plate_top;
+  // Front and rear: the innermost planes facing +y and -y.
+  plate.y_min = -std::numeric_limits<double>::infinity();
+  plate.y_max = std::numeric_limits<double>::infinity();
+  for (const Wall& w : scene.walls) {
+    if (w.shape != WallShape::plane || std::abs(std::abs(w.normal.y()) - 1.0) > 1e-12) continue;
+    if (w.normal.y() > 0) plate.y_min = std::max(plate.y_min, w.point.y());
+    else plate.y_max = std::min(plate.y_max, w.point.y());
+  }
+  return plate;
+}
+
+}  // namespace sandpile
