@@ -116,7 +116,13 @@ void read_contacts(const RunFile& file, const std::string& group, hsize_t frame,
   const auto ra = file.rows<double>(group + (walls ? "/rolling_torque" : "/rolling_torque_a"), H5T_NATIVE_DOUBLE, f, n);
   const auto rb = walls ? std::vector<double>(3 * n, 0.0)
                         : file.rows<double>(group + "/rolling_torque_b", H5T_NATIVE_DOUBLE, f, n);
-  const auto resistance = file.rows<double>(group + "/rolling_resistance", H5T_NATIVE_DOUBLE, f, n);
+  // Files written before rolling_resistance existed: the torque's size, which is zero at rest.
+  std::vector<double> resistance(n);
+  if (file.has(group + "/rolling_resistance")) {
+    resistance = file.rows<double>(group + "/rolling_resistance", H5T_NATIVE_DOUBLE, f, n);
+  } else {
+    for (hsize_t k = 0; k < n; ++k) resistance[k] = vec3_at(ra, k).norm();
+  }
   const auto overlap = file.rows<double>(group + "/overlap", H5T_NATIVE_DOUBLE, f, n);
   const auto point = file.rows<double>(group + "/contact_point", H5T_NATIVE_DOUBLE, f, n);
   for (hsize_t k = 0; k < n; ++k) {
@@ -144,7 +150,7 @@ long frame_index_at_time(const std::filesystem::path& path, double time) {
   return best;
 }
 
-Frame read_run_frame(const std::filesystem::path& path, long index) {
+Frame read_run_frame(const std::filesystem::path& path, long index, bool with_contacts) {
   RunFile file(path);
   const auto dims = file.dims("particles/all/position/value");
   const long frames = long(dims[0]);
@@ -170,8 +176,10 @@ Frame read_run_frame(const std::filesystem::path& path, long index) {
     out.angular_velocity.push_back(vec3_at(w, row));
     out.radius.push_back(r[row]);
   }
-  read_contacts(file, "contacts/particle_particle", f, false, out);
-  read_contacts(file, "contacts/particle_wall", f, true, out);
+  if (with_contacts) {
+    read_contacts(file, "contacts/particle_particle", f, false, out);
+    read_contacts(file, "contacts/particle_wall", f, true, out);
+  }
   return out;
 }
 

@@ -11,7 +11,8 @@ namespace sandpile {
 
 std::size_t count_run_frames(const std::filesystem::path& file);
 // Frame `index`; negative counts from the end (-1 is the last). Throws naming file and problem.
-Frame read_run_frame(const std::filesystem::path& file, long index);
+// Contacts are read unless with_contacts is false (profiles and angles need none).
+Frame read_run_frame(const std::filesystem::path& file, long index, bool with_contacts = true);
 // The frame whose time is closest to `time`.
 long frame_index_at_time(const std::filesystem::path& file, double time);
 // The scene the run was made from (stored in the file as text), parsed again.

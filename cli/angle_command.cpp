@@ -85,7 +85,7 @@ void add_angle_commands(CLI::App& app) {
       ->expected(2);
   angle->callback([args] {
     run_reporting_errors([&] {
-      const Frame frame = args->source.load();
+      const Frame frame = args->source.load(false);
       const PlateGeometry plate = args->source.plate_geometry();
       const double d = typical_diameter(frame, plate);
       const SurfaceProfile profile = surface_profile(frame, plate, args->bin * d);
@@ -119,7 +119,7 @@ void add_angle_commands(CLI::App& app) {
   add_common(profile, *profile_args);
   profile->callback([profile_args] {
     run_reporting_errors([&] {
-      const Frame frame = profile_args->source.load();
+      const Frame frame = profile_args->source.load(false);
       const PlateGeometry plate = profile_args->source.plate_geometry();
       const SurfaceProfile p = surface_profile(frame, plate, profile_args->bin * typical_diameter(frame, plate));
       std::ostringstream csv;

@@ -27,7 +27,7 @@ void FrameSource::add_options(CLI::App& command) {
       ->expected(3, 5);
 }
 
-Frame FrameSource::load() const {
+Frame FrameSource::load(bool with_contacts) const {
   if (is_run_file(input)) {
     long index = -1;
     if (time) {
@@ -39,7 +39,7 @@ Frame FrameSource::load() const {
         throw std::runtime_error("--frame: expected an integer or \"last\", got \"" + frame + "\"");
       }
     }
-    return read_run_frame(input, index);
+    return read_run_frame(input, index, with_contacts);
   }
   std::vector<Frame> frames = read_dump_frames(input);
   if (time) {

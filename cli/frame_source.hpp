@@ -18,7 +18,7 @@ struct FrameSource {
   std::vector<double> plate;         // x_min x_max top [y_min y_max], metres
 
   void add_options(CLI::App& command);
-  Frame load() const;
+  Frame load(bool with_contacts = true) const;
   // From --plate, else --scene, else the scene stored in run.h5; throws saying what to give.
   PlateGeometry plate_geometry() const;
 };
