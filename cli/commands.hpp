@@ -9,6 +9,7 @@ namespace sandpile::cli {
 void add_run_command(CLI::App& app);
 void add_angle_commands(CLI::App& app);  // angle, profile
 void add_history_command(CLI::App& app);
+void add_fit_command(CLI::App& app);  // fit-thickness
 
 // Runs a subcommand's work; errors become a message on stderr and a non-zero exit code.
 void run_reporting_errors(const std::function<void()>& work);
