@@ -7,6 +7,7 @@ add_library(sandpile_analysis
   run_file_reader.cpp
   surface_profile.cpp
   thickness_fit.cpp
+  wall_arches.cpp
 )
 target_include_directories(sandpile_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_analysis PUBLIC sandpile_sim PRIVATE GSL::gsl ${HDF5_C_LIBRARIES})

@@ -1,0 +1,52 @@
+// `sandpile arches`: how the heap's weight reaches the plate and the walls (JSON).
+#include <iostream>
+#include <memory>
+
+#include "analysis/run_file_reader.hpp"
+#include "analysis/wall_arches.hpp"
+#include "cli/commands.hpp"
+#include "cli/frame_source.hpp"
+#include "sim/json_writer.hpp"
+
+namespace sandpile::cli {
+
+void add_arches_command(CLI::App& app) {
+  struct Arguments {
+    FrameSource source;
+    int bins = 8;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* arches = app.add_subcommand(
+      "arches", "shares of the heap's weight on plate, front/rear and side walls; strong-chain clusters (JSON)");
+  args->source.add_options(*arches);
+  arches->add_option("--thickness-bins", args->bins, "bins across the container thickness")->capture_default_str();
+  arches->callback([args] {
+    run_reporting_errors([&] {
+      const std::string& input = args->source.input;
+      if (!input.ends_with(".h5")) throw std::runtime_error(input + ": arches need wall contacts: give a run.h5");
+      const auto scene = read_run_scene(input);
+      if (!scene) throw std::runtime_error(input + ": no stored scene, so the walls are unknown");
+      const Frame frame = args->source.load();
+      const ArchAnalysis a = analyse_arches(frame, args->source.plate_geometry(), wall_roles(scene->walls),
+                                            scene->material.density, scene->gravity, args->bins);
+      std::vector<JsonObject> bins;
+      for (std::size_t b = 0; b < a.thickness_bin_centres.size(); ++b) {
+        JsonObject row;
+        row.add("y_m", a.thickness_bin_centres[b]).add("mean_normal_force_N", a.mean_normal_force_by_thickness[b]);
+        bins.push_back(row);
+      }
+      JsonObject j;
+      j.add("input", input).add("time", frame.time).add("heap_particles", a.heap_particles)
+          .add("heap_weight_N", a.heap_weight).add("plate_share", a.plate_share)
+          .add("front_rear_share", a.front_rear_share).add("side_share", a.side_share)
+          .add("other_share", a.other_share).add("strong_contacts", a.strong_contacts)
+          .add("strong_force_share", a.strong_force_share).add("strong_clusters", a.clusters)
+          .add("strong_clusters_on_front_rear", a.clusters_on_front_rear)
+          .add("front_rear_cluster_force_share", a.front_rear_cluster_force_share)
+          .add("normal_force_across_thickness", bins);
+      std::cout << j.str() << "\n";
+    });
+  });
+}
+
+}  // namespace sandpile::cli
