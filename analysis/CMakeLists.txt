@@ -1,6 +1,8 @@
 # The analysis library: readers into Frame, heap profile and repose angle (GSL fits).
 add_library(sandpile_analysis
+  contact_dump_reader.cpp
   dump_reader.cpp
+  force_network.cpp
   heap_forces.cpp
   repose_angle.cpp
   scene_plate.cpp

@@ -105,7 +105,7 @@ void add_angle_commands(CLI::App& app) {
         sensitivity.push_back(s);
       }
       JsonObject j;
-      j.add("input", args->source.input).add("time", frame.time).add("step", (long long)frame.step)
+      j.add("input", args->source.input()).add("time", frame.time).add("step", (long long)frame.step)
           .add("diameter_m", d).add("bin_width_m", profile.bin_width)
           .add("heap_particles", profile.heap_particles).add("heap_height_m", profile.heap_height)
           .add("result", angle_json(result)).add("window_sensitivity", sensitivity);

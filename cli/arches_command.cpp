@@ -22,8 +22,8 @@ void add_arches_command(CLI::App& app) {
   arches->add_option("--thickness-bins", args->bins, "bins across the container thickness")->capture_default_str();
   arches->callback([args] {
     run_reporting_errors([&] {
-      const std::string& input = args->source.input;
-      if (!input.ends_with(".h5")) throw std::runtime_error(input + ": arches need wall contacts: give a run.h5");
+      const std::string& input = args->source.input();
+      if (!args->source.is_run_file()) throw std::runtime_error(input + ": arches need wall contacts: give a run.h5");
       const auto scene = read_run_scene(input);
       if (!scene) throw std::runtime_error(input + ": no stored scene, so the walls are unknown");
       const Frame frame = args->source.load();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "analysis/contact_dump_reader.hpp"
 #include "analysis/dump_reader.hpp"
 #include "analysis/run_file_reader.hpp"
 #include "analysis/scene_plate.hpp"
@@ -12,45 +13,91 @@
 namespace sandpile::cli {
 namespace {
 
-bool is_run_file(const std::string& path) {
-  return path.size() > 3 && (path.ends_with(".h5") || path.ends_with(".hdf5"));
+bool is_h5(const std::string& path) { return path.ends_with(".h5") || path.ends_with(".hdf5"); }
+
+long parse_index(const std::string& frame) {
+  try {
+    std::size_t used = 0;
+    const long index = std::stol(frame, &used);
+    if (used == frame.size()) return index;
+  } catch (const std::exception&) {
+  }
+  throw std::runtime_error("--frame: expected an integer or \"last\", got \"" + frame + "\"");
+}
+
+// The column meanings of one kind of contact dump: explicit names, else LIGGGHTS keywords.
+std::vector<std::string> columns_for(const std::vector<std::string>& names, const std::vector<std::string>& keywords,
+                                     bool walls, const char* flag) {
+  if (!names.empty()) return names;
+  if (!keywords.empty()) return liggghts_contact_columns(keywords, walls);
+  throw std::runtime_error(std::string("contact dumps do not say what their columns mean: give ") + flag);
+}
+
+void attach_from(Frame& frame, const std::vector<std::string>& files, const std::vector<std::string>& columns, bool walls) {
+  for (const std::string& file : files) {
+    for (const ContactFrame& c : read_contact_dump(file, columns, walls)) {
+      if (c.step == frame.step) {
+        attach_contacts(frame, c);
+        return;
+      }
+    }
+  }
+  throw std::runtime_error("no contact frame at timestep " + std::to_string(frame.step) + " in " + files.front() +
+                           (files.size() > 1 ? " and the others given" : ""));
 }
 
 }  // namespace
 
 void FrameSource::add_options(CLI::App& command) {
-  command.add_option("input", input, "run.h5 of `sandpile run`, or a LIGGGHTS/LAMMPS dump custom file")->required();
+  command.add_option("input", inputs, "run.h5 of `sandpile run`, or LIGGGHTS/LAMMPS dump custom files (a glob)")
+      ->required();
   command.add_option("--frame", frame, "frame index (negative from the end) or \"last\"")->capture_default_str();
-  command.add_option("--time", time, "use the frame closest to this time (s)");
+  command.add_option("--time", time, "run.h5: use the frame closest to this time (s)");
   command.add_option("--scene", scene, "scene file whose container gives the plate (for dumps)");
   command.add_option("--plate", plate, "plate as x_min x_max top [y_front y_rear] in metres (for dumps)")
       ->expected(3, 5);
+  command.add_option("--contacts", contact_files, "dump local files of particle-particle contacts (for dumps)");
+  command.add_option("--contact-columns", contact_columns,
+                     "their column meanings, e.g. id1 id2 fx fy fz (see docs/ANALYSIS.md)")->delimiter(',');
+  command.add_option("--liggghts-contacts", liggghts_contacts,
+                     "or the keywords of their compute pair/gran/local, e.g. pos,id,force_normal,force_tangential")
+      ->delimiter(',');
+  command.add_option("--wall-contacts", wall_contact_files, "dump local files of wall/gran/local contacts");
+  command.add_option("--wall-contact-columns", wall_contact_columns, "their column meanings")->delimiter(',');
+  command.add_option("--liggghts-wall-contacts", liggghts_wall_contacts, "or their wall/gran/local keywords")
+      ->delimiter(',');
 }
 
+bool FrameSource::is_run_file() const { return inputs.size() == 1 && is_h5(inputs.front()); }
+
 Frame FrameSource::load(bool with_contacts) const {
-  if (is_run_file(input)) {
+  if (is_run_file()) {
     long index = -1;
-    if (time) {
-      index = frame_index_at_time(input, *time);
-    } else if (frame != "last") {
-      try {
-        index = std::stol(frame);
-      } catch (const std::exception&) {
-        throw std::runtime_error("--frame: expected an integer or \"last\", got \"" + frame + "\"");
-      }
-    }
-    return read_run_frame(input, index, with_contacts);
+    if (time) index = frame_index_at_time(input(), *time);
+    else if (frame != "last") index = parse_index(frame);
+    return read_run_frame(input(), index, with_contacts);
   }
-  std::vector<Frame> frames = read_dump_frames(input);
-  if (time) {
-    throw std::runtime_error(input + ": dumps carry timesteps, not times: use --frame");
+  if (time) throw std::runtime_error(input() + ": dumps carry timesteps, not times: use --frame");
+  std::vector<Frame> frames;
+  for (const std::string& file : inputs) {
+    if (is_h5(file)) throw std::runtime_error(file + ": give one run.h5, or dump files, not both");
+    for (Frame& f : read_dump_frames(file)) frames.push_back(std::move(f));
   }
-  long index = long(frames.size()) - 1;
-  if (frame != "last") index = std::stol(frame) < 0 ? long(frames.size()) + std::stol(frame) : std::stol(frame);
+  std::stable_sort(frames.begin(), frames.end(), [](const Frame& a, const Frame& b) { return a.step < b.step; });
+  long index = frame == "last" ? -1 : parse_index(frame);
+  if (index < 0) index += long(frames.size());
   if (index < 0 || index >= long(frames.size())) {
-    throw std::runtime_error(input + ": frame " + frame + " does not exist (" + std::to_string(frames.size()) + " frames)");
+    throw std::runtime_error(input() + ": frame " + frame + " does not exist (" + std::to_string(frames.size()) + " frames)");
   }
-  return frames[index];
+  Frame chosen = std::move(frames[index]);
+  if (with_contacts && !contact_files.empty()) {
+    attach_from(chosen, contact_files, columns_for(contact_columns, liggghts_contacts, false, "--contact-columns or --liggghts-contacts"), false);
+  }
+  if (with_contacts && !wall_contact_files.empty()) {
+    attach_from(chosen, wall_contact_files,
+                columns_for(wall_contact_columns, liggghts_wall_contacts, true, "--wall-contact-columns or --liggghts-wall-contacts"), true);
+  }
+  return chosen;
 }
 
 PlateGeometry FrameSource::plate_geometry() const {
@@ -59,8 +106,8 @@ PlateGeometry FrameSource::plate_geometry() const {
     p.x_min = plate[0];
     p.x_max = plate[1];
     p.top = plate[2];
-    p.y_min = plate.size() >= 4 ? plate[3] : -1e300;
-    p.y_max = plate.size() >= 5 ? plate[4] : 1e300;
+    p.y_min = plate.size() >= 4 ? plate[3] : -std::numeric_limits<double>::infinity();
+    p.y_max = plate.size() >= 5 ? plate[4] : std::numeric_limits<double>::infinity();
     if (!(p.x_max > p.x_min)) throw std::runtime_error("--plate: x_max must exceed x_min");
     return p;
   }
@@ -68,14 +115,13 @@ PlateGeometry FrameSource::plate_geometry() const {
     if (auto p = plate_of_scene(load_scene(scene))) return *p;
     throw std::runtime_error(scene + ": the scene has no [container], so no plate");
   }
-  if (is_run_file(input)) {
-    const auto stored = read_run_scene(input);
-    if (stored) {
+  if (is_run_file()) {
+    if (const auto stored = read_run_scene(input())) {
       if (auto p = plate_of_scene(*stored)) return *p;
     }
-    throw std::runtime_error(input + ": the run's scene has no plate; give --plate x_min x_max top");
+    throw std::runtime_error(input() + ": the run's scene has no plate; give --plate x_min x_max top");
   }
-  throw std::runtime_error(input + ": a dump carries no walls; give the plate with --plate x_min x_max top "
+  throw std::runtime_error(input() + ": a dump carries no walls; give the plate with --plate x_min x_max top "
                            "or --scene SCENE.toml");
 }
 

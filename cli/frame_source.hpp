@@ -1,5 +1,6 @@
 #pragma once
-// What the analysis subcommands share: which file and frame to read, and where the plate is.
+// What the analysis subcommands share: which files and frame to read, where the plate is, and
+// for dumps the contact files and what their columns mean.
 #include <CLI/CLI.hpp>
 
 #include <optional>
@@ -11,13 +12,18 @@
 namespace sandpile::cli {
 
 struct FrameSource {
-  std::string input;                 // run.h5 or a LIGGGHTS/LAMMPS dump
-  std::string frame = "last";        // "last" or an index
-  std::optional<double> time;        // overrides frame: the frame closest to this time
+  std::vector<std::string> inputs;   // one run.h5, or LIGGGHTS/LAMMPS dump files (a glob)
+  std::string frame = "last";        // "last" or an index (negative from the end)
+  std::optional<double> time;        // run.h5 only: the frame closest to this time
   std::string scene;                 // a scene file giving the plate (for dumps)
   std::vector<double> plate;         // x_min x_max top [y_min y_max], metres
+  std::vector<std::string> contact_files, wall_contact_files;  // dump local files
+  std::vector<std::string> contact_columns, wall_contact_columns;
+  std::vector<std::string> liggghts_contacts, liggghts_wall_contacts;  // compute keywords
 
   void add_options(CLI::App& command);
+  bool is_run_file() const;
+  const std::string& input() const { return inputs.front(); }
   Frame load(bool with_contacts = true) const;
   // From --plate, else --scene, else the scene stored in run.h5; throws saying what to give.
   PlateGeometry plate_geometry() const;

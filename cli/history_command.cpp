@@ -30,8 +30,8 @@ void add_history_command(CLI::App& app) {
   history->add_option("--final", args->final_json, "also write the last frame's values as JSON to this file");
   history->callback([args] {
     run_reporting_errors([&] {
-      const std::string& input = args->source.input;
-      if (!input.ends_with(".h5")) throw std::runtime_error(input + ": histories need contact forces: give a run.h5");
+      const std::string& input = args->source.input();
+      if (!args->source.is_run_file()) throw std::runtime_error(input + ": histories need contact forces: give a run.h5");
       const auto scene = read_run_scene(input);
       double density = args->density.value_or(scene ? scene->material.density : 0.0);
       if (!(density > 0.0)) throw std::runtime_error(input + ": no stored scene: give --density");

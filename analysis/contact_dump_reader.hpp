@@ -1,0 +1,36 @@
+#pragma once
+// Contact dumps written by `dump local`: LIGGGHTS `compute pair/gran/local` (or wall/gran/local)
+// and LAMMPS `compute property/local patom1 patom2` + `compute pair/local fx fy fz`. Their headers
+// only say c_ID[1] c_ID[2] ..., so the meaning of the columns is given by the caller: either the
+// LIGGGHTS keywords in the compute's order (liggghts_contact_columns) or column names directly.
+//
+// Column names: id1 id2 (particle ids; for walls, `wall` and id1), x1 y1 z1 x2 y2 z2, fx fy fz
+// (total force), fnx fny fnz, ftx fty ftz (normal and tangential parts), cpx cpy cpz (contact
+// point), delta (overlap), skip (ignored). Forces are those on particle id1.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/frame.hpp"
+
+namespace sandpile {
+
+// Columns of LIGGGHTS pair/gran/local (or wall/gran/local when `walls`) for keywords such as
+// {"pos", "id", "force_normal", "force_tangential"}, in the order the compute writes them.
+// "history=N" names N history columns. Throws std::invalid_argument for an unknown keyword.
+std::vector<std::string> liggghts_contact_columns(const std::vector<std::string>& keywords, bool walls);
+
+struct ContactFrame {
+  std::int64_t step = 0;
+  std::vector<FrameContact> contacts;
+};
+
+// Throws naming file and line for a malformed file or columns that do not fit its header.
+std::vector<ContactFrame> read_contact_dump(const std::filesystem::path& file,
+                                            const std::vector<std::string>& columns, bool walls);
+
+// Adds the contacts to a particle frame of the same timestep. Where the dump had only the total
+// force, it is split along the line of centres (or towards the contact point for walls).
+void attach_contacts(Frame& frame, const ContactFrame& contacts);
+
+}  // namespace sandpile
