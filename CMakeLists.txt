@@ -17,6 +17,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(GSL REQUIRED)
+find_package(CGAL REQUIRED)
 
 add_subdirectory(sim)
 add_subdirectory(analysis)

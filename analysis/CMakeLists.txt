@@ -1,5 +1,7 @@
-# The analysis library: readers into Frame, heap profile and repose angle (GSL fits).
+# The analysis library: readers into Frame, heap profile and repose angle (GSL fits), force
+# network, arches, thickness law. CGAL stays inside alpha_surface.cpp.
 add_library(sandpile_analysis
+  alpha_surface.cpp
   contact_dump_reader.cpp
   dump_reader.cpp
   force_network.cpp
@@ -12,6 +14,6 @@ add_library(sandpile_analysis
   wall_arches.cpp
 )
 target_include_directories(sandpile_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sandpile_analysis PUBLIC sandpile_sim PRIVATE GSL::gsl ${HDF5_C_LIBRARIES})
+target_link_libraries(sandpile_analysis PUBLIC sandpile_sim PRIVATE GSL::gsl CGAL::CGAL ${HDF5_C_LIBRARIES})
 target_include_directories(sandpile_analysis PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_options(sandpile_analysis PRIVATE -Wall -Wextra)

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "analysis/alpha_surface.hpp"
 #include "analysis/repose_angle.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
@@ -16,6 +17,7 @@ struct AngleArguments {
   double bin = 1.0;                     // units of d
   std::vector<double> window_fraction;  // lower upper
   std::vector<double> window_distance;  // lower upper, units of d
+  double alpha_probe = 1.0;             // units of d
   std::string out;
 };
 
@@ -83,6 +85,8 @@ void add_angle_commands(CLI::App& app) {
   angle->add_option("--window-distance", args->window_distance,
                     "fit the slope between these distances from the plate edge, in diameters")
       ->expected(2);
+  angle->add_option("--alpha-probe", args->alpha_probe,
+                    "probe radius of the alpha-shape surface method, in diameters")->capture_default_str();
   angle->callback([args] {
     run_reporting_errors([&] {
       const Frame frame = args->source.load(false);
@@ -91,6 +95,9 @@ void add_angle_commands(CLI::App& app) {
       const SurfaceProfile profile = surface_profile(frame, plate, args->bin * d);
       const FitWindow window = chosen_window(*args, d);
       const AngleResult result = repose_angle(profile, window);
+      // The second method, side by side: every exposed surface sphere of a CGAL alpha shape.
+      const SurfaceProfile exposed = alpha_shape_profile(frame, plate, args->alpha_probe * d);
+      const AngleResult alpha_result = repose_angle(exposed, window);
       std::vector<JsonObject> sensitivity;
       double lowest = 1e300, highest = -1e300;
       for (const SensitivityEntry& e : window_sensitivity(profile)) {
@@ -108,20 +115,31 @@ void add_angle_commands(CLI::App& app) {
       j.add("input", args->source.input()).add("time", frame.time).add("step", (long long)frame.step)
           .add("diameter_m", d).add("bin_width_m", profile.bin_width)
           .add("heap_particles", profile.heap_particles).add("heap_height_m", profile.heap_height)
-          .add("result", angle_json(result)).add("window_sensitivity", sensitivity);
+          .add("method", "highest sphere top per bin")
+          .add("result", angle_json(result))
+          .add("alpha_shape_result", angle_json(alpha_result).add("exposed_spheres", exposed.left.size() + exposed.right.size())
+                                                          .add("probe_radius_m", args->alpha_probe * d))
+          .add("window_sensitivity", sensitivity);
       if (lowest <= highest) j.add("sensitivity_range_degrees", highest - lowest);
       write_output(args->out, j.str() + "\n");
     });
   });
 
   auto profile_args = std::make_shared<AngleArguments>();
+  auto method = std::make_shared<std::string>("bins");
   CLI::App* profile = app.add_subcommand("profile", "surface profile of the heap on the plate (CSV)");
   add_common(profile, *profile_args);
-  profile->callback([profile_args] {
+  profile->add_option("--method", *method, "bins (highest top per bin) or alpha (every exposed sphere)")
+      ->check(CLI::IsMember({"bins", "alpha"}))->capture_default_str();
+  profile->add_option("--alpha-probe", profile_args->alpha_probe, "alpha-shape probe radius, in diameters")
+      ->capture_default_str();
+  profile->callback([profile_args, method] {
     run_reporting_errors([&] {
       const Frame frame = profile_args->source.load(false);
       const PlateGeometry plate = profile_args->source.plate_geometry();
-      const SurfaceProfile p = surface_profile(frame, plate, profile_args->bin * typical_diameter(frame, plate));
+      const double d = typical_diameter(frame, plate);
+      const SurfaceProfile p = *method == "alpha" ? alpha_shape_profile(frame, plate, profile_args->alpha_probe * d)
+                                                  : surface_profile(frame, plate, profile_args->bin * d);
       std::ostringstream csv;
       csv << "side,distance_from_edge_m,x_m,height_m\n";
       for (const auto& [name, side] : {std::pair{"left", &p.left}, std::pair{"right", &p.right}}) {

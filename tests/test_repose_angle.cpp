@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "analysis/alpha_surface.hpp"
 #include "analysis/repose_angle.hpp"
 
 using namespace sandpile;
@@ -73,7 +74,24 @@ TEST_P(SyntheticHeap, BothSidesRecoverTheSlopeAngle) {
   EXPECT_GT(r.left.r_squared, 0.95);
 }
 
+TEST_P(SyntheticHeap, AlphaShapeSurfaceRecoversTheSlopeAngle) {
+  const double truth = GetParam();
+  const SurfaceProfile profile = alpha_shape_profile(synthetic_heap(truth, true, true, 11), plate(), kDiameter);
+  ASSERT_GT(profile.left.size(), 20u) << "too few exposed spheres found";
+  const AngleResult r = repose_angle(profile, FitWindow{});
+  ASSERT_TRUE(r.ok) << r.problem;
+  EXPECT_NEAR(r.left.angle_degrees, truth, 1.0);
+  EXPECT_NEAR(r.right.angle_degrees, truth, 1.0);
+  EXPECT_NEAR(r.angle_degrees, truth, 0.5);
+  EXPECT_LT(std::abs(r.angle_degrees - truth), 3.0 * r.angle_error_degrees + 1e-9);
+}
+
 INSTANTIATE_TEST_SUITE_P(KnownAngles, SyntheticHeap, ::testing::Values(20.0, 30.0, 38.0));
+
+TEST(AlphaShape, EmptyAndTinyHeapsGiveEmptyProfiles) {
+  EXPECT_TRUE(alpha_shape_profile(Frame{}, plate(), kDiameter).left.empty());
+  EXPECT_FALSE(repose_angle(alpha_shape_profile(Frame{}, plate(), kDiameter), FitWindow{}).ok);
+}
 
 TEST(ReposeAngle, DistanceWindowGivesTheSameAngleOnAStraightHeap) {
   const SurfaceProfile profile = surface_profile(synthetic_heap(30.0, true, true, 5), plate(), kDiameter);
