@@ -11,6 +11,10 @@ endif()
 # -O3 without -ffast-math: the contact laws rely on IEEE behaviour (NaN checks, exact zeros).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
+# Before any find_package: CGAL's package config declares option(BUILD_TESTING ... OFF), which
+# would otherwise switch the test suite off in a fresh build directory.
+include(CTest)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
@@ -23,7 +27,6 @@ add_subdirectory(sim)
 add_subdirectory(analysis)
 add_subdirectory(cli)
 
-include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)

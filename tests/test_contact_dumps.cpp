@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "analysis/contact_dump_reader.hpp"
+#include "analysis/dump_reader.hpp"
 #include "analysis/force_network.hpp"
 
 using namespace sandpile;
@@ -123,4 +124,29 @@ TEST(ForceNetwork, SticksJoinCentresAndSlabsSelectByMidpoint) {
   const ForceNetwork slab = force_network(f, std::nullopt, Slab{0, 0.0, 0.004});
   ASSERT_EQ(slab.sticks.size(), 1u);
   EXPECT_EQ(slab.sticks[0].a, 1);
+}
+
+TEST(ContactDumps, RealLiggghtsOutputReadsConsistently) {
+  // Files written by LIGGGHTS itself (tests/data/liggghts/in.pour): the particle dump and the
+  // pair/gran/local dump of the same step. Every contact's ids exist, and its normal force lies
+  // along the line of centres pointing from 2 to 1: the force on particle 1, as we read it.
+  const std::filesystem::path data = std::filesystem::path(SANDPILE_SOURCE_DIR) / "tests/data/liggghts";
+  const auto frames = read_dump_frames(data / "dump40000.liggghts");
+  ASSERT_EQ(frames.size(), 1u);
+  Frame f = frames[0];
+  EXPECT_EQ(f.step, 40000);
+  EXPECT_EQ(f.size(), 69u);
+  const auto contacts = read_contact_dump(data / "contacts40000.local",
+                                          liggghts_contact_columns({"pos", "id", "force_normal", "force_tangential"}, false), false);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].contacts.size(), 133u);
+  attach_contacts(f, contacts[0]);
+  const ForceNetwork network = force_network(f, std::nullopt, std::nullopt);
+  ASSERT_EQ(network.sticks.size(), 133u) << "a contact named an id the particle dump does not have";
+  for (std::size_t k = 0; k < f.contacts.size(); ++k) {
+    const Vec3 n = (network.sticks[k].to - network.sticks[k].from).normalized();
+    const Vec3& fn = f.contacts[k].normal_force;
+    EXPECT_LT(fn.cross(n).norm(), 1e-4 * fn.norm());
+    EXPECT_LT(fn.dot(n), 0.0);
+  }
 }
