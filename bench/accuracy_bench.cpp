@@ -1,7 +1,7 @@
 // What accuracy costs: for a range of time-step fractions (dt = fraction x min(T_R, t_c) of the
 // reference scene), the error of a head-on sphere-sphere impact at the scene's largest impact
 // speed against Hertz theory (maximum overlap, contact duration, restitution 1), and the wall time
-// one simulated second of the reference scene's settling phase costs at that step.
+// one simulated second of the reference scene costs at that step (timed over its first --span s).
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
@@ -53,12 +53,13 @@ ImpactError impact_error(const Scene& reference, double diameter, double speed, 
   return {deepest / max_overlap - 1.0, (end - start) / duration - 1.0, out_speed / speed - 1.0};
 }
 
-double particle_steps_per_second(const Scene& scene, const std::vector<ParticleSpec>& particles, double dt, int steps) {
+// Wall seconds to simulate the scene's first `span` seconds (the fill falling and landing): the
+// same physical stretch at every step size, so the costs compare.
+double wall_seconds_for(const Scene& scene, const std::vector<ParticleSpec>& particles, double dt, double span) {
   Simulation sim(scene, particles, dt);
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < steps; ++k) sim.advance();
-  return double(steps) * double(sim.particles().size()) /
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  while (sim.time() < span) sim.advance();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -66,9 +67,10 @@ double particle_steps_per_second(const Scene& scene, const std::vector<ParticleS
 int main(int argc, char** argv) {
   CLI::App app{"accuracy versus cost of the time step"};
   std::string scene_path = "data/scenes/zhou2001_base.toml";
-  int steps = 5000, threads = 1;
+  int threads = 1;
+  double span = 0.5;
   app.add_option("--scene", scene_path)->capture_default_str();
-  app.add_option("--steps", steps, "settling steps timed per fraction")->capture_default_str();
+  app.add_option("--span", span, "simulated seconds timed per fraction (from the start)")->capture_default_str();
   app.add_option("--threads", threads)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   omp_set_num_threads(threads);
@@ -84,8 +86,7 @@ int main(int argc, char** argv) {
   for (double fraction : {0.01, 0.02, 0.05, 0.1, 0.2, 0.3}) {
     const double dt = fraction * bound;
     const ImpactError e = impact_error(scene, diameter, base.impact_speed, dt);
-    const double rate = particle_steps_per_second(scene, particles, dt, steps);
-    const double wall_per_second = (1.0 / dt) * double(particles.size()) / rate;
+    const double wall_per_second = wall_seconds_for(scene, particles, dt, span) / span;
     std::cout << std::setw(8) << fraction << std::scientific << std::setprecision(2) << std::setw(10) << dt
               << std::fixed << std::setprecision(1) << std::setw(11) << base.contact_duration / dt
               << std::scientific << std::setprecision(2) << std::setw(13) << e.overlap << std::setw(14)
