@@ -22,9 +22,13 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(GSL REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage RenderingCore
+             RenderingOpenGL2 RenderingFreeType RenderingAnnotation FiltersSources FiltersCore
+             InteractionStyle)
 
 add_subdirectory(sim)
 add_subdirectory(analysis)
+add_subdirectory(viz)
 add_subdirectory(cli)
 
 if(BUILD_TESTING)

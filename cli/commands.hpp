@@ -12,6 +12,7 @@ void add_history_command(CLI::App& app);
 void add_fit_command(CLI::App& app);  // fit-thickness
 void add_arches_command(CLI::App& app);
 void add_network_command(CLI::App& app);
+void add_viz_commands(CLI::App& app);  // vtk, render
 
 // Runs a subcommand's work; errors become a message on stderr and a non-zero exit code.
 void run_reporting_errors(const std::function<void()>& work);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   sandpile::cli::add_fit_command(app);
   sandpile::cli::add_arches_command(app);
   sandpile::cli::add_network_command(app);
+  sandpile::cli::add_viz_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

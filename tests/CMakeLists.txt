@@ -35,6 +35,8 @@ sandpile_test(test_wall_arches)
 target_link_libraries(test_wall_arches PRIVATE sandpile_analysis)
 sandpile_test(test_thickness_fit)
 target_link_libraries(test_thickness_fit PRIVATE sandpile_analysis)
+sandpile_test(test_viz SERIAL)  # starts its own Xvfb; alone, so two tests never race for a display
+target_link_libraries(test_viz PRIVATE sandpile_viz ${VTK_LIBRARIES})
 target_link_libraries(test_readers PRIVATE sandpile_analysis)
 target_link_libraries(test_snapshot PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(test_snapshot PRIVATE ${HDF5_C_INCLUDE_DIRS})
