@@ -112,7 +112,10 @@ void add_angle_commands(CLI::App& app) {
         sensitivity.push_back(s);
       }
       JsonObject j;
+      JsonObject plate_json;
+      plate_json.add("x_min_m", plate.x_min).add("x_max_m", plate.x_max).add("top_m", plate.top);
       j.add("input", args->source.input()).add("time", frame.time).add("step", (long long)frame.step)
+          .add("plate", plate_json)
           .add("diameter_m", d).add("bin_width_m", profile.bin_width)
           .add("heap_particles", profile.heap_particles).add("heap_height_m", profile.heap_height)
           .add("method", "highest sphere top per bin")

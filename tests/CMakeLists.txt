@@ -47,4 +47,13 @@ add_test(NAME reference_scene_ci_size
                  -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference_ci
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_scene_check.cmake)
-set_tests_properties(reference_scene_ci_size PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(reference_scene_ci_size PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE
+                     FIXTURES_SETUP reference_ci_run)
+
+# Every figure regenerated from that run.
+add_test(NAME figures_of_a_run
+         COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile> -DRUN=${CMAKE_CURRENT_BINARY_DIR}/reference_ci
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference_ci_figures
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/figures_check.cmake)
+set_tests_properties(figures_of_a_run PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE
+                     FIXTURES_REQUIRED reference_ci_run)

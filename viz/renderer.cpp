@@ -64,7 +64,7 @@ void place_camera(vtkRenderer* renderer, const std::string& view) {
   else throw std::runtime_error("unknown view \"" + view + "\" (front, side, top, iso)");
   camera->SetParallelProjection(view != "iso");
   renderer->ResetCamera();
-  camera->Zoom(1.1);
+  camera->Zoom(0.95);  // a margin, so tall slabs are not cut at the frame
 }
 
 void add_color_bar(vtkRenderer* renderer, vtkLookupTable* table, const std::string& title) {

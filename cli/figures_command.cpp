@@ -1,0 +1,91 @@
+// `sandpile figures`: every figure of a run, regenerated from the CLI's own outputs. It runs
+// angle, profile, history and render as a user would, writes the heap's spheres as CSV, and
+// plots with the matplotlib script viz/figures/make_figures.py (Debian's /usr/bin/python3).
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "analysis/surface_profile.hpp"
+#include "cli/commands.hpp"
+#include "cli/frame_source.hpp"
+
+namespace sandpile::cli {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+void run(const std::string& command, const std::string& what) {
+  if (std::system(command.c_str()) != 0) throw std::runtime_error(what + " failed: " + command);
+}
+
+// A Python 3 that has matplotlib: Debian's first (another python3 may come first on PATH).
+std::string python_with_matplotlib() {
+  for (const char* candidate : {"/usr/bin/python3", "python3"}) {
+    if (std::system((std::string(candidate) + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0) return candidate;
+  }
+  throw std::runtime_error("plotting needs matplotlib for Python 3 (Debian: sudo apt-get install python3-matplotlib)");
+}
+
+}  // namespace
+
+void add_figures_command(CLI::App& app) {
+  struct Arguments {
+    std::string run;
+    std::string out = "figures";
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* figures = app.add_subcommand("figures", "regenerate every figure of a run (PNG and PDF)");
+  figures->add_option("run", args->run, "a run directory (with run.h5) or a run.h5")->required();
+  figures->add_option("--out", args->out, "output directory (created)")->capture_default_str();
+  figures->callback([args] {
+    run_reporting_errors([&] {
+      std::filesystem::path h5 = args->run;
+      if (std::filesystem::is_directory(h5)) h5 /= "run.h5";
+      if (!std::filesystem::exists(h5)) throw std::runtime_error(h5.string() + ": no such run file");
+      const std::filesystem::path out = args->out;
+      std::filesystem::create_directories(out);
+      const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+      const std::string in = quoted(h5.string());
+      auto at = [&](const char* name) { return quoted((out / name).string()); };
+
+      run(quoted(self) + " angle " + in + " --out " + at("angle.json"), "angle");
+      run(quoted(self) + " profile " + in + " --out " + at("profile_bins.csv"), "profile");
+      run(quoted(self) + " profile " + in + " --method alpha --out " + at("profile_alpha.csv"), "profile");
+      run(quoted(self) + " history " + in + " --out " + at("history.csv") + " --final " + at("final.json"), "history");
+      run(quoted(self) + " render " + in + " --out " + at("heap.png") + " > /dev/null", "render");
+      run(quoted(self) + " render " + in + " --what network --out " + at("network_front.png") + " > /dev/null", "render");
+      // The side view of a 2 d slab about the centre (the paper's Fig. 15).
+      FrameSource source;
+      source.inputs = {h5.string()};
+      const Frame frame = source.load(false);
+      const PlateGeometry plate = source.plate_geometry();
+      const double d = typical_diameter(frame, plate);
+      run(quoted(self) + " render " + in + " --what network --view side --slab-axis x --slab-centre " +
+              std::to_string(plate.centre()) + " --slab-depth " + std::to_string(2 * d) + " --out " +
+              at("network_side.png") + " > /dev/null",
+          "render");
+      {
+        std::ofstream csv(out / "heap_particles.csv");
+        csv << "id,x_m,y_m,z_m,radius_m\n";
+        for (std::size_t i = 0; i < frame.size(); ++i) {
+          if (!on_plate(plate, frame.position[i])) continue;
+          csv << frame.id[i] << "," << frame.position[i].x() << "," << frame.position[i].y() << ","
+              << frame.position[i].z() << "," << frame.radius[i] << "\n";
+        }
+      }
+      run(python_with_matplotlib() + " " + quoted(SANDPILE_FIGURE_SCRIPT) + " " + quoted(out.string()), "plotting");
+      std::cout << "figures in " << out.string() << "/: heap_profile.{png,pdf}, histories.{png,pdf}, heap.png, "
+                << "network_front.png, network_side.png (data: angle.json, profile_*.csv, history.csv)\n";
+    });
+  });
+}
+
+}  // namespace sandpile::cli

@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Figures of one run from the files `sandpile figures` wrote into DIR (copy and edit freely).
+
+  heap_profile.{png,pdf}  the heap's spheres (front view) with both surface profiles and the
+                          fitted lines of each side, like Fig. 3 of Zhou et al. (2001)
+  histories.{png,pdf}     F_t and M of the spheres on the plate over the run (Figs. 9-10)
+
+Inputs: angle.json, profile_bins.csv, profile_alpha.csv, heap_particles.csv, history.csv.
+Run with Debian's python3-matplotlib: /usr/bin/python3 make_figures.py DIR
+"""
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only: no display needed
+import matplotlib.pyplot as plt
+from matplotlib.collections import PatchCollection
+from matplotlib.patches import Circle
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def save(fig, out, name):
+    for ext in ("png", "pdf"):
+        fig.savefig(out / f"{name}.{ext}", dpi=150, bbox_inches="tight")
+    plt.close(fig)
+
+
+def heap_profile(out):
+    angle = json.loads((out / "angle.json").read_text())
+    plate = angle["plate"]
+    d = angle["diameter_m"]
+    fig, ax = plt.subplots(figsize=(10, 4))
+    spheres = [Circle((float(r["x_m"]) / d, (float(r["z_m"]) - plate["top_m"]) / d), float(r["radius_m"]) / d)
+               for r in rows(out / "heap_particles.csv")]
+    ax.add_collection(PatchCollection(spheres, facecolor="0.85", edgecolor="0.55", linewidth=0.4))
+    styles = {"profile_bins.csv": ("C0", "s", "highest top per bin"), "profile_alpha.csv": ("C2", ".", "alpha-shape surface")}
+    for name, (color, marker, label) in styles.items():
+        points = rows(out / name)
+        ax.plot([float(p["x_m"]) / d for p in points], [float(p["height_m"]) / d for p in points],
+                marker, color=color, markersize=4, linestyle="none", label=label)
+    for key, color in (("result", "C3"), ("alpha_shape_result", "C1")):
+        result = angle[key]
+        for side, edge, sign in (("left", plate["x_min_m"], 1.0), ("right", plate["x_max_m"], -1.0)):
+            fit = result[side]
+            if not fit["ok"]:
+                continue
+            s = [0.0, (plate["x_max_m"] - plate["x_min_m"]) / 2]
+            x = [(edge + sign * v) / d for v in s]
+            h = [(fit["intercept_m"] + fit["slope"] * v) / d for v in s]
+            ax.plot(x, h, "-", color=color, linewidth=1.2,
+                    label=f"{key.replace('_', ' ')} {side}: {fit['angle_degrees']:.1f}°")
+    ax.axhline(0.0, color="k", linewidth=2)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x / d")
+    ax.set_ylabel("height above the plate / d")
+    r = angle["result"]
+    title = f"t = {angle['time']:.2f} s, {angle['heap_particles']} spheres on the plate"
+    if r["ok"]:
+        title += f"; angle {r['angle_degrees']:.1f} ± {r['angle_error_degrees']:.1f}°"
+    ax.set_title(title)
+    ax.set_ylim(-1, max(2.0, angle["heap_height_m"] / d * 1.6))
+    ax.legend(fontsize=7, loc="upper right", ncol=2)
+    save(fig, out, "heap_profile")
+
+
+def histories(out):
+    h = rows(out / "history.csv")
+    t = [float(r["time_s"]) for r in h]
+    fig, (a, b) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
+    a.plot(t, [float(r["tangential_force_Ft"]) for r in h], "o-")
+    a.set_ylabel("F_t (dimensionless)")
+    b.plot(t, [float(r["rolling_torque_M_per_s2"]) for r in h], "o-", color="C1")
+    b.set_ylabel("M (1/s²)")
+    b.set_xlabel("time (s)")
+    a.set_title("spheres on the plate")
+    save(fig, out, "histories")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: make_figures.py DIR")
+    out = Path(sys.argv[1])
+    heap_profile(out)
+    histories(out)
