@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+
+#include "temp_files.hpp"
 #include <fstream>
 
 #include "analysis/contact_dump_reader.hpp"
@@ -13,14 +15,9 @@
 #include "analysis/force_network.hpp"
 
 using namespace sandpile;
+using sandpile::testing::write_file;
 
 namespace {
-
-std::filesystem::path write_file(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("sandpile-" + std::to_string(getpid()) + "-" + name);
-  std::ofstream(path) << text;
-  return path;
-}
 
 // compute pgl all pair/gran/local id force_normal force_tangential pos (written in compute order:
 // pos, id, force_normal, force_tangential).

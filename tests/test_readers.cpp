@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+
+#include "temp_files.hpp"
 #include <fstream>
 #include <sstream>
 
@@ -14,14 +16,9 @@
 #include "sim/run_driver.hpp"
 
 using namespace sandpile;
+using sandpile::testing::write_file;
 
 namespace {
-
-std::filesystem::path write_file(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("sandpile-" + std::to_string(getpid()) + "-" + name);
-  std::ofstream(path) << text;
-  return path;
-}
 
 // Two frames of three spheres as LIGGGHTS writes them with
 // `dump d all custom 1000 post/dump*.liggghts id type x y z vx vy vz fx fy fz omegax omegay omegaz radius`

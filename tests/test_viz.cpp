@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "temp_files.hpp"
 #include "viz/renderer.hpp"
 #include "viz/vtk_files.hpp"
 
@@ -24,9 +25,7 @@ using namespace sandpile;
 
 namespace {
 
-std::filesystem::path temp(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("sandpile-viz-" + std::to_string(getpid()) + "-" + name);
-}
+std::filesystem::path temp(const std::string& name) { return sandpile::testing::temp_path("viz-" + name); }
 
 // A small two-sided heap on a plate at z = 0.2: rows of spheres, fewer in each layer.
 Frame heap() {
