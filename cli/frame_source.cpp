@@ -100,6 +100,13 @@ Frame FrameSource::load(bool with_contacts) const {
   return chosen;
 }
 
+std::size_t FrameSource::frame_count() const {
+  if (is_run_file()) return count_run_frames(input());
+  std::size_t n = 0;
+  for (const std::string& file : inputs) n += read_dump_frames(file).size();
+  return n;
+}
+
 PlateGeometry FrameSource::plate_geometry() const {
   if (!plate.empty()) {
     PlateGeometry p;

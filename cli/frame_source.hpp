@@ -25,6 +25,8 @@ struct FrameSource {
   bool is_run_file() const;
   const std::string& input() const { return inputs.front(); }
   Frame load(bool with_contacts = true) const;
+  // Frames available: those of the run file, or of all the dump files together.
+  std::size_t frame_count() const;
   // From --plate, else --scene, else the scene stored in run.h5; throws saying what to give.
   PlateGeometry plate_geometry() const;
 };

@@ -11,6 +11,7 @@
 #include "analysis/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
+#include "sim/scene_parser.hpp"
 #include "viz/renderer.hpp"
 #include "viz/vtk_files.hpp"
 
@@ -18,6 +19,7 @@ namespace sandpile::cli {
 namespace {
 
 std::vector<Wall> walls_of(const FrameSource& source) {
+  if (!source.scene.empty()) return load_scene(source.scene).walls;
   if (source.is_run_file()) {
     if (const auto scene = read_run_scene(source.input())) return scene->walls;
   }
@@ -45,22 +47,23 @@ void add_viz_commands(CLI::App& app) {
     run_reporting_errors([&] {
       std::filesystem::create_directories(v->out);
       const std::vector<Wall> walls = walls_of(v->source);
-      std::size_t frames = 1;
-      if (v->source.is_run_file()) frames = count_run_frames(v->source.input());
+      const std::size_t frames = v->source.frame_count();
       std::vector<PvdEntry> particles, network, wall_series;
       for (std::size_t k = 0; k < frames; ++k) {
         FrameSource one = v->source;
-        if (v->source.is_run_file() || v->source.frame == "last") one.frame = v->source.is_run_file() ? std::to_string(k) : "last";
+        one.frame = std::to_string(k);
         const Frame f = one.load();
+        // Dumps carry timesteps, not times: their series is indexed by step.
+        const double t = v->source.is_run_file() ? f.time : double(f.step);
         write_particles_vtp(f, std::filesystem::path(v->out) / numbered("particles", k));
-        particles.push_back({f.time, numbered("particles", k)});
+        particles.push_back({t, numbered("particles", k)});
         write_network_vtp(force_network(f, std::nullopt, std::nullopt), std::filesystem::path(v->out) / numbered("network", k));
-        network.push_back({f.time, numbered("network", k)});
+        network.push_back({t, numbered("network", k)});
         if (!walls.empty()) {
           Vec3 centre = Vec3::Zero();
           for (const Vec3& x : f.position) centre += x / double(f.size());
           write_walls_vtp(walls, f.time, centre, 0.5, std::filesystem::path(v->out) / numbered("walls", k));
-          wall_series.push_back({f.time, numbered("walls", k)});
+          wall_series.push_back({t, numbered("walls", k)});
         }
       }
       write_pvd(particles, std::filesystem::path(v->out) / "particles.pvd");
