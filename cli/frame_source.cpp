@@ -33,19 +33,6 @@ std::vector<std::string> columns_for(const std::vector<std::string>& names, cons
   throw std::runtime_error(std::string("contact dumps do not say what their columns mean: give ") + flag);
 }
 
-void attach_from(Frame& frame, const std::vector<std::string>& files, const std::vector<std::string>& columns, bool walls) {
-  for (const std::string& file : files) {
-    for (const ContactFrame& c : read_contact_dump(file, columns, walls)) {
-      if (c.step == frame.step) {
-        attach_contacts(frame, c);
-        return;
-      }
-    }
-  }
-  throw std::runtime_error("no contact frame at timestep " + std::to_string(frame.step) + " in " + files.front() +
-                           (files.size() > 1 ? " and the others given" : ""));
-}
-
 }  // namespace
 
 void FrameSource::add_options(CLI::App& command) {
@@ -78,33 +65,68 @@ Frame FrameSource::load(bool with_contacts) const {
     return read_run_frame(input(), index, with_contacts);
   }
   if (time) throw std::runtime_error(input() + ": dumps carry timesteps, not times: use --frame");
-  std::vector<Frame> frames;
-  for (const std::string& file : inputs) {
-    if (is_h5(file)) throw std::runtime_error(file + ": give one run.h5, or dump files, not both");
-    for (Frame& f : read_dump_frames(file)) frames.push_back(std::move(f));
-  }
-  std::stable_sort(frames.begin(), frames.end(), [](const Frame& a, const Frame& b) { return a.step < b.step; });
+  std::vector<Frame> frames = pooled_dump_frames();
   long index = frame == "last" ? -1 : parse_index(frame);
   if (index < 0) index += long(frames.size());
   if (index < 0 || index >= long(frames.size())) {
     throw std::runtime_error(input() + ": frame " + frame + " does not exist (" + std::to_string(frames.size()) + " frames)");
   }
   Frame chosen = std::move(frames[index]);
-  if (with_contacts && !contact_files.empty()) {
-    attach_from(chosen, contact_files, columns_for(contact_columns, liggghts_contacts, false, "--contact-columns or --liggghts-contacts"), false);
-  }
-  if (with_contacts && !wall_contact_files.empty()) {
-    attach_from(chosen, wall_contact_files,
-                columns_for(wall_contact_columns, liggghts_wall_contacts, true, "--wall-contact-columns or --liggghts-wall-contacts"), true);
-  }
+  if (with_contacts) attach_dumped_contacts(chosen, read_contact_series(false), read_contact_series(true));
   return chosen;
 }
 
-std::size_t FrameSource::frame_count() const {
-  if (is_run_file()) return count_run_frames(input());
-  std::size_t n = 0;
-  for (const std::string& file : inputs) n += read_dump_frames(file).size();
-  return n;
+std::vector<Frame> FrameSource::load_series(bool with_contacts) const {
+  std::vector<Frame> frames;
+  if (is_run_file()) {
+    const std::size_t n = count_run_frames(input());
+    for (std::size_t k = 0; k < n; ++k) frames.push_back(read_run_frame(input(), long(k), with_contacts));
+    return frames;
+  }
+  frames = pooled_dump_frames();
+  if (with_contacts) {
+    const auto pairs = read_contact_series(false), walls = read_contact_series(true);
+    for (Frame& f : frames) attach_dumped_contacts(f, pairs, walls);
+  }
+  return frames;
+}
+
+std::vector<Frame> FrameSource::pooled_dump_frames() const {
+  std::vector<Frame> frames;
+  for (const std::string& file : inputs) {
+    if (is_h5(file)) throw std::runtime_error(file + ": give one run.h5, or dump files, not both");
+    for (Frame& f : read_dump_frames(file)) frames.push_back(std::move(f));
+  }
+  std::stable_sort(frames.begin(), frames.end(), [](const Frame& a, const Frame& b) { return a.step < b.step; });
+  return frames;
+}
+
+std::vector<ContactFrame> FrameSource::read_contact_series(bool walls) const {
+  const auto& files = walls ? wall_contact_files : contact_files;
+  std::vector<ContactFrame> out;
+  if (files.empty()) return out;
+  const auto columns = walls ? columns_for(wall_contact_columns, liggghts_wall_contacts, true,
+                                           "--wall-contact-columns or --liggghts-wall-contacts")
+                             : columns_for(contact_columns, liggghts_contacts, false,
+                                           "--contact-columns or --liggghts-contacts");
+  for (const std::string& file : files) {
+    for (ContactFrame& c : read_contact_dump(file, columns, walls)) out.push_back(std::move(c));
+  }
+  return out;
+}
+
+void FrameSource::attach_dumped_contacts(Frame& frame, const std::vector<ContactFrame>& pairs,
+                                         const std::vector<ContactFrame>& walls) const {
+  for (const auto* series : {&pairs, &walls}) {
+    const auto& files = series == &pairs ? contact_files : wall_contact_files;
+    if (files.empty()) continue;
+    const auto match = std::find_if(series->begin(), series->end(), [&](const ContactFrame& c) { return c.step == frame.step; });
+    if (match == series->end()) {
+      throw std::runtime_error("no contact frame at timestep " + std::to_string(frame.step) + " in " + files.front() +
+                               (files.size() > 1 ? " and the others given" : ""));
+    }
+    attach_contacts(frame, *match);
+  }
 }
 
 PlateGeometry FrameSource::plate_geometry() const {

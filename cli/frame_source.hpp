@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/contact_dump_reader.hpp"
 #include "analysis/frame.hpp"
 
 namespace sandpile::cli {
@@ -25,10 +26,17 @@ struct FrameSource {
   bool is_run_file() const;
   const std::string& input() const { return inputs.front(); }
   Frame load(bool with_contacts = true) const;
-  // Frames available: those of the run file, or of all the dump files together.
-  std::size_t frame_count() const;
+  // Every frame in order (run file frames, or all dump files pooled by timestep), each file
+  // read once; contacts attached as load() does.
+  std::vector<Frame> load_series(bool with_contacts = true) const;
   // From --plate, else --scene, else the scene stored in run.h5; throws saying what to give.
   PlateGeometry plate_geometry() const;
+
+ private:
+  std::vector<Frame> pooled_dump_frames() const;
+  std::vector<ContactFrame> read_contact_series(bool walls) const;
+  void attach_dumped_contacts(Frame& frame, const std::vector<ContactFrame>& pairs,
+                              const std::vector<ContactFrame>& walls) const;
 };
 
 // Twice the median radius of the spheres on the plate (all spheres if none are): the d that

@@ -1,4 +1,5 @@
-// `sandpile history`: F_t, M and kinetic energy of the heap over every frame of a run (CSV).
+// `sandpile history`: F_t, M and kinetic energy of the heap over every frame (CSV), from our
+// run.h5 or from LIGGGHTS/LAMMPS dumps with their contact dumps.
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -15,8 +16,19 @@ namespace {
 struct HistoryArguments {
   FrameSource source;
   std::optional<double> density;  // kg/m^3; default: the run's scene
+  std::optional<double> rolling_friction, wall_rolling_friction;  // m, for dumps
+  double gravity = 9.81;          // m/s^2, for dumps
   std::string out, final_json;
 };
+
+// Dumps have no mu_r F_cn per contact: it is mu_r (of the pairing) times the dumped normal force.
+void fill_rolling_resistance(Frame& frame, const HistoryArguments& a) {
+  for (FrameContact& c : frame.contacts) {
+    const double mu = c.with_wall ? a.wall_rolling_friction.value_or(a.rolling_friction.value_or(0.0))
+                                  : a.rolling_friction.value_or(0.0);
+    c.rolling_resistance = mu * c.normal_force.norm();
+  }
+}
 
 }  // namespace
 
@@ -26,26 +38,33 @@ void add_history_command(CLI::App& app) {
       "history", "dimensionless tangential force F_t and rolling torque M of the heap over a run (CSV)");
   args->source.add_options(*history);
   history->add_option("--density", args->density, "particle density, kg/m^3 (default: from the run's scene)");
+  history->add_option("--rolling-friction", args->rolling_friction, "dumps: particle-particle mu_r (m)");
+  history->add_option("--wall-rolling-friction", args->wall_rolling_friction, "dumps: particle-wall mu_r (m)");
+  history->add_option("--gravity", args->gravity, "dumps: |g| (m/s^2)")->capture_default_str();
   history->add_option("--out", args->out, "write the CSV here instead of standard output");
   history->add_option("--final", args->final_json, "also write the last frame's values as JSON to this file");
   history->callback([args] {
     run_reporting_errors([&] {
       const std::string& input = args->source.input();
-      if (!args->source.is_run_file()) throw std::runtime_error(input + ": histories need contact forces: give a run.h5");
-      const auto scene = read_run_scene(input);
-      double density = args->density.value_or(scene ? scene->material.density : 0.0);
+      const bool run_file = args->source.is_run_file();
+      const auto scene = run_file ? read_run_scene(input) : std::nullopt;
+      const double density = args->density.value_or(scene ? scene->material.density : 0.0);
       if (!(density > 0.0)) throw std::runtime_error(input + ": no stored scene: give --density");
-      const double gravity = scene ? scene->gravity.norm() : 9.81;
+      if (!run_file && args->source.contact_files.empty()) {
+        throw std::runtime_error(input + ": F_t and M need contact forces: give --contacts (and --wall-contacts)");
+      }
+      if (!run_file && !args->rolling_friction) throw std::runtime_error(input + ": give --rolling-friction (mu_r in m) for M");
+      const double gravity = scene ? scene->gravity.norm() : args->gravity;
       const PlateGeometry plate = args->source.plate_geometry();
 
       std::ostringstream csv;
-      csv << "time_s,particles_on_plate,tangential_force_Ft,rolling_torque_M_per_s2,rolling_torque_over_mgd,kinetic_energy_J\n";
+      csv << "time_s,step,particles_on_plate,tangential_force_Ft,rolling_torque_M_per_s2,rolling_torque_over_mgd,kinetic_energy_J\n";
       HeapForces last;
-      const std::size_t frames = count_run_frames(input);
-      for (std::size_t k = 0; k < frames; ++k) {
-        last = heap_forces(read_run_frame(input, long(k)), plate, density, gravity);
-        csv << last.time << "," << last.particles << "," << last.tangential_force << "," << last.rolling_torque
-            << "," << last.rolling_torque_normalised << "," << last.kinetic_energy << "\n";
+      for (Frame& frame : args->source.load_series()) {
+        if (!run_file) fill_rolling_resistance(frame, *args);
+        last = heap_forces(frame, plate, density, gravity);
+        csv << last.time << "," << frame.step << "," << last.particles << "," << last.tangential_force << ","
+            << last.rolling_torque << "," << last.rolling_torque_normalised << "," << last.kinetic_energy << "\n";
       }
       if (args->out.empty()) std::cout << csv.str();
       else if (!(std::ofstream(args->out) << csv.str())) throw std::runtime_error(args->out + ": cannot write");

@@ -47,12 +47,11 @@ void add_viz_commands(CLI::App& app) {
     run_reporting_errors([&] {
       std::filesystem::create_directories(v->out);
       const std::vector<Wall> walls = walls_of(v->source);
-      const std::size_t frames = v->source.frame_count();
+      const std::vector<Frame> series = v->source.load_series();
+      const std::size_t frames = series.size();
       std::vector<PvdEntry> particles, network, wall_series;
       for (std::size_t k = 0; k < frames; ++k) {
-        FrameSource one = v->source;
-        one.frame = std::to_string(k);
-        const Frame f = one.load();
+        const Frame& f = series[k];
         // Dumps carry timesteps, not times: their series is indexed by step.
         const double t = v->source.is_run_file() ? f.time : double(f.step);
         write_particles_vtp(f, std::filesystem::path(v->out) / numbered("particles", k));

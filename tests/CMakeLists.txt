@@ -57,3 +57,15 @@ add_test(NAME figures_of_a_run
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/figures_check.cmake)
 set_tests_properties(figures_of_a_run PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE
                      FIXTURES_REQUIRED reference_ci_run)
+
+# The analysis commands on LIGGGHTS's own output (tests/data/liggghts): they run, and see its 69 spheres.
+set(LIGGGHTS_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/liggghts)
+add_test(NAME history_of_liggghts_dumps
+         COMMAND sandpile history ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
+                 --liggghts-contacts pos,id,force_normal,force_tangential --plate -0.03 0.03 -0.001
+                 --density 2500 --rolling-friction 5e-5)
+set_tests_properties(history_of_liggghts_dumps PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "\n0,40000,69,")
+add_test(NAME vtk_of_liggghts_dumps
+         COMMAND sandpile vtk ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
+                 --liggghts-contacts pos,id,force_normal,force_tangential --out ${CMAKE_CURRENT_BINARY_DIR}/liggghts_vtk)
+set_tests_properties(vtk_of_liggghts_dumps PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "wrote 1 frames")
