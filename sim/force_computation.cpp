@@ -1,7 +1,7 @@
-#include "sim/parallel.hpp"
 #include "sim/force_computation.hpp"
 
 #include "sim/contact/contact_law.hpp"
+#include "sim/parallel.hpp"
 
 namespace sandpile {
 namespace {

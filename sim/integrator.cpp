@@ -1,9 +1,9 @@
-#include "sim/parallel.hpp"
 #include "sim/integrator.hpp"
 
 #include <cstdint>
 
 #include "sim/contact/rolling_friction.hpp"
+#include "sim/parallel.hpp"
 
 namespace sandpile {
 

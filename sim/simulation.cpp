@@ -1,4 +1,3 @@
-#include "sim/parallel.hpp"
 #include "sim/simulation.hpp"
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include "sim/contact_history.hpp"
 #include "sim/integrator.hpp"
 #include "sim/neighbor_search.hpp"
+#include "sim/parallel.hpp"
 
 namespace sandpile {
 namespace {
