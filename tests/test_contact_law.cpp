@@ -79,7 +79,7 @@ TEST(Mindlin, ForceIsAlongDisplacementAndReachesCoulombAtSliding) {
   const double max_displacement = p.sliding_onset_ratio * overlap;
   // Half way to sliding, at rest: F_ct = mu_s F_cn [1 - (1/2)^(3/2)] along +d_t.
   Vec3 d(0.5 * max_displacement, 0, 0);
-  const mindlin::ContactState at_rest{overlap, normal, 6.5e-4, 0.0025, Vec3::UnitZ(), Vec3::Zero()};
+  const mindlin::ContactState at_rest{overlap, normal, 6.5e-4, std::sqrt(0.0025 * overlap), Vec3::UnitZ(), Vec3::Zero()};
   const Vec3 f = mindlin::tangential_force<false>(p, at_rest, 1e-5, d);
   EXPECT_NEAR(f.x(), 0.4 * normal * (1.0 - std::pow(0.5, 1.5)), 1e-12 * normal);
   EXPECT_NEAR(f.y(), 0.0, 1e-15);
@@ -104,7 +104,7 @@ TEST(Mindlin, ShrinkingOverlapRescalesHistorySoXStaysInUnitInterval) {
   Vec3 d(0.9 * p.sliding_onset_ratio * 1e-4, 0, 0);  // x = 0.9 at d_n = 1e-4
   const double overlap = 2e-5;                        // the contact opens to a fifth
   const double normal = hertz::normal_force(p.effective_modulus, 0.0025, overlap);
-  const mindlin::ContactState c{overlap, normal, 6.5e-4, 0.0025, Vec3::UnitZ(), Vec3(-1e-3, 0, 0)};
+  const mindlin::ContactState c{overlap, normal, 6.5e-4, std::sqrt(0.0025 * overlap), Vec3::UnitZ(), Vec3(-1e-3, 0, 0)};
   const Vec3 f = mindlin::tangential_force<true>(p, c, 1e-5, d);
   EXPECT_LE(d.norm(), p.sliding_onset_ratio * overlap * (1 + 1e-12));
   EXPECT_TRUE(f.allFinite());
@@ -116,7 +116,7 @@ TEST(Mindlin, VanishingOverlapAndDisplacementGiveFiniteLimits) {
   for (double overlap : {1e-300, 1e-200, 1e-30, 1e-15}) {
     const double normal = hertz::normal_force(p.effective_modulus, 0.0025, overlap);
     Vec3 d = Vec3::Zero();
-    const mindlin::ContactState c{overlap, normal, 6.5e-4, 0.0025, Vec3::UnitZ(), Vec3(1e-3, 0, 0)};
+    const mindlin::ContactState c{overlap, normal, 6.5e-4, std::sqrt(0.0025 * overlap), Vec3::UnitZ(), Vec3(1e-3, 0, 0)};
     const Vec3 f = mindlin::tangential_force<true>(p, c, 1e-5, d);
     EXPECT_TRUE(f.allFinite()) << overlap;
     EXPECT_TRUE(d.allFinite()) << overlap;
@@ -137,7 +137,7 @@ TEST(Mindlin, TotalTangentialForceNeverExceedsCoulombLimit) {
       Vec3 v = std::pow(10.0, -6.0 + 7.0 * positive(engine)) * Vec3(unit(engine), unit(engine), unit(engine));
       v -= v.dot(n) * n;
       Vec3 d = 2.0 * positive(engine) * p.sliding_onset_ratio * overlap * Vec3(unit(engine), unit(engine), unit(engine));
-      const mindlin::ContactState c{overlap, normal, 6.5e-4, 0.0025, n, v};
+      const mindlin::ContactState c{overlap, normal, 6.5e-4, std::sqrt(0.0025 * overlap), n, v};
       const Vec3 f = mindlin::tangential_force<true>(p, c, 4.6e-5, d);
       ASSERT_TRUE(f.allFinite());
       ASSERT_LE(f.norm(), 0.4 * normal * (1.0 + 1e-12));

@@ -3,6 +3,7 @@
 // the one-law headers beside it. The effects are template switches chosen once per scene
 // (see effects.hpp), so a scene without damping or friction never evaluates those terms.
 #include <algorithm>
+#include <cmath>
 
 #include "sim/contact/contact_parameters.hpp"
 #include "sim/contact/hertz_normal.hpp"
@@ -33,21 +34,21 @@ struct ContactLaw {
   static ContactForces evaluate(const ContactParameters& p, const ContactKinematics& k,
                                 double time_step, Vec3* tangential_displacement) {
     ContactForces out;
-    out.normal_elastic = hertz::normal_force(p.effective_modulus, k.reduced_radius, k.overlap);
+    // The Hertz contact radius a = sqrt(R* d_n): every term below scales with it.
+    const double contact_radius = std::sqrt(k.reduced_radius * k.overlap);
+    out.normal_elastic = hertz::normal_force_at(p.effective_modulus, contact_radius, k.overlap);
 
     const double normal_speed = k.relative_velocity.dot(k.normal);  // < 0 while approaching
     double normal_total = out.normal_elastic;                       // repulsive magnitude on i
     if constexpr (kDamping) {
-      normal_total -= normal_damping::coefficient(p.damping, k.reduced_mass, p.effective_modulus,
-                                                  k.reduced_radius, k.overlap) *
-                      normal_speed;
+      normal_total -=
+          normal_damping::coefficient(p.damping, k.reduced_mass, p.effective_modulus, contact_radius) * normal_speed;
     }
     normal_total = std::max(normal_total, 0.0);  // damping must not make the contact sticky
     out.normal_force = -normal_total * k.normal;
 
     if constexpr (kTangential) {
-      const mindlin::ContactState state{k.overlap,        out.normal_elastic, k.reduced_mass,
-                                        k.reduced_radius, k.normal,
+      const mindlin::ContactState state{k.overlap, out.normal_elastic, k.reduced_mass, contact_radius, k.normal,
                                         k.relative_velocity - normal_speed * k.normal};
       out.tangential_force =
           mindlin::tangential_force<kDamping>(p, state, time_step, *tangential_displacement);

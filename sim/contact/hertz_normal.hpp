@@ -10,6 +10,12 @@ inline double normal_force(double effective_modulus, double reduced_radius, doub
   return (4.0 / 3.0) * effective_modulus * std::sqrt(reduced_radius) * overlap * std::sqrt(overlap);
 }
 
+// The same force from the Hertz contact radius a = sqrt(R* d_n), which the contact law computes
+// once and shares with the damping and tangential terms.
+inline double normal_force_at(double effective_modulus, double contact_radius, double overlap) {
+  return (4.0 / 3.0) * effective_modulus * contact_radius * overlap;
+}
+
 // dF_cn/dd_n = 2 E* sqrt(R* d_n): the contact's current stiffness.
 inline double normal_stiffness(double effective_modulus, double reduced_radius, double overlap) {
   if (overlap <= 0.0) return 0.0;

@@ -45,7 +45,7 @@ struct ContactState {
   double overlap;                 // d_n > 0
   double normal_elastic_force;    // F_cn > 0
   double reduced_mass;            // m*
-  double reduced_radius;          // R*
+  double contact_radius;          // a = sqrt(R* d_n)
   Vec3 normal;                    // unit, from i towards j
   Vec3 tangential_velocity;       // V_t of j relative to i at the contact point
 };
@@ -78,10 +78,9 @@ inline Vec3 tangential_force(const ContactParameters& p, const ContactState& c, 
   }
 
   if constexpr (kDamping) {
-    // F_cn / d_tmax written out as (4/3) E* sqrt(R* d_n) / ratio: finite as d_n -> 0.
-    const double force_per_displacement = (4.0 / 3.0) * p.effective_modulus *
-                                          std::sqrt(c.reduced_radius * c.overlap) /
-                                          p.sliding_onset_ratio;
+    // F_cn / d_tmax written out as (4/3) E* a / ratio: finite as d_n -> 0.
+    const double force_per_displacement =
+        (4.0 / 3.0) * p.effective_modulus * c.contact_radius / p.sliding_onset_ratio;
     const double beta = p.damping * std::sqrt(6.0 * c.reduced_mass * p.sliding_friction *
                                               force_per_displacement * root_of_remaining);
     force += beta * c.tangential_velocity;

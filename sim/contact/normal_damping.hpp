@@ -6,11 +6,10 @@
 
 namespace sandpile::normal_damping {
 
-// The factor beta with F_dn = beta |V.n|, acting against the normal relative motion.
-inline double coefficient(double damping, double reduced_mass, double effective_modulus,
-                          double reduced_radius, double overlap) {
-  if (overlap <= 0.0) return 0.0;
-  return damping * std::sqrt(6.0 * reduced_mass * effective_modulus * std::sqrt(reduced_radius * overlap));
+// The factor beta with F_dn = beta |V.n|, acting against the normal relative motion, from the
+// Hertz contact radius a = sqrt(R* d_n) (zero for no contact).
+inline double coefficient(double damping, double reduced_mass, double effective_modulus, double contact_radius) {
+  return damping * std::sqrt(6.0 * reduced_mass * effective_modulus * contact_radius);
 }
 
 }  // namespace sandpile::normal_damping
