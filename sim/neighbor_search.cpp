@@ -6,85 +6,55 @@
 #include <cstdint>
 
 namespace sandpile {
-namespace {
-
-// A uniform grid over the particles' bounding box. Cells are at least `min_cell_size` wide and
-// grow when a stray particle would otherwise make the grid huge.
-struct CellGrid {
-  Vec3 origin;
-  double cell_size;
-  std::array<std::int64_t, 3> dims;
-
-  CellGrid(const std::vector<Vec3>& positions, double min_cell_size) {
-    Vec3 lo = Vec3::Constant(0.0), hi = Vec3::Constant(0.0);
-    if (!positions.empty()) lo = hi = positions.front();
-    for (const Vec3& x : positions) {
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-    origin = lo;
-    cell_size = min_cell_size;
-    const double max_cells = 8.0 * double(positions.size()) + 1024.0;
-    for (;;) {
-      for (int k = 0; k < 3; ++k) dims[k] = std::int64_t((hi[k] - lo[k]) / cell_size) + 1;
-      if (double(dims[0]) * double(dims[1]) * double(dims[2]) <= max_cells) break;
-      cell_size *= 1.25;
-    }
+CellGrid::CellGrid(const std::vector<Vec3>& positions, double min_cell_size) {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  if (!positions.empty()) lo = hi = positions.front();
+  for (const Vec3& x : positions) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
   }
-  std::array<std::int64_t, 3> coordinates(const Vec3& x) const {
-    std::array<std::int64_t, 3> c;
-    for (int k = 0; k < 3; ++k) {
-      c[k] = std::clamp<std::int64_t>(std::int64_t((x[k] - origin[k]) / cell_size), 0, dims[k] - 1);
-    }
-    return c;
+  origin = lo;
+  cell_size = min_cell_size;
+  const double max_cells = 8.0 * double(positions.size()) + 1024.0;
+  for (;;) {
+    for (int k = 0; k < 3; ++k) dims[k] = std::int64_t((hi[k] - lo[k]) / cell_size) + 1;
+    if (double(dims[0]) * double(dims[1]) * double(dims[2]) <= max_cells) break;
+    cell_size *= 1.25;
   }
-  std::int64_t index(const std::array<std::int64_t, 3>& c) const {
-    return c[0] + dims[0] * (c[1] + dims[1] * c[2]);
-  }
-  std::int64_t count() const { return dims[0] * dims[1] * dims[2]; }
-};
-
-double largest_radius(const ParticleArrays& particles) {
-  double r = 0.0;
-  for (double x : particles.radius) r = std::max(r, x);
-  return r;
 }
 
-}  // namespace
+std::array<std::int64_t, 3> CellGrid::coordinates(const Vec3& x) const {
+  std::array<std::int64_t, 3> c;
+  for (int k = 0; k < 3; ++k) {
+    c[k] = std::clamp<std::int64_t>(std::int64_t((x[k] - origin[k]) / cell_size), 0, dims[k] - 1);
+  }
+  return c;
+}
 
-void sort_by_cell(ParticleArrays& particles, double cell_size, const std::vector<bool>& keep) {
-  const CellGrid grid(particles.position, cell_size);
+CellIndex sort_by_cell(ParticleArrays& particles, double cell_size, const std::vector<bool>& keep) {
+  CellIndex index{CellGrid(particles.position, cell_size), {}};
+  const CellGrid& grid = index.grid;
   std::vector<std::int64_t> cell(particles.size());
-  std::vector<std::uint32_t> count(grid.count() + 1, 0);
+  index.cell_start.assign(grid.count() + 1, 0);
   for (std::size_t p = 0; p < particles.size(); ++p) {
     cell[p] = grid.index(grid.coordinates(particles.position[p]));
-    if (keep[p]) ++count[cell[p] + 1];
+    if (keep[p]) ++index.cell_start[cell[p] + 1];
   }
-  for (std::int64_t c = 0; c < grid.count(); ++c) count[c + 1] += count[c];
-  std::vector<std::uint32_t> order(count.back());
+  for (std::int64_t c = 0; c < grid.count(); ++c) index.cell_start[c + 1] += index.cell_start[c];
+  std::vector<std::uint32_t> fill(index.cell_start.begin(), index.cell_start.end() - 1);
+  std::vector<std::uint32_t> order(index.cell_start.back());
   for (std::size_t p = 0; p < particles.size(); ++p) {  // stable: equal cells keep their order
-    if (keep[p]) order[count[cell[p]]++] = std::uint32_t(p);
+    if (keep[p]) order[fill[cell[p]]++] = std::uint32_t(p);
   }
   particles.reorder(order);
+  return index;
 }
 
-void find_pair_candidates(const ParticleArrays& particles, double skin, ContactList& pairs) {
+void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs) {
   pairs.clear();
-  const std::size_t n = particles.size();
-  if (n == 0) return;
-  const CellGrid grid(particles.position, 2.0 * largest_radius(particles) + skin);
-  std::vector<std::uint32_t> start(grid.count() + 1, 0), members(n);
-  std::vector<std::int64_t> cell(n);
-  for (std::size_t p = 0; p < n; ++p) {
-    cell[p] = grid.index(grid.coordinates(particles.position[p]));
-    ++start[cell[p] + 1];
-  }
-  for (std::int64_t c = 0; c < grid.count(); ++c) start[c + 1] += start[c];
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t p = 0; p < n; ++p) members[fill[cell[p]]++] = std::uint32_t(p);
-
+  const CellGrid& grid = cells.grid;
   std::vector<std::uint32_t> found;
-  for (std::uint32_t i = 0; i < n; ++i) {
+  for (std::uint32_t i = 0; i < particles.size(); ++i) {
     const auto c = grid.coordinates(particles.position[i]);
     found.clear();
     for (std::int64_t dz = -1; dz <= 1; ++dz) {
@@ -96,9 +66,8 @@ void find_pair_candidates(const ParticleArrays& particles, double skin, ContactL
             continue;
           }
           const std::int64_t k = grid.index(nc);
-          for (std::uint32_t m = start[k]; m < start[k + 1]; ++m) {
-            const std::uint32_t j = members[m];
-            if (j <= i) continue;
+          // Rows of a cell are contiguous after sort_by_cell.
+          for (std::uint32_t j = std::max(cells.cell_start[k], i + 1); j < cells.cell_start[k + 1]; ++j) {
             const double reach = particles.radius[i] + particles.radius[j] + skin;
             if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach) {
               found.push_back(j);

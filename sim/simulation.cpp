@@ -95,9 +95,9 @@ void Simulation::rebuild() {
   }
   double largest_radius = 0.0;
   for (double r : particles_.radius) largest_radius = std::max(largest_radius, r);
-  sort_by_cell(particles_, 2.0 * largest_radius + skin_, keep);
+  const CellIndex cells = sort_by_cell(particles_, 2.0 * largest_radius + skin_, keep);
 
-  find_pair_candidates(particles_, skin_, pairs_);
+  find_pair_candidates(particles_, cells, skin_, pairs_);
   pairs_.prepare(effects_.particle_particle.tangential);
   pairs_.index_by_particle(particles_.size());
   pairs_.index_by_other(particles_.size());
