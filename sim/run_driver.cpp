@@ -122,9 +122,9 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
     }
   }
   writer.write_frame(sim);
-  writer.write_observables(sim, observe(sim));
-
   const Observables final_state = observe(sim);
+  writer.write_observables(sim, final_state);
+
   RunSummary summary;
   summary.scene_path = scene.source_path;
   summary.effects = sim.effects().describe();
