@@ -30,7 +30,8 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
       forces_(effects_, particle_particle_, particle_wall_, scene.gravity),
       walls_(scene.walls),
       time_step_(time_step),
-      skin_(scene.neighbor_skin) {
+      skin_(scene.neighbor_skin),
+      rolling_friction_(effects_.particle_particle.rolling || effects_.particle_wall.rolling) {
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const ParticleSpec& s = particles[k];
     particles_.add(std::uint32_t(k), s.position, s.velocity, s.angular_velocity, 0.5 * s.diameter,
@@ -48,14 +49,13 @@ void Simulation::request_rebuild() { rebuild_requested_ = true; }
 
 void Simulation::advance() {
   const double half = 0.5 * time_step_;
-  const bool rolling = effects_.particle_particle.rolling || effects_.particle_wall.rolling;
-  kick(particles_, half, rolling);
+  kick(particles_, half, rolling_friction_);
   drift(particles_, time_step_);
   time_ += time_step_;
   ++step_;
   remove_expired_walls();
   compute_forces();
-  kick(particles_, half, rolling);
+  kick(particles_, half, rolling_friction_);
 }
 
 void Simulation::remove_expired_walls() {
