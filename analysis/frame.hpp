@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/vector.hpp"
+#include "sim/physics/vector.hpp"
 
 namespace sandpile {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene_parser.hpp"
+#include "sim/scene/scene_parser.hpp"
 
 namespace sandpile {
 namespace {

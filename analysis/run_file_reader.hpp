@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "analysis/frame.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sandpile {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "analysis/frame.hpp"
-#include "sim/wall.hpp"
+#include "sim/physics/wall.hpp"
 
 namespace sandpile {
 

@@ -9,10 +9,10 @@
 #include <iomanip>
 #include <iostream>
 
-#include "sim/random_fill.hpp"
-#include "sim/scene_parser.hpp"
+#include "sim/scene/random_fill.hpp"
+#include "sim/scene/scene_parser.hpp"
 #include "sim/simulation.hpp"
-#include "sim/time_step.hpp"
+#include "sim/physics/time_step.hpp"
 
 using namespace sandpile;
 

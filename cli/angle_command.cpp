@@ -7,7 +7,7 @@
 #include "analysis/repose_angle.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
-#include "sim/json_writer.hpp"
+#include "sim/io/json_writer.hpp"
 
 namespace sandpile::cli {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "analysis/thickness_fit.hpp"
 #include "cli/commands.hpp"
-#include "sim/json_writer.hpp"
+#include "sim/io/json_writer.hpp"
 
 namespace sandpile::cli {
 

@@ -8,7 +8,7 @@
 #include "analysis/run_file_reader.hpp"
 #include "analysis/scene_plate.hpp"
 #include "analysis/surface_profile.hpp"
-#include "sim/scene_parser.hpp"
+#include "sim/scene/scene_parser.hpp"
 
 namespace sandpile::cli {
 namespace {

@@ -8,7 +8,7 @@
 #include "analysis/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
-#include "sim/json_writer.hpp"
+#include "sim/io/json_writer.hpp"
 
 namespace sandpile::cli {
 namespace {

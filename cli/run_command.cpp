@@ -5,8 +5,8 @@
 
 #include "cli/commands.hpp"
 #include "sim/run_driver.hpp"
-#include "sim/scene_error.hpp"
-#include "sim/scene_parser.hpp"
+#include "sim/scene/scene_error.hpp"
+#include "sim/scene/scene_parser.hpp"
 
 namespace sandpile::cli {
 namespace {

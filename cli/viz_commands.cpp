@@ -11,7 +11,7 @@
 #include "analysis/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
-#include "sim/scene_parser.hpp"
+#include "sim/scene/scene_parser.hpp"
 #include "viz/renderer.hpp"
 #include "viz/vtk_files.hpp"
 

@@ -1,24 +1,24 @@
-# The simulator library. toml++ is private to scene_parser.cpp and HDF5 to snapshot_writer.cpp,
+# The simulator library. toml++ is private to scene/scene_parser.cpp and HDF5 to io/snapshot_writer.cpp,
 # so a change to a contact law recompiles neither.
 add_library(sandpile_sim
-  contact_history.cpp
-  contact_list.cpp
-  discharge_box.cpp
-  effects.cpp
-  force_computation.cpp
-  integrator.cpp
-  neighbor_search.cpp
   observables.cpp
-  particles.cpp
-  random_fill.cpp
   run_driver.cpp
-  run_summary.cpp
-  scene.cpp
-  scene_parser.cpp
   simulation.cpp
-  snapshot_writer.cpp
-  time_step.cpp
-  wall.cpp
+  io/run_summary.cpp
+  io/snapshot_writer.cpp
+  physics/contact_history.cpp
+  physics/contact_list.cpp
+  physics/effects.cpp
+  physics/force_computation.cpp
+  physics/integrator.cpp
+  physics/neighbor_search.cpp
+  physics/particles.cpp
+  physics/time_step.cpp
+  physics/wall.cpp
+  scene/discharge_box.cpp
+  scene/random_fill.cpp
+  scene/scene.cpp
+  scene/scene_parser.cpp
 )
 target_include_directories(sandpile_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX

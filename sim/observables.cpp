@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/contact/hertz_normal.hpp"
-#include "sim/contact/mindlin_tangential.hpp"
+#include "sim/physics/contact/hertz_normal.hpp"
+#include "sim/physics/contact/mindlin_tangential.hpp"
 #include "sim/simulation.hpp"
 
 namespace sandpile {

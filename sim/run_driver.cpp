@@ -11,10 +11,10 @@
 #include <stdexcept>
 
 #include "sim/observables.hpp"
-#include "sim/random_fill.hpp"
+#include "sim/scene/random_fill.hpp"
 #include "sim/simulation.hpp"
-#include "sim/snapshot_writer.hpp"
-#include "sim/time_step.hpp"
+#include "sim/io/snapshot_writer.hpp"
+#include "sim/physics/time_step.hpp"
 
 namespace sandpile {
 namespace {

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <iosfwd>
 
-#include "sim/run_summary.hpp"
-#include "sim/scene.hpp"
+#include "sim/io/run_summary.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sandpile {
 

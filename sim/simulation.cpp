@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "sim/contact_history.hpp"
-#include "sim/integrator.hpp"
-#include "sim/neighbor_search.hpp"
-#include "sim/parallel.hpp"
+#include "sim/physics/contact_history.hpp"
+#include "sim/physics/integrator.hpp"
+#include "sim/physics/neighbor_search.hpp"
+#include "sim/physics/parallel.hpp"
 
 namespace sandpile {
 namespace {

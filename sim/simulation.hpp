@@ -4,13 +4,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/contact/contact_parameters.hpp"
-#include "sim/contact_list.hpp"
-#include "sim/effects.hpp"
-#include "sim/force_computation.hpp"
-#include "sim/particles.hpp"
-#include "sim/scene.hpp"
-#include "sim/wall.hpp"
+#include "sim/physics/contact/contact_parameters.hpp"
+#include "sim/physics/contact_list.hpp"
+#include "sim/physics/effects.hpp"
+#include "sim/physics/force_computation.hpp"
+#include "sim/physics/particles.hpp"
+#include "sim/scene/scene.hpp"
+#include "sim/physics/wall.hpp"
 
 namespace sandpile {
 

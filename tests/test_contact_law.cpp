@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "sim/contact/contact_law.hpp"
+#include "sim/physics/contact/contact_law.hpp"
 
 using namespace sandpile;
 

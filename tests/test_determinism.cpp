@@ -6,8 +6,8 @@
 
 #include <cstring>
 
-#include "sim/random_fill.hpp"
-#include "sim/scene_parser.hpp"
+#include "sim/scene/random_fill.hpp"
+#include "sim/scene/scene_parser.hpp"
 #include "sim/simulation.hpp"
 
 using namespace sandpile;

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <regex>
 
-#include "sim/random_fill.hpp"
+#include "sim/scene/random_fill.hpp"
 #include "sim/run_driver.hpp"
-#include "sim/scene_error.hpp"
-#include "sim/scene_parser.hpp"
+#include "sim/scene/scene_error.hpp"
+#include "sim/scene/scene_parser.hpp"
 
 using namespace sandpile;
 

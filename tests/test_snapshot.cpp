@@ -13,8 +13,8 @@
 #include "scene_fixtures.hpp"
 #include "sim/observables.hpp"
 #include "sim/run_driver.hpp"
-#include "sim/scene_parser.hpp"
-#include "sim/snapshot_writer.hpp"
+#include "sim/scene/scene_parser.hpp"
+#include "sim/io/snapshot_writer.hpp"
 
 using namespace sandpile;
 using namespace sandpile::testing;

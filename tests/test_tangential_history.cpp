@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "scene_fixtures.hpp"
-#include "sim/contact/hertz_normal.hpp"
+#include "sim/physics/contact/hertz_normal.hpp"
 #include "sim/simulation.hpp"
 
 using namespace sandpile;

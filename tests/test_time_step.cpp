@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "scene_fixtures.hpp"
-#include "sim/scene_error.hpp"
-#include "sim/time_step.hpp"
+#include "sim/scene/scene_error.hpp"
+#include "sim/physics/time_step.hpp"
 
 using namespace sandpile;
 using namespace sandpile::testing;

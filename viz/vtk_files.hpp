@@ -9,7 +9,7 @@
 
 #include "analysis/force_network.hpp"
 #include "analysis/frame.hpp"
-#include "sim/wall.hpp"
+#include "sim/physics/wall.hpp"
 
 namespace sandpile {
 

@@ -1,0 +1,36 @@
+#include "sim/physics/contact_list.hpp"
+
+namespace sandpile {
+
+void ContactList::clear() {
+  particle.clear();
+  other.clear();
+  tangential_displacement.clear();
+}
+
+void ContactList::prepare(bool keep_history) {
+  const std::size_t n = size();
+  tangential_displacement.assign(keep_history ? n : 0, Vec3::Zero());
+  normal_force.assign(n, Vec3::Zero());
+  tangential_force.assign(n, Vec3::Zero());
+  tangential_moment.assign(n, Vec3::Zero());
+  overlap.assign(n, 0.0);
+  rolling_resistance.assign(n, 0.0);
+}
+
+void ContactList::index_by_particle(std::size_t particle_count) {
+  by_particle.assign(particle_count + 1, 0);
+  for (std::uint32_t p : particle) ++by_particle[p + 1];
+  for (std::size_t p = 0; p < particle_count; ++p) by_particle[p + 1] += by_particle[p];
+}
+
+void ContactList::index_by_other(std::size_t particle_count) {
+  by_other.assign(particle_count + 1, 0);
+  for (std::uint32_t q : other) ++by_other[q + 1];
+  for (std::size_t p = 0; p < particle_count; ++p) by_other[p + 1] += by_other[p];
+  by_other_entries.resize(other.size());
+  std::vector<std::uint32_t> fill(by_other.begin(), by_other.end() - 1);
+  for (std::uint32_t c = 0; c < other.size(); ++c) by_other_entries[fill[other[c]]++] = c;
+}
+
+}  // namespace sandpile

@@ -1,0 +1,37 @@
+#pragma once
+// The candidate contacts of the Verlet list (particle pairs, or particle-wall pairs) with their
+// tangential history and the results of the last force computation. Sorted by particle so the
+// per-particle gather reads contiguous ranges.
+#include <cstdint>
+#include <vector>
+
+#include "sim/physics/vector.hpp"
+
+namespace sandpile {
+
+struct ContactList {
+  std::vector<std::uint32_t> particle;  // row of particle i
+  std::vector<std::uint32_t> other;     // row of particle j (pairs) or wall index (walls)
+  // d_t of each contact; empty when the pairing has no tangential friction.
+  std::vector<Vec3> tangential_displacement;
+
+  // Results of the last force computation, forces being those on `particle`.
+  std::vector<Vec3> normal_force, tangential_force;
+  std::vector<Vec3> tangential_moment;       // n x F_t: torque on a body is its radius times this
+  std::vector<double> overlap;               // <= 0 when the candidate is not touching
+  std::vector<double> rolling_resistance;    // mu_r F_cn
+
+  // Contacts of particle row p are [by_particle[p], by_particle[p + 1]).
+  std::vector<std::uint32_t> by_particle;
+  // Pairs only: the contacts where row p is `other` are by_other_entries[by_other[p] .. by_other[p+1]).
+  std::vector<std::uint32_t> by_other, by_other_entries;
+
+  std::size_t size() const { return particle.size(); }
+  void clear();
+  // Sizes the result arrays (and the history, if kept) to the candidate count, zeroed.
+  void prepare(bool keep_history);
+  void index_by_particle(std::size_t particle_count);
+  void index_by_other(std::size_t particle_count);
+};
+
+}  // namespace sandpile

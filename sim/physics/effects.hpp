@@ -1,0 +1,32 @@
+#pragma once
+// Which physical effects a scene calls for. Decided once from the coefficients: an effect
+// whose coefficient is zero is not compiled into the loop that runs and stores nothing.
+#include <string>
+
+#include "sim/scene/material.hpp"
+
+namespace sandpile {
+
+struct ContactEffects {
+  bool damping = false;     // normal damping, and tangential damping where tangential is on
+  bool tangential = false;  // Mindlin tangential force with per-contact history
+  bool rolling = false;     // rolling-friction torque
+
+  static ContactEffects from(const ContactCoefficients& c) {
+    return {c.damping > 0.0, c.sliding_friction > 0.0, c.rolling_friction > 0.0};
+  }
+  bool operator==(const ContactEffects&) const = default;
+};
+
+struct Effects {
+  ContactEffects particle_particle;
+  ContactEffects particle_wall;
+  bool gravity = false;
+  int wall_count = 0;
+
+  // e.g. "hertz, normal-damping, tangential-history, tangential-damping, rolling-friction,
+  // gravity, walls=9"; pairing-specific differences are spelled out.
+  std::string describe() const;
+};
+
+}  // namespace sandpile

@@ -1,0 +1,144 @@
+#include "sim/physics/force_computation.hpp"
+
+#include "sim/physics/contact/contact_law.hpp"
+#include "sim/physics/parallel.hpp"
+
+namespace sandpile {
+namespace {
+
+void store(ContactList& contacts, std::size_t c, const ContactForces& f, const Vec3& normal,
+           double overlap) {
+  contacts.normal_force[c] = f.normal_force;
+  contacts.tangential_force[c] = f.tangential_force;
+  contacts.tangential_moment[c] = normal.cross(f.tangential_force);
+  contacts.overlap[c] = overlap;
+  contacts.rolling_resistance[c] = f.rolling_resistance;
+}
+
+void clear(ContactList& contacts, std::size_t c, double overlap, bool has_history) {
+  contacts.normal_force[c].setZero();
+  contacts.tangential_force[c].setZero();
+  contacts.tangential_moment[c].setZero();
+  contacts.overlap[c] = overlap;
+  contacts.rolling_resistance[c] = 0.0;
+  if (has_history) contacts.tangential_displacement[c].setZero();  // an opened contact forgets
+}
+
+template <bool kDamping, bool kTangential, bool kRolling>
+void pair_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs,
+                 double time_step) {
+  using Law = ContactLaw<kDamping, kTangential, kRolling>;
+  const std::int64_t n = std::int64_t(pairs.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
+  for (std::int64_t c = 0; c < n; ++c) {
+    const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
+    const Vec3 delta = p.position[j] - p.position[i];
+    const double distance = delta.norm();
+    const double overlap = p.radius[i] + p.radius[j] - distance;
+    // Coincident centres have no normal; the contact is skipped rather than made NaN.
+    if (overlap <= 0.0 || distance == 0.0) {
+      clear(pairs, c, overlap, kTangential);
+      continue;
+    }
+    const Vec3 normal = delta / distance;
+    const Vec3 relative_velocity = p.velocity[j] - p.velocity[i] -
+                                   p.angular_velocity[j].cross(p.radius[j] * normal) -
+                                   p.angular_velocity[i].cross(p.radius[i] * normal);
+    const ContactKinematics k{normal, overlap, relative_velocity,
+                              p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
+                              p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])};
+    Vec3* history = kTangential ? &pairs.tangential_displacement[c] : nullptr;
+    store(pairs, c, Law::evaluate(params, k, time_step, history), normal, overlap);
+  }
+}
+
+template <bool kDamping, bool kTangential, bool kRolling>
+void wall_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& contacts,
+                 const std::vector<Wall>& walls, double time_step) {
+  using Law = ContactLaw<kDamping, kTangential, kRolling>;
+  const std::int64_t n = std::int64_t(contacts.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
+  for (std::int64_t c = 0; c < n; ++c) {
+    const std::uint32_t i = contacts.particle[c];
+    const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
+    const double overlap = touch ? p.radius[i] - touch->distance : 0.0;
+    if (!touch || overlap <= 0.0) {
+      clear(contacts, c, overlap, kTangential);
+      continue;
+    }
+    const Vec3& normal = touch->normal;
+    // The wall is at rest: V = -v_i - w_i x (R_i n).
+    const Vec3 relative_velocity =
+        -p.velocity[i] - p.angular_velocity[i].cross(p.radius[i] * normal);
+    const ContactKinematics k{normal, overlap, relative_velocity, p.radius[i], p.mass[i]};
+    Vec3* history = kTangential ? &contacts.tangential_displacement[c] : nullptr;
+    store(contacts, c, Law::evaluate(params, k, time_step, history), normal, overlap);
+  }
+}
+
+template <template <bool, bool, bool> class Table, class Kernel>
+Kernel select(const ContactEffects& e) {
+  // The eight combinations, looked up once per scene.
+  static constexpr Kernel table[8] = {
+      Table<false, false, false>::kernel, Table<false, false, true>::kernel,
+      Table<false, true, false>::kernel,  Table<false, true, true>::kernel,
+      Table<true, false, false>::kernel,  Table<true, false, true>::kernel,
+      Table<true, true, false>::kernel,   Table<true, true, true>::kernel};
+  return table[(e.damping ? 4 : 0) + (e.tangential ? 2 : 0) + (e.rolling ? 1 : 0)];
+}
+
+template <bool D, bool T, bool R>
+struct PairTable {
+  static constexpr ForceComputation::PairKernel kernel = &pair_kernel<D, T, R>;
+};
+template <bool D, bool T, bool R>
+struct WallTable {
+  static constexpr ForceComputation::WallKernel kernel = &wall_kernel<D, T, R>;
+};
+
+}  // namespace
+
+ForceComputation::ForceComputation(const Effects& effects,
+                                   const ContactParameters& particle_particle,
+                                   const ContactParameters& particle_wall, const Vec3& gravity)
+    : particle_particle_(particle_particle),
+      particle_wall_(particle_wall),
+      gravity_(gravity),
+      pair_kernel_(select<PairTable, PairKernel>(effects.particle_particle)),
+      wall_kernel_(select<WallTable, WallKernel>(effects.particle_wall)) {}
+
+void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
+                               const std::vector<Wall>& walls, double time_step) const {
+  pair_kernel_(particle_particle_, p, pairs, time_step);
+  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+
+  const std::int64_t n = std::int64_t(p.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
+  for (std::int64_t i = 0; i < n; ++i) {
+    Vec3 force = p.mass[i] * gravity_;
+    Vec3 moment = Vec3::Zero();  // sum of n x F_t; times R_i it is the torque
+    double rolling = 0.0;
+    for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) {
+      force += pairs.normal_force[c] + pairs.tangential_force[c];
+      moment += pairs.tangential_moment[c];
+      rolling += pairs.rolling_resistance[c];
+    }
+    // As body j of a pair: the force is opposite, and the torque R_j n x F_t has the same sign.
+    for (std::uint32_t e = pairs.by_other[i]; e < pairs.by_other[i + 1]; ++e) {
+      const std::uint32_t c = pairs.by_other_entries[e];
+      force -= pairs.normal_force[c] + pairs.tangential_force[c];
+      moment += pairs.tangential_moment[c];
+      rolling += pairs.rolling_resistance[c];
+    }
+    for (std::uint32_t c = wall_contacts.by_particle[i]; c < wall_contacts.by_particle[i + 1]; ++c) {
+      force += wall_contacts.normal_force[c] + wall_contacts.tangential_force[c];
+      moment += wall_contacts.tangential_moment[c];
+      rolling += wall_contacts.rolling_resistance[c];
+    }
+    p.force[i] = force;
+    p.torque[i] = p.radius[i] * moment;
+    p.rolling_resistance[i] = rolling;
+  }
+}
+
+}  // namespace sandpile

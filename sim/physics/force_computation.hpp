@@ -1,0 +1,33 @@
+#pragma once
+// Evaluates every candidate contact and gathers the forces onto the particles. Each contact is
+// computed once and written to its own slot; each particle then sums its own slots in a fixed
+// order. That has no data races under OpenMP and gives bit-identical results for any thread count.
+#include <vector>
+
+#include "sim/physics/contact/contact_parameters.hpp"
+#include "sim/physics/contact_list.hpp"
+#include "sim/physics/effects.hpp"
+#include "sim/physics/particles.hpp"
+#include "sim/physics/wall.hpp"
+
+namespace sandpile {
+
+class ForceComputation {
+ public:
+  ForceComputation(const Effects& effects, const ContactParameters& particle_particle,
+                   const ContactParameters& particle_wall, const Vec3& gravity);
+  void compute(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
+               const std::vector<Wall>& walls, double time_step) const;
+
+  using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double);
+  using WallKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&,
+                              const std::vector<Wall>&, double);
+
+ private:
+  ContactParameters particle_particle_, particle_wall_;
+  Vec3 gravity_;
+  PairKernel pair_kernel_;  // instantiated for the scene's particle-particle effects
+  WallKernel wall_kernel_;  // and for its particle-wall effects
+};
+
+}  // namespace sandpile

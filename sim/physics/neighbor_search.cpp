@@ -1,0 +1,103 @@
+#include "sim/physics/neighbor_search.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace sandpile {
+CellGrid::CellGrid(const std::vector<Vec3>& positions, double min_cell_size) {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  if (!positions.empty()) lo = hi = positions.front();
+  for (const Vec3& x : positions) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  origin = lo;
+  cell_size = min_cell_size;
+  const double max_cells = 8.0 * double(positions.size()) + 1024.0;
+  for (;;) {
+    for (int k = 0; k < 3; ++k) dims[k] = std::int64_t((hi[k] - lo[k]) / cell_size) + 1;
+    if (double(dims[0]) * double(dims[1]) * double(dims[2]) <= max_cells) break;
+    cell_size *= 1.25;
+  }
+}
+
+std::array<std::int64_t, 3> CellGrid::coordinates(const Vec3& x) const {
+  std::array<std::int64_t, 3> c;
+  for (int k = 0; k < 3; ++k) {
+    c[k] = std::clamp<std::int64_t>(std::int64_t((x[k] - origin[k]) / cell_size), 0, dims[k] - 1);
+  }
+  return c;
+}
+
+CellIndex sort_by_cell(ParticleArrays& particles, double cell_size, const std::vector<bool>& keep) {
+  CellIndex index{CellGrid(particles.position, cell_size), {}};
+  const CellGrid& grid = index.grid;
+  std::vector<std::int64_t> cell(particles.size());
+  index.cell_start.assign(grid.count() + 1, 0);
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    cell[p] = grid.index(grid.coordinates(particles.position[p]));
+    if (keep[p]) ++index.cell_start[cell[p] + 1];
+  }
+  for (std::int64_t c = 0; c < grid.count(); ++c) index.cell_start[c + 1] += index.cell_start[c];
+  std::vector<std::uint32_t> fill(index.cell_start.begin(), index.cell_start.end() - 1);
+  std::vector<std::uint32_t> order(index.cell_start.back());
+  for (std::size_t p = 0; p < particles.size(); ++p) {  // stable: equal cells keep their order
+    if (keep[p]) order[fill[cell[p]]++] = std::uint32_t(p);
+  }
+  particles.reorder(order);
+  return index;
+}
+
+void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs) {
+  pairs.clear();
+  const CellGrid& grid = cells.grid;
+  std::vector<std::uint32_t> found;
+  for (std::uint32_t i = 0; i < particles.size(); ++i) {
+    const auto c = grid.coordinates(particles.position[i]);
+    found.clear();
+    for (std::int64_t dz = -1; dz <= 1; ++dz) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const std::array<std::int64_t, 3> nc{c[0] + dx, c[1] + dy, c[2] + dz};
+          if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= grid.dims[0] ||
+              nc[1] >= grid.dims[1] || nc[2] >= grid.dims[2]) {
+            continue;
+          }
+          const std::int64_t k = grid.index(nc);
+          // Rows of a cell are contiguous after sort_by_cell.
+          for (std::uint32_t j = std::max(cells.cell_start[k], i + 1); j < cells.cell_start[k + 1]; ++j) {
+            const double reach = particles.radius[i] + particles.radius[j] + skin;
+            if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach) {
+              found.push_back(j);
+            }
+          }
+        }
+      }
+    }
+    std::sort(found.begin(), found.end());  // a fixed order, whatever the cell layout
+    for (std::uint32_t j : found) {
+      pairs.particle.push_back(i);
+      pairs.other.push_back(j);
+    }
+  }
+}
+
+void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wall>& walls,
+                          double time, double skin, ContactList& wall_contacts) {
+  wall_contacts.clear();
+  for (std::uint32_t p = 0; p < particles.size(); ++p) {
+    for (std::uint32_t w = 0; w < walls.size(); ++w) {
+      if (!is_active(walls[w], time)) continue;
+      // Edge cover is ignored here: it can change before the next rebuild.
+      const auto touch = closest_point(walls[w], particles.position[p], false);
+      if (touch && touch->distance < particles.radius[p] + skin) {
+        wall_contacts.particle.push_back(p);
+        wall_contacts.other.push_back(w);
+      }
+    }
+  }
+}
+
+}  // namespace sandpile

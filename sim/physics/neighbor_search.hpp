@@ -1,0 +1,45 @@
+#pragma once
+// Cell list feeding a Verlet list with skin: candidates are pairs closer than the sum of radii
+// plus the skin, so the list stays valid until some particle has moved half the skin.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim/physics/contact_list.hpp"
+#include "sim/physics/particles.hpp"
+#include "sim/physics/wall.hpp"
+
+namespace sandpile {
+
+// A uniform grid over the particles' bounding box. Cells are at least `min_cell_size` wide and
+// grow when a stray particle would otherwise make the grid huge.
+struct CellGrid {
+  Vec3 origin = Vec3::Zero();
+  double cell_size = 0.0;
+  std::array<std::int64_t, 3> dims{1, 1, 1};
+
+  CellGrid(const std::vector<Vec3>& positions, double min_cell_size);
+  std::array<std::int64_t, 3> coordinates(const Vec3& x) const;
+  std::int64_t index(const std::array<std::int64_t, 3>& c) const { return c[0] + dims[0] * (c[1] + dims[1] * c[2]); }
+  std::int64_t count() const { return dims[0] * dims[1] * dims[2]; }
+};
+
+// The particles' rows by cell after sort_by_cell: cell k holds rows [cell_start[k], cell_start[k + 1]).
+struct CellIndex {
+  CellGrid grid;
+  std::vector<std::uint32_t> cell_start;
+};
+
+// Re-orders the particle rows by cell (for memory locality), dropping rows whose `keep` is
+// false, and returns where each cell's rows are. The pair search reuses it.
+CellIndex sort_by_cell(ParticleArrays& particles, double cell_size, const std::vector<bool>& keep);
+
+// Half list: each touching-or-near pair once, with particle < other (row indices). The index's
+// cells must be at least the largest diameter plus the skin wide.
+void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs);
+
+// Active walls within radius + skin of each particle.
+void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wall>& walls,
+                          double time, double skin, ContactList& wall_contacts);
+
+}  // namespace sandpile

@@ -1,0 +1,72 @@
+#pragma once
+// A validated scene in SI units: what scene_parser produces and Simulation consumes.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scene/material.hpp"
+#include "sim/physics/vector.hpp"
+#include "sim/physics/wall.hpp"
+
+namespace sandpile {
+
+struct ParticleSpec {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  double diameter = 0.0;
+};
+
+// Spheres placed at random, without overlap, inside an axis-aligned box (their whole body inside).
+struct RandomFill {
+  std::size_t count = 0;
+  double diameter = 0.0;
+  Vec3 region_min = Vec3::Zero(), region_max = Vec3::Zero();
+};
+
+// The middle plate of the discharge container: "above the plate" means z above its top face
+// and x within its extent.
+struct HeapRegion {
+  double plate_top = 0.0;
+  double x_min = 0.0, x_max = 0.0;
+  bool contains(const Vec3& x) const { return x.z() > plate_top && x.x() >= x_min && x.x() <= x_max; }
+};
+
+struct Scene {
+  std::string source_path;
+  std::string source_text;
+
+  double end_time = 0.0;
+  std::optional<double> time_step;      // empty: chosen from the Rayleigh and Hertz times
+  double time_step_fraction = 0.1;
+  std::optional<double> max_impact_speed;  // for the Hertz contact time; empty: from the scene
+  std::uint64_t seed = 1;
+  double neighbor_skin = 0.0;           // metres
+
+  Material material;
+  ContactCoefficients particle_particle, particle_wall;
+  Vec3 gravity = Vec3::Zero();
+
+  std::vector<Wall> walls;
+  std::vector<ParticleSpec> particles;  // listed explicitly
+  std::optional<RandomFill> fill;       // generated at start
+  std::optional<HeapRegion> heap_region;
+  std::optional<double> sink_below_height;  // particles whose centre falls below are removed
+
+  // Stop when every particle above the plate (every particle, without a plate) has been slower
+  // than at_rest_speed for at_rest_duration, checked from rest_check_from on. 0 disables it.
+  double at_rest_speed = 0.0;
+  double at_rest_duration = 0.05;
+  double rest_check_from = 0.0;
+
+  double output_interval = 0.0;         // seconds between snapshots
+  double observables_interval = 0.0;    // seconds between observable samples
+  bool output_contacts = true;
+
+  std::vector<std::string> warnings;    // accepted but worth telling (e.g. nu >= 0.5)
+
+  double largest_diameter() const;
+};
+
+}  // namespace sandpile

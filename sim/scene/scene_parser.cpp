@@ -1,0 +1,236 @@
+#include "sim/scene/scene_parser.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "sim/scene/discharge_box.hpp"
+#include "sim/scene/toml_table_reader.hpp"
+#include "sim/scene/scene_error.hpp"
+
+namespace sandpile {
+namespace {
+
+TableReader required_table(TableReader& root, const std::string& key) {
+  const toml::table* t = root.subtable(key);
+  if (!t) root.fail("", "missing table [" + key + "]");
+  const std::string name = root.name() == "top level" ? key : root.name() + "." + key;
+  return TableReader(*t, name, root.file());
+}
+
+void read_run(TableReader t, Scene& scene) {
+  scene.end_time = t.positive("end_time", "s");
+  if (t.has("time_step")) {
+    const std::string expected = "\"auto\" or a positive number (s)";
+    if (t.is_string("time_step")) {
+      if (t.string("time_step", expected) != "auto") t.fail("time_step", expected);
+    } else {
+      scene.time_step = t.positive("time_step", "s, or \"auto\"");
+    }
+  }
+  if (t.has("time_step_fraction")) {
+    scene.time_step_fraction = t.positive("time_step_fraction", "a fraction of min(T_R, t_c)");
+    if (scene.time_step_fraction > 0.3183) {
+      t.fail("time_step_fraction", "at most 1/pi = 0.318 (larger steps are not stable)");
+    }
+  }
+  if (t.has("seed")) {
+    const std::int64_t seed = t.integer("seed", "a non-negative integer");
+    if (seed < 0) t.fail("seed", "a non-negative integer");
+    scene.seed = std::uint64_t(seed);
+  }
+  scene.neighbor_skin = t.has("neighbor_skin") ? t.positive("neighbor_skin", "units of the largest diameter") : 0.3;
+  scene.max_impact_speed = t.optional_positive("max_impact_speed", "m/s");
+  t.finish();
+}
+
+void read_material(TableReader t, Scene& scene) {
+  scene.material.density = t.positive("density", "kg/m^3");
+  scene.material.youngs_modulus = t.positive("youngs_modulus", "Pa");
+  const double nu = t.number("poisson_ratio", "a number in (-1, 1)");
+  if (!(nu > -1.0 && nu < 1.0)) t.fail("poisson_ratio", "a number in (-1, 1)");
+  if (nu >= 0.5) {
+    scene.warnings.push_back(t.file() + ": [material] poisson_ratio = " + std::to_string(nu) +
+                             " is not below 0.5, the bound for an isotropic elastic solid "
+                             "(the paper's range goes to 0.7); the run goes on with it");
+  }
+  scene.material.poisson_ratio = nu;
+  t.finish();
+}
+
+ContactCoefficients read_contact(TableReader t) {
+  ContactCoefficients c;
+  c.sliding_friction = t.non_negative("sliding_friction", "dimensionless");
+  c.rolling_friction = t.non_negative("rolling_friction", "a length in m");
+  c.damping = t.non_negative("damping", "dimensionless");
+  t.finish();
+  return c;
+}
+
+void read_wall(TableReader t, std::size_t index, Scene& scene) {
+  const std::string type = t.string("type", "\"plane\" or \"rectangle\"");
+  const std::string name = t.has("name") ? t.string("name", "a string") : "wall " + std::to_string(index);
+  Wall wall;
+  if (type == "plane") {
+    wall = Wall::plane(name, t.vector("point", "m"), t.unit_vector("normal"));
+  } else if (type == "rectangle") {
+    const Vec3 corner = t.vector("corner", "m");
+    const Vec3 a = t.vector("edge_a", "m"), b = t.vector("edge_b", "m");
+    if (a.cross(b).norm() <= 1e-12 * a.norm() * b.norm() || a.norm() == 0.0 || b.norm() == 0.0) {
+      t.fail("edge_b", "an edge not parallel to edge_a, both non-zero");
+    }
+    if (std::abs(a.normalized().dot(b.normalized())) > 1e-9) {
+      t.fail("edge_b", "an edge perpendicular to edge_a (the plate is a rectangle)");
+    }
+    wall = Wall::rectangle(name, corner, a, b);
+  } else {
+    t.fail("type", "\"plane\" or \"rectangle\"");
+  }
+  if (t.has("remove_at")) wall.removed_at = t.non_negative("remove_at", "s");
+  t.finish();
+  scene.walls.push_back(wall);
+}
+
+ParticleSpec read_listed_particle(TableReader t) {
+  ParticleSpec p;
+  p.position = t.vector("position", "m");
+  p.velocity = t.vector_or("velocity", "m/s", Vec3::Zero());
+  p.angular_velocity = t.vector_or("angular_velocity", "rad/s", Vec3::Zero());
+  p.diameter = t.positive("diameter", "m");
+  t.finish();
+  return p;
+}
+
+void read_particles(TableReader t, Scene& scene, bool has_container) {
+  if (t.has("count")) {
+    const std::int64_t count = t.integer("count", "a non-negative integer");
+    if (count < 0 || count > 100'000'000) t.fail("count", "a non-negative integer (at most 1e8)");
+    RandomFill fill;
+    fill.count = std::size_t(count);
+    fill.diameter = t.positive("diameter", "m");
+    if (!has_container && count > 0) {
+      fill.region_min = t.vector("region_min", "m, the lower corner of the fill box");
+      fill.region_max = t.vector("region_max", "m, the upper corner of the fill box");
+      const double r = 0.5 * fill.diameter;
+      fill.region_min.array() += r;  // the region bounds the spheres, not their centres
+      fill.region_max.array() -= r;
+    }
+    scene.fill = fill;
+  } else if (has_container) {
+    t.fail("count", "missing: the number of spheres to generate in the container");
+  }
+  if (const toml::array* list = t.array_of_tables("list")) {
+    for (std::size_t k = 0; k < list->size(); ++k) {
+      scene.particles.push_back(read_listed_particle(
+          TableReader(*list->get(k)->as_table(), "particles.list." + std::to_string(k), t.file())));
+    }
+  }
+  t.finish();
+}
+
+void read_container(TableReader t, Scene& scene) {
+  const std::string kind = t.string("kind", "\"discharge_box\"");
+  if (kind != "discharge_box") t.fail("kind", "\"discharge_box\" (the only container so far)");
+  DischargeBox box;
+  box.width = t.positive("width", "units of d");
+  box.thickness = t.positive("thickness", "units of d");
+  box.height = t.positive("height", "units of d");
+  box.plate_width = t.positive("plate_width", "units of d");
+  box.plate_height = t.positive("plate_height", "units of d");
+  box.gates_open_at = t.non_negative("gates_open_at", "s");
+  if (t.has("fill_clearance")) box.fill_clearance = t.non_negative("fill_clearance", "units of d");
+  if (box.plate_width >= box.width) t.fail("plate_width", "less than width, leaving room for the outlets");
+  if (box.plate_height + box.fill_clearance + 1.0 >= box.height) {
+    t.fail("plate_height", "low enough to leave a fill region above the plate (below height - clearance - 1)");
+  }
+  if (box.thickness < 1.0) t.fail("thickness", "at least 1 (one sphere must fit)");
+  std::optional<double> sink;
+  if (t.has("sink_below")) sink = t.non_negative("sink_below", "units of d");
+  t.finish();
+  if (!scene.fill) throw SceneError(t.file() + ": [particles] count and diameter are needed with a [container]");
+  const double d = scene.fill->diameter;
+  build_discharge_box(box, d, scene);
+  if (sink) scene.sink_below_height = *sink * d;
+}
+
+void read_stop(TableReader t, Scene& scene) {
+  scene.at_rest_speed = t.non_negative("at_rest_speed", "m/s; 0 turns the check off");
+  if (t.has("at_rest_duration")) scene.at_rest_duration = t.non_negative("at_rest_duration", "s");
+  if (t.has("check_from")) scene.rest_check_from = t.non_negative("check_from", "s");
+  t.finish();
+}
+
+void read_output(TableReader t, Scene& scene) {
+  scene.output_interval = t.positive("interval", "s between snapshots");
+  scene.output_contacts = t.boolean("contacts", true);
+  scene.observables_interval = t.has("observables_interval")
+                                   ? t.positive("observables_interval", "s")
+                                   : scene.output_interval / 10.0;
+  t.finish();
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& source_name) {
+  toml::table root_table;
+  try {
+    root_table = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << source_name << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
+    throw SceneError(s.str());
+  }
+  Scene scene;
+  scene.source_path = source_name;
+  scene.source_text = text;
+  TableReader root(root_table, "top level", scene.source_path);
+
+  read_run(required_table(root, "run"), scene);
+  read_material(required_table(root, "material"), scene);
+  {
+    TableReader contact = required_table(root, "contact");
+    scene.particle_particle = read_contact(required_table(contact, "particle_particle"));
+    scene.particle_wall = read_contact(required_table(contact, "particle_wall"));
+    contact.finish();
+  }
+  {
+    TableReader gravity = required_table(root, "gravity");
+    scene.gravity = gravity.vector("acceleration", "m/s^2");
+    gravity.finish();
+  }
+  const bool has_container = root.has("container");
+  if (root.has("particles")) read_particles(required_table(root, "particles"), scene, has_container);
+  if (has_container) read_container(required_table(root, "container"), scene);
+  if (const toml::array* walls = root.array_of_tables("walls")) {
+    for (std::size_t k = 0; k < walls->size(); ++k) {
+      read_wall(TableReader(*walls->get(k)->as_table(), "walls." + std::to_string(k), scene.source_path),
+                k, scene);
+    }
+  }
+  if (root.has("stop")) read_stop(required_table(root, "stop"), scene);
+  if (root.has("sink")) {
+    TableReader sink = required_table(root, "sink");
+    scene.sink_below_height = sink.number("below_height", "a height in m");
+    sink.finish();
+  }
+  read_output(required_table(root, "output"), scene);
+  root.finish();
+
+  if (scene.particles.empty() && (!scene.fill || scene.fill->count == 0)) {
+    root.fail("", "no particles: give [particles] count (random fill) or [[particles.list]] entries");
+  }
+  scene.neighbor_skin *= scene.largest_diameter();
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path.string() + ": cannot open the scene file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_scene(buffer.str(), path.string());
+}
+
+}  // namespace sandpile

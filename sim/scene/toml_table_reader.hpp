@@ -1,0 +1,149 @@
+#pragma once
+// Reading one TOML table of a scene file with the checks every key needs: types, ranges, unknown
+// keys, and errors worded "file:line: [table] key: expected ..., got ...". Included only by
+// scene_parser.cpp, the one file that sees toml++.
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+#include <toml++/toml.h>
+
+#include "sim/scene/scene_error.hpp"
+#include "sim/physics/vector.hpp"
+
+namespace sandpile {
+
+// One TOML table being read: remembers which keys were used so unknown ones are reported,
+// and words every error as "file:line: [table] key: expected ..., got ...".
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string name, const std::string& file)
+      : table_(table), name_(std::move(name)), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& expected,
+                         const toml::node* node = nullptr) const {
+    std::ostringstream s;
+    const toml::node* at = node ? node : (key.empty() ? nullptr : table_.get(key));
+    s << file_;
+    if (at && at->source().begin.line > 0) s << ":" << at->source().begin.line;
+    else if (table_.source().begin.line > 0) s << ":" << table_.source().begin.line;
+    s << ": [" << name_ << "]" << (key.empty() ? "" : " " + key) << ": " << expected;
+    if (at) s << ", got " << describe(*at);
+    throw SceneError(s.str());
+  }
+
+  bool has(const std::string& key) const { return table_.contains(key); }
+  bool is_string(const std::string& key) const {
+    const toml::node* n = table_.get(key);
+    return n && n->is_string();
+  }
+
+  double number(const std::string& key, const std::string& expected = "a number") {
+    const toml::node* n = take(key, expected);
+    if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
+      if (!std::isfinite(*v)) fail(key, expected + " (finite)");
+      return *v;
+    }
+    fail(key, expected);
+  }
+  double positive(const std::string& key, const std::string& unit) {
+    const double v = number(key, "a positive number (" + unit + ")");
+    if (!(v > 0.0)) fail(key, "a positive number (" + unit + ")");
+    return v;
+  }
+  double non_negative(const std::string& key, const std::string& unit) {
+    const double v = number(key, "a number >= 0 (" + unit + ")");
+    if (v < 0.0) fail(key, "a number >= 0 (" + unit + ")");
+    return v;
+  }
+  std::optional<double> optional_positive(const std::string& key, const std::string& unit) {
+    if (!has(key)) return std::nullopt;
+    return positive(key, unit);
+  }
+  std::int64_t integer(const std::string& key, const std::string& expected) {
+    const toml::node* n = take(key, expected);
+    if (!n->is_integer()) fail(key, expected);
+    return *n->value<std::int64_t>();
+  }
+  bool boolean(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    const toml::node* n = take(key, "true or false");
+    if (!n->is_boolean()) fail(key, "true or false");
+    return *n->value<bool>();
+  }
+  std::string string(const std::string& key, const std::string& expected) {
+    const toml::node* n = take(key, expected);
+    if (!n->is_string()) fail(key, expected);
+    return *n->value<std::string>();
+  }
+  Vec3 vector(const std::string& key, const std::string& unit) {
+    const std::string expected = "an array of three numbers (" + unit + ")";
+    const toml::node* n = take(key, expected);
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 3) fail(key, expected);
+    Vec3 v;
+    for (int k = 0; k < 3; ++k) {
+      const toml::node& e = *a->get(k);
+      auto x = e.value<double>();
+      if (!x || !(e.is_floating_point() || e.is_integer()) || !std::isfinite(*x)) fail(key, expected);
+      v[k] = *x;
+    }
+    return v;
+  }
+  Vec3 vector_or(const std::string& key, const std::string& unit, const Vec3& fallback) {
+    return has(key) ? vector(key, unit) : fallback;
+  }
+  Vec3 unit_vector(const std::string& key) {
+    const Vec3 v = vector(key, "a direction");
+    if (v.norm() < 1e-300) fail(key, "a non-zero direction");
+    return v.normalized();
+  }
+  const toml::table* subtable(const std::string& key) {
+    const toml::node* n = table_.get(key);
+    if (!n) return nullptr;
+    used_.insert(key);
+    if (!n->is_table()) fail(key, "a table");
+    return n->as_table();
+  }
+  const toml::array* array_of_tables(const std::string& key) {
+    const toml::node* n = table_.get(key);
+    if (!n) return nullptr;
+    used_.insert(key);
+    if (!n->is_array_of_tables()) fail(key, "an array of tables ([[" + name_ + "." + key + "]])");
+    return n->as_array();
+  }
+  // Call when every key has been read: any left over is unknown.
+  void finish() const {
+    for (const auto& [k, v] : table_) {
+      if (!used_.count(std::string(k.str()))) {
+        fail(std::string(k.str()), "unknown key (see docs/SCENE.md for the keys of this table)", &v);
+      }
+    }
+  }
+  const std::string& name() const { return name_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  const toml::node* take(const std::string& key, const std::string& expected) {
+    const toml::node* n = table_.get(key);
+    if (!n) fail(key, "missing: " + expected);
+    used_.insert(key);
+    return n;
+  }
+  static std::string describe(const toml::node& n) {
+    std::ostringstream s;
+    if (n.is_table()) s << "a table";
+    else if (n.is_array()) s << "an array of " << n.as_array()->size();
+    else if (n.is_string()) s << "\"" << *n.value<std::string>() << "\"";
+    else if (n.is_floating_point() || n.is_integer()) s << *n.value<double>();
+    else n.visit([&](auto&& v) { s << v; });
+    return s.str();
+  }
+
+  const toml::table& table_;
+  std::string name_;
+  const std::string& file_;
+  std::set<std::string> used_;
+};
+
+}  // namespace sandpile
