@@ -1,0 +1,106 @@
+// Particle-steps per second on the settled bed of a scene: the spheres are first let settle with
+// every wall kept (gates never open) for --settle seconds, untimed; then --steps steps of that
+// static bed, where contacts are many and lasting (the case issue 8's peer comparison uses), are
+// timed from the same settled state --repeats times. Prints each rate and the median.
+// --save-bed writes the settled spheres (x y z vx vy vz wx wy wz d per line) and --bed starts from
+// such a file instead of settling, so profilers and the peer codes see the same bed quickly.
+#include <CLI/CLI.hpp>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+
+#include "sim/physics/time_step.hpp"
+#include "sim/scene/random_fill.hpp"
+#include "sim/scene/scene_parser.hpp"
+#include "sim/simulation.hpp"
+
+using namespace sandpile;
+
+namespace {
+
+std::size_t touching(const ContactList& contacts) {
+  return std::size_t(std::count_if(contacts.overlap.begin(), contacts.overlap.end(), [](double d) { return d > 0.0; }));
+}
+
+void save_bed(const ParticleArrays& p, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    out << p.position[i].transpose() << ' ' << p.velocity[i].transpose() << ' '
+        << p.angular_velocity[i].transpose() << ' ' << 2.0 * p.radius[i] << '\n';
+  }
+  if (!out) throw std::runtime_error(path + ": cannot write the bed");
+}
+
+std::vector<ParticleSpec> load_bed(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the bed");
+  std::vector<ParticleSpec> bed;
+  ParticleSpec s;
+  while (in >> s.position.x() >> s.position.y() >> s.position.z() >> s.velocity.x() >> s.velocity.y() >>
+         s.velocity.z() >> s.angular_velocity.x() >> s.angular_velocity.y() >> s.angular_velocity.z() >>
+         s.diameter) {
+    bed.push_back(s);
+  }
+  if (bed.empty()) throw std::runtime_error(path + ": no spheres (expected x y z vx vy vz wx wy wz d per line)");
+  return bed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"settled-bed benchmark: particle-steps/s of a static bed with lasting contacts"};
+  std::string scene_path = "data/scenes/zhou2001_base.toml";
+  int steps = 20000, repeats = 3, threads = 1;
+  double settle = 1.0;
+  app.add_option("--scene", scene_path)->capture_default_str();
+  app.add_option("--settle", settle, "simulated seconds of settling before timing")->capture_default_str();
+  app.add_option("--steps", steps)->capture_default_str();
+  app.add_option("--repeats", repeats)->capture_default_str();
+  app.add_option("--threads", threads)->capture_default_str();
+  std::string bed_in, bed_out;
+  app.add_option("--bed", bed_in, "start from this bed file instead of settling");
+  app.add_option("--save-bed", bed_out, "write the settled bed to this file");
+  CLI11_PARSE(app, argc, argv);
+  omp_set_num_threads(threads);
+
+  Scene scene = load_scene(scene_path);
+  for (Wall& w : scene.walls) w.removed_at = std::numeric_limits<double>::infinity();
+  scene.sink_below_height.reset();
+  const auto particles = initial_particles(scene);
+  const double dt = choose_time_step(scene, particles).time_step;
+  if (!bed_in.empty()) {
+    scene.fill.reset();
+    scene.particles = load_bed(bed_in);
+    settle = 0.0;
+  }
+  Simulation settled(scene, bed_in.empty() ? particles : scene.particles, dt);
+  while (settled.time() < settle) settled.advance();
+  if (!bed_out.empty()) save_bed(settled.particles(), bed_out);
+
+  std::cout << "scene " << scene_path << (bed_in.empty() ? "" : ", bed " + bed_in) << ", settled for " << settle << " s: " << settled.particles().size()
+            << " spheres, " << touching(settled.pair_contacts()) << " touching pairs of "
+            << settled.pair_contacts().size() << " candidates, " << touching(settled.wall_contacts())
+            << " wall contacts; dt " << dt << " s; " << steps << " steps, " << threads << " thread(s)\n";
+  std::vector<double> rates;
+  for (int r = 0; r < repeats; ++r) {
+    Simulation sim = settled;
+    const std::uint64_t rebuilds_before = sim.rebuilds();
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) sim.advance();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rates.push_back(double(steps) * double(sim.particles().size()) / seconds);
+    std::cout << "  run " << r + 1 << ": " << std::fixed << std::setprecision(3) << seconds << " s, "
+              << std::setprecision(0) << rates.back() << " particle-steps/s, "
+              << sim.rebuilds() - rebuilds_before << " rebuilds\n";
+  }
+  std::sort(rates.begin(), rates.end());
+  std::cout << "median " << std::fixed << std::setprecision(0) << rates[rates.size() / 2]
+            << " particle-steps/s\n";
+}
