@@ -28,6 +28,19 @@ std::size_t touching(const ContactList& contacts) {
   return std::size_t(std::count_if(contacts.overlap.begin(), contacts.overlap.end(), [](double d) { return d > 0.0; }));
 }
 
+// FNV-1a over the bits of positions, velocities and spins: equal fingerprints, equal states.
+std::uint64_t fingerprint(const ParticleArrays& p) {
+  std::uint64_t hash = 1469598103934665603ull;
+  auto mix = [&](const std::vector<Vec3>& values) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+    for (std::size_t b = 0; b < values.size() * sizeof(Vec3); ++b) hash = (hash ^ bytes[b]) * 1099511628211ull;
+  };
+  mix(p.position);
+  mix(p.velocity);
+  mix(p.angular_velocity);
+  return hash;
+}
+
 void save_bed(const ParticleArrays& p, const std::string& path) {
   std::ofstream out(path);
   out.precision(17);
@@ -96,6 +109,7 @@ int main(int argc, char** argv) {
     for (int k = 0; k < steps; ++k) sim.advance();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rates.push_back(double(steps) * double(sim.particles().size()) / seconds);
+    if (r == 0) std::cout << "  state fingerprint " << std::hex << fingerprint(sim.particles()) << std::dec << "\n";
     std::cout << "  run " << r + 1 << ": " << std::fixed << std::setprecision(3) << seconds << " s, "
               << std::setprecision(0) << rates.back() << " particle-steps/s, "
               << sim.rebuilds() - rebuilds_before << " rebuilds\n";

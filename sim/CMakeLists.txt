@@ -25,4 +25,6 @@ target_link_libraries(sandpile_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
                                    PRIVATE tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
 target_include_directories(sandpile_sim PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(sandpile_sim PRIVATE ${HDF5_C_DEFINITIONS})
-target_compile_options(sandpile_sim PRIVATE -Wall -Wextra)
+# -fno-math-errno (sqrt sets no errno) and -fno-trapping-math (nothing reads FP exception flags)
+# let the batched contact loop vectorise; neither changes a result.
+target_compile_options(sandpile_sim PRIVATE -Wall -Wextra -fno-math-errno -fno-trapping-math)

@@ -1,6 +1,9 @@
 #include "sim/physics/force_computation.hpp"
 
+#include <omp.h>
+
 #include "sim/physics/contact/contact_law.hpp"
+#include "sim/physics/pair_batch.hpp"
 #include "sim/physics/parallel.hpp"
 
 namespace sandpile {
@@ -24,31 +27,45 @@ void clear(ContactList& contacts, std::size_t c, double overlap, bool has_histor
   if (has_history) contacts.tangential_displacement[c].setZero();  // an opened contact forgets
 }
 
+// A candidate farther apart than this squared distance is certainly not touching (the margin
+// covers the rounding of reach * reach); the batch decides every closer one exactly.
+inline bool surely_apart(double squared_distance, double reach) {
+  return squared_distance > reach * reach * (1.0 + 1e-12);
+}
+
+// Distant candidates are settled here, without a square root and, when they were apart at the
+// last step too, without a store; the near ones go through PairBatch in groups.
 template <bool kDamping, bool kTangential, bool kRolling>
 void pair_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs,
                  double time_step) {
-  using Law = ContactLaw<kDamping, kTangential, kRolling>;
   const std::int64_t n = std::int64_t(pairs.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t c = 0; c < n; ++c) {
-    const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
-    const Vec3 delta = p.position[j] - p.position[i];
-    const double distance = delta.norm();
-    const double overlap = p.radius[i] + p.radius[j] - distance;
-    // Coincident centres have no normal; the contact is skipped rather than made NaN.
-    if (overlap <= 0.0 || distance == 0.0) {
-      clear(pairs, c, overlap, kTangential);
-      continue;
+  const int threads = n >= kMinParallelLoop ? omp_get_max_threads() : 1;
+#pragma omp parallel num_threads(threads)
+  {
+    PairBatch batch;
+    // The same contiguous share of contacts per thread as schedule(static).
+    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
+    const std::int64_t begin = n * rank / team, end = n * (rank + 1) / team;
+    for (std::int64_t c = begin; c < end; ++c) {
+      const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
+      const Vec3 delta = p.position[j] - p.position[i];
+      if (surely_apart(delta.squaredNorm(), p.radius[i] + p.radius[j])) {
+        const bool touched = pairs.overlap[c] > 0.0 ||
+                             (kTangential && !pairs.tangential_displacement[c].isZero(0.0));
+        if (touched) clear(pairs, c, 0.0, kTangential);
+        continue;
+      }
+      batch.add(std::uint32_t(c), i, j, p, delta, kTangential ? &pairs.tangential_displacement[c] : nullptr);
+      if (batch.full()) {
+        batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
+        batch.store(pairs, kTangential);
+        batch.count = 0;
+      }
     }
-    const Vec3 normal = delta / distance;
-    const Vec3 relative_velocity = p.velocity[j] - p.velocity[i] -
-                                   p.angular_velocity[j].cross(p.radius[j] * normal) -
-                                   p.angular_velocity[i].cross(p.radius[i] * normal);
-    const ContactKinematics k{normal, overlap, relative_velocity,
-                              p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
-                              p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])};
-    Vec3* history = kTangential ? &pairs.tangential_displacement[c] : nullptr;
-    store(pairs, c, Law::evaluate(params, k, time_step, history), normal, overlap);
+    if (batch.count > 0) {
+      batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
+      batch.store(pairs, kTangential);
+    }
   }
 }
 
