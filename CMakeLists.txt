@@ -10,6 +10,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # -O3 without -ffast-math: the contact laws rely on IEEE behaviour (NaN checks, exact zeros).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# No fused multiply-adds: every operation rounds as written, so results are the same to the bit
+# whatever the vector width (and the batched contact law matches the one-contact law exactly).
+add_compile_options(-ffp-contract=off)
+# AVX2 (x86-64-v3) doubles the width of the batched contact loop (x1.3-1.5 on the settled bed);
+# used when the build machine has it, since the binary is meant to run where it was built.
+option(SANDPILE_AVX2 "build for x86-64-v3 (AVX2, FMA) when the build machine supports it" ON)
+if(SANDPILE_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+  check_cxx_source_runs([[
+    int main() {
+      __builtin_cpu_init();
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 0 : 1;
+    }]] SANDPILE_HAS_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(SANDPILE_HAS_AVX2)
+    add_compile_options(-march=x86-64-v3)
+  endif()
+endif()
 
 # Before any find_package: CGAL's package config declares option(BUILD_TESTING ... OFF), which
 # would otherwise switch the test suite off in a fresh build directory.

@@ -1,6 +1,9 @@
 #include "sim/physics/contact_history.hpp"
 
 #include <algorithm>
+#include <cstdint>
+
+#include "sim/physics/parallel.hpp"
 
 namespace sandpile {
 namespace {
@@ -37,7 +40,9 @@ SavedHistory SavedHistory::of_walls(const ContactList& contacts, const ParticleA
 
 void SavedHistory::restore_pairs(ContactList& contacts, const ParticleArrays& particles) const {
   if (entries_.empty() || contacts.tangential_displacement.empty()) return;
-  for (std::size_t c = 0; c < contacts.size(); ++c) {
+  const std::int64_t n = std::int64_t(contacts.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
+  for (std::int64_t c = 0; c < n; ++c) {
     const std::uint32_t a = particles.id[contacts.particle[c]];
     const std::uint32_t b = particles.id[contacts.other[c]];
     if (const Vec3* d = find(key(std::min(a, b), std::max(a, b)))) {
@@ -48,7 +53,9 @@ void SavedHistory::restore_pairs(ContactList& contacts, const ParticleArrays& pa
 
 void SavedHistory::restore_walls(ContactList& contacts, const ParticleArrays& particles) const {
   if (entries_.empty() || contacts.tangential_displacement.empty()) return;
-  for (std::size_t c = 0; c < contacts.size(); ++c) {
+  const std::int64_t n = std::int64_t(contacts.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
+  for (std::int64_t c = 0; c < n; ++c) {
     if (const Vec3* d = find(key(particles.id[contacts.particle[c]], contacts.other[c]))) {
       contacts.tangential_displacement[c] = *d;
     }

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <cstdint>
 
+#include <omp.h>
+
+#include "sim/physics/parallel.hpp"
+
 namespace sandpile {
 CellGrid::CellGrid(const std::vector<Vec3>& positions, double min_cell_size) {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
@@ -50,13 +54,38 @@ CellIndex sort_by_cell(ParticleArrays& particles, double cell_size, const std::v
   return index;
 }
 
+namespace {
+
+// Runs find(row, i_out, j_out) for every row in parallel, each thread over one contiguous block
+// of rows into its own buffers, then joins the buffers in block order: the list is the one a
+// single thread would build, whatever the thread count.
+template <class Find>
+void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
+  out.clear();
+  const std::int64_t n = std::int64_t(rows);
+  const int threads = n >= kMinParallelLoop ? omp_get_max_threads() : 1;
+  std::vector<std::vector<std::uint32_t>> firsts(threads), seconds(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
+    for (std::int64_t row = n * rank / team; row < n * (rank + 1) / team; ++row) {
+      find(std::uint32_t(row), firsts[rank], seconds[rank]);
+    }
+  }
+  for (int t = 0; t < threads; ++t) {
+    out.particle.insert(out.particle.end(), firsts[t].begin(), firsts[t].end());
+    out.other.insert(out.other.end(), seconds[t].begin(), seconds[t].end());
+  }
+}
+
+}  // namespace
+
 void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs) {
-  pairs.clear();
   const CellGrid& grid = cells.grid;
-  std::vector<std::uint32_t> found;
-  for (std::uint32_t i = 0; i < particles.size(); ++i) {
+  collect_in_row_order(particles.size(), pairs, [&](std::uint32_t i, std::vector<std::uint32_t>& firsts,
+                                                    std::vector<std::uint32_t>& seconds) {
+    const std::size_t first_found = seconds.size();
     const auto c = grid.coordinates(particles.position[i]);
-    found.clear();
     for (std::int64_t dz = -1; dz <= 1; ++dz) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         for (std::int64_t dx = -1; dx <= 1; ++dx) {
@@ -70,34 +99,31 @@ void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cell
           for (std::uint32_t j = std::max(cells.cell_start[k], i + 1); j < cells.cell_start[k + 1]; ++j) {
             const double reach = particles.radius[i] + particles.radius[j] + skin;
             if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach) {
-              found.push_back(j);
+              seconds.push_back(j);
             }
           }
         }
       }
     }
-    std::sort(found.begin(), found.end());  // a fixed order, whatever the cell layout
-    for (std::uint32_t j : found) {
-      pairs.particle.push_back(i);
-      pairs.other.push_back(j);
-    }
-  }
+    std::sort(seconds.begin() + first_found, seconds.end());  // a fixed order, whatever the cell layout
+    firsts.resize(seconds.size(), i);
+  });
 }
 
 void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wall>& walls,
                           double time, double skin, ContactList& wall_contacts) {
-  wall_contacts.clear();
-  for (std::uint32_t p = 0; p < particles.size(); ++p) {
+  collect_in_row_order(particles.size(), wall_contacts, [&](std::uint32_t p, std::vector<std::uint32_t>& firsts,
+                                                            std::vector<std::uint32_t>& seconds) {
     for (std::uint32_t w = 0; w < walls.size(); ++w) {
       if (!is_active(walls[w], time)) continue;
       // Edge cover is ignored here: it can change before the next rebuild.
       const auto touch = closest_point(walls[w], particles.position[p], false);
       if (touch && touch->distance < particles.radius[p] + skin) {
-        wall_contacts.particle.push_back(p);
-        wall_contacts.other.push_back(w);
+        firsts.push_back(p);
+        seconds.push_back(w);
       }
     }
-  }
+  });
 }
 
 }  // namespace sandpile
