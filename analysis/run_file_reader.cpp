@@ -1,103 +1,128 @@
 #include "analysis/run_file_reader.hpp"
 
-#include <hdf5.h>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sim/io/hdf5_handle.hpp"
 #include "sim/scene/scene_parser.hpp"
 
 namespace sandpile {
 namespace {
 
+using namespace hdf5;
+
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
   throw std::runtime_error(file.string() + ": " + what);
 }
+
+// A live or killed run is read in SWMR mode, where HDF5 retries a metadata read whose checksum
+// fails, sleeping twice as long each time: with its default of 100 attempts a damaged file
+// sleeps for ever. 24 attempts wait about 17 ms in all, enough for a read torn by a writer.
+constexpr unsigned kSwmrReadAttempts = 24;
 
 // An open run file, closed on every path out.
 class RunFile {
  public:
   explicit RunFile(const std::filesystem::path& path) : path_(path) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions instead
-    if (!std::filesystem::exists(path)) fail(path, "no such file");
-    id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-    if (id_ < 0) id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (id_ < 0) fail(path, "not an HDF5 file (or not readable)");
-    if (H5Lexists(id_, "particles", H5P_DEFAULT) <= 0) fail(path, "no /particles group: not a sandpile run file");
+    silence_error_printing();
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) fail(path, "no such file");
+    if (std::filesystem::is_directory(path, error)) fail(path, "is a directory, not a run.h5 file");
+    // A finished file opens plainly (no retries at all); one still marked open for writing
+    // (a run going on, or killed) needs SWMR read.
+    hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0) {
+      H5Eclear2(H5E_DEFAULT);
+      Properties access(H5Pcreate(H5P_FILE_ACCESS), "file access properties");
+      check(H5Pset_metadata_read_attempts(access, kSwmrReadAttempts), "bounding SWMR read attempts");
+      id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access);
+    }
+    if (id < 0) {
+      const Error e = error_for("opening");
+      fail(path, e.damaged() ? std::string("damaged: its superblock or root group fails its checksum")
+                             : "not an HDF5 file (or not readable)");
+    }
+    file_ = File(id, "opening");
+    if (!has("particles")) fail(path, "no /particles group: not a sandpile run file");
   }
-  ~RunFile() { H5Fclose(id_); }
-  RunFile(const RunFile&) = delete;
-  RunFile& operator=(const RunFile&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
 
   bool has(const std::string& dataset) const {
     // Walk the path one link at a time: H5Lexists needs every parent to exist.
-    std::string prefix;
     std::size_t start = 0;
     while (true) {
       const std::size_t slash = dataset.find('/', start);
-      prefix = dataset.substr(0, slash);
-      if (H5Lexists(id_, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+      const std::string prefix = dataset.substr(0, slash);
+      const htri_t exists = H5Lexists(file_, prefix.c_str(), H5P_DEFAULT);
+      if (exists < 0) throw error_for("looking up /" + prefix);
+      if (exists == 0) return false;
       if (slash == std::string::npos) return true;
       start = slash + 1;
     }
   }
   std::vector<hsize_t> dims(const std::string& dataset) const {
-    const hid_t set = open(dataset);
-    const hid_t space = H5Dget_space(set);
-    std::vector<hsize_t> d(H5Sget_simple_extent_ndims(space));
-    H5Sget_simple_extent_dims(space, d.data(), nullptr);
-    H5Sclose(space);
-    H5Dclose(set);
+    const Dataset set = open(dataset);
+    const Space space(H5Dget_space(set), "reading the shape of /" + dataset);
+    const int rank = H5Sget_simple_extent_ndims(space);
+    if (rank < 1) throw error_for("reading the shape of /" + dataset);
+    std::vector<hsize_t> d(rank);
+    check(H5Sget_simple_extent_dims(space, d.data(), nullptr), "reading the shape of /" + dataset);
     return d;
   }
-  // Rows [first, first + count) of a dataset whose rows have `row_size` values.
+  // Rows [first, first + count) of a dataset (all of each row).
   template <class T>
   std::vector<T> rows(const std::string& dataset, hid_t type, hsize_t first, hsize_t count) const {
-    const hid_t set = open(dataset);
-    const hid_t space = H5Dget_space(set);
+    const Dataset set = open(dataset);
+    const Space space(H5Dget_space(set), "reading the shape of /" + dataset);
     const int rank = H5Sget_simple_extent_ndims(space);
-    std::vector<hsize_t> d(rank), start(rank, 0), extent;
-    H5Sget_simple_extent_dims(space, d.data(), nullptr);
-    if (first + count > d[0]) fail(path_, dataset + ": rows " + std::to_string(first) + "+" + std::to_string(count) +
-                                              " beyond its " + std::to_string(d[0]));
-    extent = d;
+    if (rank < 1) throw error_for("reading the shape of /" + dataset);
+    std::vector<hsize_t> d(rank), start(rank, 0);
+    check(H5Sget_simple_extent_dims(space, d.data(), nullptr), "reading the shape of /" + dataset);
+    if (first + count > d[0]) {
+      fail(path_, "/" + dataset + ": rows " + std::to_string(first) + "+" + std::to_string(count) + " beyond its " +
+                      std::to_string(d[0]) + " (the file is inconsistent: damaged or cut short)");
+    }
+    std::vector<hsize_t> extent = d;
     start[0] = first;
     extent[0] = count;
     hsize_t values = 1;
     for (hsize_t e : extent) values *= e;
     std::vector<T> out(values);
     if (values > 0) {
-      H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
-      const hid_t memory = H5Screate_simple(rank, extent.data(), nullptr);
-      if (H5Dread(set, type, memory, space, H5P_DEFAULT, out.data()) < 0) fail(path_, "cannot read " + dataset);
-      H5Sclose(memory);
+      check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr),
+            "selecting rows of /" + dataset);
+      const Space memory(H5Screate_simple(rank, extent.data(), nullptr), "a memory dataspace");
+      check(H5Dread(set, type, memory, space, H5P_DEFAULT, out.data()), "reading /" + dataset);
     }
-    H5Sclose(space);
-    H5Dclose(set);
     return out;
   }
   std::string string_attribute(const std::string& object, const std::string& name) const {
-    if (H5Aexists_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0) return "";
-    const hid_t attribute = H5Aopen_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
-    const hid_t type = H5Aget_type(attribute);
+    if (!check_tri(H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT),
+                   "looking up attribute " + name + " of /" + object)) {
+      return "";
+    }
+    const Attribute attribute(H5Aopen_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                              "opening attribute " + name + " of /" + object);
+    const Type type(H5Aget_type(attribute), "reading the type of attribute " + name);
+    if (H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) != 0) {
+      fail(path_, "attribute " + name + " of /" + object + " is not a fixed-length string");
+    }
     std::string value(H5Tget_size(type), '\0');
-    H5Aread(attribute, type, value.data());
-    H5Tclose(type);
-    H5Aclose(attribute);
+    check(H5Aread(attribute, type, value.data()), "reading attribute " + name + " of /" + object);
     value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
     return value;
   }
 
  private:
-  hid_t open(const std::string& dataset) const {
-    const hid_t set = H5Dopen2(id_, dataset.c_str(), H5P_DEFAULT);
-    if (set < 0) fail(path_, "missing dataset /" + dataset);
-    return set;
+  Dataset open(const std::string& dataset) const {
+    if (!has(dataset)) fail(path_, "missing dataset /" + dataset);
+    return Dataset(H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT), "opening /" + dataset);
   }
   std::filesystem::path path_;
-  hid_t id_ = -1;
+  File file_;
 };
 
 Vec3 vec3_at(const std::vector<double>& values, std::size_t row) {
@@ -108,6 +133,7 @@ void read_contacts(const RunFile& file, const std::string& group, hsize_t frame,
   if (!file.has(group + "/first")) return;
   const auto first = file.rows<std::int64_t>(group + "/first", H5T_NATIVE_INT64, frame, 1)[0];
   const auto count = file.rows<std::int64_t>(group + "/count", H5T_NATIVE_INT64, frame, 1)[0];
+  if (first < 0 || count < 0) fail(file.path(), group + ": negative row range in frame " + std::to_string(frame));
   const hsize_t f = hsize_t(first), n = hsize_t(count);
   const auto a = file.rows<std::int64_t>(group + (walls ? "/id" : "/id_a"), H5T_NATIVE_INT64, f, n);
   const auto b = file.rows<std::int64_t>(group + (walls ? "/wall" : "/id_b"), H5T_NATIVE_INT64, f, n);
@@ -131,36 +157,12 @@ void read_contacts(const RunFile& file, const std::string& group, hsize_t frame,
   }
 }
 
-}  // namespace
+std::size_t frame_count(const RunFile& file) { return file.dims("particles/all/position/value")[0]; }
 
-std::size_t count_run_frames(const std::filesystem::path& path) {
-  RunFile file(path);
-  return file.dims("particles/all/position/value")[0];
-}
-
-long frame_index_at_time(const std::filesystem::path& path, double time) {
-  RunFile file(path);
-  const auto n = file.dims("particles/all/position/time")[0];
-  const auto times = file.rows<double>("particles/all/position/time", H5T_NATIVE_DOUBLE, 0, n);
-  if (times.empty()) fail(path, "no frames");
-  long best = 0;
-  for (long k = 1; k < long(times.size()); ++k) {
-    if (std::abs(times[k] - time) < std::abs(times[best] - time)) best = k;
-  }
-  return best;
-}
-
-Frame read_run_frame(const std::filesystem::path& path, long index, bool with_contacts) {
-  RunFile file(path);
-  const auto dims = file.dims("particles/all/position/value");
-  const long frames = long(dims[0]);
-  const long k = index < 0 ? frames + index : index;
-  if (k < 0 || k >= frames) {
-    fail(path, "frame " + std::to_string(index) + " does not exist (the file has " + std::to_string(frames) + " frames)");
-  }
-  const hsize_t f = hsize_t(k), rows = dims[1];
+Frame read_frame(const RunFile& file, hsize_t f, bool with_contacts) {
+  const hsize_t rows = file.dims("particles/all/position/value")[1];
   Frame out;
-  out.source = path.string();
+  out.source = file.path().string();
   out.step = file.rows<std::int64_t>("particles/all/position/step", H5T_NATIVE_INT64, f, 1)[0];
   out.time = file.rows<double>("particles/all/position/time", H5T_NATIVE_DOUBLE, f, 1)[0];
   const auto x = file.rows<double>("particles/all/position/value", H5T_NATIVE_DOUBLE, f, 1);
@@ -168,6 +170,9 @@ Frame read_run_frame(const std::filesystem::path& path, long index, bool with_co
   const auto w = file.rows<double>("particles/all/angular_velocity/value", H5T_NATIVE_DOUBLE, f, 1);
   const auto r = file.rows<double>("particles/all/radius/value", H5T_NATIVE_DOUBLE, f, 1);
   const auto ids = file.rows<std::int64_t>("particles/all/id/value", H5T_NATIVE_INT64, f, 1);
+  if (x.size() != 3 * rows || r.size() != rows || ids.size() != rows || v.size() != x.size() || w.size() != x.size()) {
+    fail(file.path(), "particle arrays of frame " + std::to_string(f) + " disagree in size");
+  }
   for (hsize_t row = 0; row < rows; ++row) {
     if (ids[row] < 0) continue;  // removed by a sink
     out.id.push_back(ids[row]);
@@ -183,8 +188,72 @@ Frame read_run_frame(const std::filesystem::path& path, long index, bool with_co
   return out;
 }
 
+// After frame `bad` failed: the last frame before it that reads whole (every checksum good).
+std::string last_good_frame(const RunFile& file, long bad) {
+  for (long k = bad - 1; k >= 0; --k) {
+    try {
+      const Frame good = read_frame(file, hsize_t(k), true);
+      return "the last good frame is " + std::to_string(k) + " (step " + std::to_string(good.step) +
+             ", t = " + std::to_string(good.time) + " s)";
+    } catch (const std::exception&) {
+    }
+  }
+  return bad > 0 ? "no frame before it reads intact either" : "it is the first frame";
+}
+
+// Runs `read` on `file`, turning an HDF5 failure into one line that says the file is damaged
+// and, for a frame, which is the last good one.
+template <class Read>
+auto guarded(const RunFile& file, long frame, Read read) {
+  try {
+    return read();
+  } catch (const Error& e) {
+    std::string message = (e.damaged() ? "damaged: " : "unreadable: ") + std::string(e.what());
+    if (frame >= 0) message = "frame " + std::to_string(frame) + " is " + message + "; " + last_good_frame(file, frame);
+    else message += " (the file's index of frames cannot be read, so no frame can be vouched for)";
+    fail(file.path(), message);
+  }
+}
+
+}  // namespace
+
+std::size_t count_run_frames(const std::filesystem::path& path) {
+  const RunFile file(path);
+  return guarded(file, -1, [&] { return frame_count(file); });
+}
+
+long frame_index_at_time(const std::filesystem::path& path, double time) {
+  if (!std::isfinite(time)) fail(path, "--time must be a finite number of seconds");
+  const RunFile file(path);
+  const auto times = guarded(file, -1, [&] {
+    return file.rows<double>("particles/all/position/time", H5T_NATIVE_DOUBLE, 0, frame_count(file));
+  });
+  if (times.empty()) fail(path, "no frames");
+  long best = 0;
+  for (long k = 1; k < long(times.size()); ++k) {
+    if (std::abs(times[k] - time) < std::abs(times[best] - time)) best = k;
+  }
+  return best;
+}
+
+Frame read_run_frame(const std::filesystem::path& path, long index, bool with_contacts) {
+  const RunFile file(path);
+  const long frames = long(guarded(file, -1, [&] { return frame_count(file); }));
+  const long k = index < 0 ? frames + index : index;
+  if (k < 0 || k >= frames) {
+    fail(path, "frame " + std::to_string(index) + " does not exist (the file has " + std::to_string(frames) + " frames)");
+  }
+  return guarded(file, k, [&] { return read_frame(file, hsize_t(k), with_contacts); });
+}
+
+bool run_has_contacts(const std::filesystem::path& path) {
+  const RunFile file(path);
+  return guarded(file, -1, [&] { return file.has("contacts/particle_particle/first"); });
+}
+
 std::optional<Scene> read_run_scene(const std::filesystem::path& path) {
-  const std::string text = RunFile(path).string_attribute("parameters", "scene_toml");
+  const RunFile file(path);
+  const std::string text = guarded(file, -1, [&] { return file.string_attribute("parameters", "scene_toml"); });
   if (text.empty()) return std::nullopt;
   return parse_scene(text, path.string() + " (stored scene)");
 }

@@ -7,7 +7,7 @@
 #include "analysis/repose_angle.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
-#include "sim/io/json_writer.hpp"
+#include <nlohmann/json.hpp>
 
 namespace sandpile::cli {
 namespace {
@@ -21,26 +21,33 @@ struct AngleArguments {
   std::string out;
 };
 
-JsonObject side_json(const SideFit& s) {
-  JsonObject j;
-  j.add("ok", s.ok);
-  if (!s.ok) return j.add("problem", s.problem).add("points", s.points);
-  return j.add("angle_degrees", s.angle_degrees)
-      .add("angle_error_degrees", s.angle_error_degrees)
-      .add("slope", s.slope)
-      .add("slope_error", s.slope_error)
-      .add("intercept_m", s.intercept)
-      .add("r_squared", s.r_squared)
-      .add("points", s.points);
+using Json = nlohmann::ordered_json;
+
+Json side_json(const SideFit& s) {
+  if (!s.ok) return Json{{"ok", s.ok}, {"problem", s.problem}, {"points", s.points}};
+  return Json{{"ok", s.ok},
+              {"angle_degrees", s.angle_degrees},
+              {"angle_error_degrees", s.angle_error_degrees},
+              {"slope", s.slope},
+              {"slope_error", s.slope_error},
+              {"intercept_m", s.intercept},
+              {"r_squared", s.r_squared},
+              {"points", s.points}};
 }
 
-JsonObject angle_json(const AngleResult& r) {
-  JsonObject j;
-  j.add("ok", r.ok).add("sides_used", r.sides_used);
-  if (r.ok) j.add("angle_degrees", r.angle_degrees).add("angle_error_degrees", r.angle_error_degrees);
-  else j.add_null("angle_degrees");
-  if (!r.problem.empty()) j.add("problem", r.problem);
-  return j.add("window", r.window.describe()).add("left", side_json(r.left)).add("right", side_json(r.right));
+Json angle_json(const AngleResult& r) {
+  Json j{{"ok", r.ok}, {"sides_used", r.sides_used}};
+  if (r.ok) {
+    j["angle_degrees"] = r.angle_degrees;
+    j["angle_error_degrees"] = r.angle_error_degrees;
+  } else {
+    j["angle_degrees"] = nullptr;
+  }
+  if (!r.problem.empty()) j["problem"] = r.problem;
+  j["window"] = r.window.describe();
+  j["left"] = side_json(r.left);
+  j["right"] = side_json(r.right);
+  return j;
 }
 
 FitWindow chosen_window(const AngleArguments& a, double diameter) {
@@ -98,33 +105,29 @@ void add_angle_commands(CLI::App& app) {
       // The second method, side by side: every exposed surface sphere of a CGAL alpha shape.
       const SurfaceProfile exposed = alpha_shape_profile(frame, plate, args->alpha_probe * d);
       const AngleResult alpha_result = repose_angle(exposed, window);
-      std::vector<JsonObject> sensitivity;
+      Json sensitivity = Json::array();
       double lowest = 1e300, highest = -1e300;
       for (const SensitivityEntry& e : window_sensitivity(profile)) {
         if (e.result.ok) {
           lowest = std::min(lowest, e.result.angle_degrees);
           highest = std::max(highest, e.result.angle_degrees);
         }
-        JsonObject s;
-        s.add("lower_fraction", e.window.lower).add("upper_fraction", e.window.upper);
-        if (e.result.ok) s.add("angle_degrees", e.result.angle_degrees);
-        else s.add_null("angle_degrees");
-        sensitivity.push_back(s);
+        sensitivity.push_back({{"lower_fraction", e.window.lower}, {"upper_fraction", e.window.upper},
+                               {"angle_degrees", e.result.ok ? Json(e.result.angle_degrees) : Json(nullptr)}});
       }
-      JsonObject j;
-      JsonObject plate_json;
-      plate_json.add("x_min_m", plate.x_min).add("x_max_m", plate.x_max).add("top_m", plate.top);
-      j.add("input", args->source.input()).add("time", frame.time).add("step", (long long)frame.step)
-          .add("plate", plate_json)
-          .add("diameter_m", d).add("bin_width_m", profile.bin_width)
-          .add("heap_particles", profile.heap_particles).add("heap_height_m", profile.heap_height)
-          .add("method", "highest sphere top per bin")
-          .add("result", angle_json(result))
-          .add("alpha_shape_result", angle_json(alpha_result).add("exposed_spheres", exposed.left.size() + exposed.right.size())
-                                                          .add("probe_radius_m", args->alpha_probe * d))
-          .add("window_sensitivity", sensitivity);
-      if (lowest <= highest) j.add("sensitivity_range_degrees", highest - lowest);
-      write_output(args->out, j.str() + "\n");
+      Json alpha_json = angle_json(alpha_result);
+      alpha_json["exposed_spheres"] = exposed.left.size() + exposed.right.size();
+      alpha_json["probe_radius_m"] = args->alpha_probe * d;
+      Json j{{"input", args->source.input()}, {"time", frame.time}, {"step", frame.step},
+             {"plate", {{"x_min_m", plate.x_min}, {"x_max_m", plate.x_max}, {"top_m", plate.top}}},
+             {"diameter_m", d}, {"bin_width_m", profile.bin_width},
+             {"heap_particles", profile.heap_particles}, {"heap_height_m", profile.heap_height},
+             {"method", "highest sphere top per bin"},
+             {"result", angle_json(result)},
+             {"alpha_shape_result", alpha_json},
+             {"window_sensitivity", sensitivity}};
+      if (lowest <= highest) j["sensitivity_range_degrees"] = highest - lowest;
+      write_output(args->out, j.dump(2) + "\n");
     });
   });
 

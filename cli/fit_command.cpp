@@ -4,7 +4,7 @@
 
 #include "analysis/thickness_fit.hpp"
 #include "cli/commands.hpp"
-#include "sim/io/json_writer.hpp"
+#include <nlohmann/json.hpp>
 
 namespace sandpile::cli {
 
@@ -17,19 +17,19 @@ void add_fit_command(CLI::App& app) {
     run_reporting_errors([&] {
       const auto points = read_thickness_csv(*input);
       const ThicknessFit f = fit_thickness_law(points);
-      std::vector<JsonObject> linearised;
+      nlohmann::ordered_json linearised = nlohmann::ordered_json::array();
       for (std::size_t i = 0; i < points.size(); ++i) {
-        JsonObject row;
-        row.add("w", points[i].thickness).add("relative_excess", f.relative_excess[i]);
+        nlohmann::ordered_json row;
+        row["w"] = points[i].thickness;
+        row["relative_excess"] = f.relative_excess[i];
         linearised.push_back(row);
       }
-      JsonObject j;
-      j.add("theta_0", f.theta_0).add("theta_0_error", f.theta_0_error)
-          .add("alpha", f.alpha).add("alpha_error", f.alpha_error)
-          .add("k", f.k).add("k_error", f.k_error)
-          .add("chi_squared", f.chi_squared).add("degrees_of_freedom", f.degrees_of_freedom)
-          .add("iterations", f.iterations).add("linearised", linearised);
-      std::cout << j.str() << "\n";
+      const nlohmann::ordered_json j{{"theta_0", f.theta_0}, {"theta_0_error", f.theta_0_error},
+                                     {"alpha", f.alpha}, {"alpha_error", f.alpha_error},
+                                     {"k", f.k}, {"k_error", f.k_error},
+                                     {"chi_squared", f.chi_squared}, {"degrees_of_freedom", f.degrees_of_freedom},
+                                     {"iterations", f.iterations}, {"linearised", linearised}};
+      std::cout << j.dump(2) << "\n";
     });
   });
 }

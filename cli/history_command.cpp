@@ -8,7 +8,7 @@
 #include "analysis/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
-#include "sim/io/json_writer.hpp"
+#include <nlohmann/json.hpp>
 
 namespace sandpile::cli {
 namespace {
@@ -53,6 +53,10 @@ void add_history_command(CLI::App& app) {
       if (!run_file && args->source.contact_files.empty()) {
         throw std::runtime_error(input + ": F_t and M need contact forces: give --contacts (and --wall-contacts)");
       }
+      if (run_file && !run_has_contacts(input)) {
+        throw std::runtime_error(input + ": written with [output] contacts = false, so it holds no contact forces: "
+                                 "F_t and M cannot be computed (run the scene again with contacts = true)");
+      }
       if (!run_file && !args->rolling_friction) throw std::runtime_error(input + ": give --rolling-friction (mu_r in m) for M");
       const double gravity = scene ? scene->gravity.norm() : args->gravity;
       const PlateGeometry plate = args->source.plate_geometry();
@@ -69,11 +73,12 @@ void add_history_command(CLI::App& app) {
       if (args->out.empty()) std::cout << csv.str();
       else if (!(std::ofstream(args->out) << csv.str())) throw std::runtime_error(args->out + ": cannot write");
       if (!args->final_json.empty()) {
-        JsonObject j;
-        j.add("input", input).add("time", last.time).add("particles_on_plate", last.particles)
-            .add("tangential_force_Ft", last.tangential_force).add("rolling_torque_M_per_s2", last.rolling_torque)
-            .add("rolling_torque_over_mgd", last.rolling_torque_normalised).add("kinetic_energy_J", last.kinetic_energy);
-        if (!(std::ofstream(args->final_json) << j.str() << "\n")) throw std::runtime_error(args->final_json + ": cannot write");
+        const nlohmann::ordered_json j{{"input", input}, {"time", last.time}, {"particles_on_plate", last.particles},
+                                       {"tangential_force_Ft", last.tangential_force},
+                                       {"rolling_torque_M_per_s2", last.rolling_torque},
+                                       {"rolling_torque_over_mgd", last.rolling_torque_normalised},
+                                       {"kinetic_energy_J", last.kinetic_energy}};
+        if (!(std::ofstream(args->final_json) << j.dump(2) << "\n")) throw std::runtime_error(args->final_json + ": cannot write");
       }
     });
   });

@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "cli/commands.hpp"
@@ -18,6 +19,9 @@ struct RunArguments {
   std::string out;  // default: out/<scene file name without extension>, created
   int threads = 1;
   double progress = 5.0;
+  bool force = false;
+  std::string resume;  // a run directory to continue
+  std::optional<double> checkpoint_every;
 };
 
 // No --out: out/<scene name>, ours to create. A named directory may lack only its last level;
@@ -31,6 +35,22 @@ void prepare_output_directory(RunArguments& args) {
     std::filesystem::create_directory(out);
   }
   args.out = out.string();
+}
+
+void report(const RunSummary& s, const std::string& out) {
+  if (s.interrupted_by_signal != 0) {
+    std::cout << "interrupted by signal " << s.interrupted_by_signal << " at t = " << s.simulated_time
+              << " s (step " << s.steps << "): checkpoint written; continue with: sandpile run --resume " << out
+              << "\n";
+    set_exit_code(128 + s.interrupted_by_signal);
+    return;
+  }
+  std::cout << "done: " << s.steps << " steps, " << s.simulated_time << " s simulated in " << s.wall_seconds
+            << " s wall (" << s.particle_steps_per_second << " particle-steps/s)\n"
+            << "particles on the plate: " << s.particles_on_plate << " of " << s.initial_particles << "; "
+            << (s.at_rest ? "at rest since t = " + std::to_string(*s.rest_time) + " s"
+                          : std::string("not at rest at the end time"))
+            << "\nwrote " << out << "/run.h5 (" << s.frames << " frames) and " << out << "/summary.json\n";
 }
 
 }  // namespace
@@ -53,25 +73,40 @@ void run_reporting_errors(const std::function<void()>& work) {
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* run = app.add_subcommand("run", "simulate a scene, writing OUT/run.h5 and OUT/summary.json");
-  run->add_option("scene", args->scene, "scene file (TOML, see docs/SCENE.md)")->required();
+  run->add_option("scene", args->scene, "scene file (TOML, see docs/SCENE.md)");
   run->add_option("--out", args->out,
                   "output directory; its parent must exist (default: out/SCENE_NAME, created)");
   run->add_option("--threads", args->threads, "OpenMP threads")->check(CLI::Range(1, 1024))->capture_default_str();
   run->add_option("--progress", args->progress, "seconds of wall time between progress lines (0: none)")
       ->capture_default_str();
+  run->add_flag("--force", args->force, "overwrite an existing OUT/run.h5");
+  run->add_option("--resume", args->resume,
+                  "continue the interrupted run in this directory from its checkpoint (no SCENE)");
+  run->add_option("--checkpoint-every", args->checkpoint_every,
+                  "simulated seconds between checkpoints (default: the scene's checkpoint_interval, else its "
+                  "output interval; 0: none)")
+      ->check(CLI::NonNegativeNumber);
   run->callback([args] {
     run_reporting_errors([&] {
+      RunOptions options;
+      options.threads = args->threads;
+      options.progress_every_seconds = args->progress;
+      options.force = args->force;
+      options.checkpoint_interval = args->checkpoint_every;
+      options.stop_on_signals = true;
+      if (!args->resume.empty()) {
+        if (!args->scene.empty() || !args->out.empty()) {
+          throw std::runtime_error("--resume DIR continues the run in DIR with its stored scene: give no SCENE or --out");
+        }
+        options.out_dir = args->resume;
+        report(resume_run(options, std::cout), args->resume);
+        return;
+      }
+      if (args->scene.empty()) throw std::runtime_error("run: give a SCENE file (or --resume DIR)");
       const Scene scene = load_scene(args->scene);
       prepare_output_directory(*args);
-      const RunSummary s = run_scene(scene, RunOptions{args->out, args->threads, args->progress}, std::cout);
-      std::cout << "done: " << s.steps << " steps, " << s.simulated_time << " s simulated in "
-                << s.wall_seconds << " s wall (" << s.particle_steps_per_second
-                << " particle-steps/s)\n"
-                << "particles on the plate: " << s.particles_on_plate << " of " << s.initial_particles
-                << "; " << (s.at_rest ? "at rest since t = " + std::to_string(*s.rest_time) + " s"
-                                      : std::string("not at rest at the end time"))
-                << "\nwrote " << args->out << "/run.h5 (" << s.frames << " frames) and "
-                << args->out << "/summary.json\n";
+      options.out_dir = args->out;
+      report(run_scene(scene, options, std::cout), args->out);
     });
   });
 }

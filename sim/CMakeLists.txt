@@ -4,6 +4,9 @@ add_library(sandpile_sim
   observables.cpp
   run_driver.cpp
   simulation.cpp
+  simulation_state.cpp
+  io/checkpoint.cpp
+  io/output_directory.cpp
   io/run_summary.cpp
   io/snapshot_writer.cpp
   physics/contact_history.cpp
@@ -22,7 +25,7 @@ add_library(sandpile_sim
 )
 target_include_directories(sandpile_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-                                   PRIVATE tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
+                                   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
 target_include_directories(sandpile_sim PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(sandpile_sim PRIVATE ${HDF5_C_DEFINITIONS})
 target_compile_options(sandpile_sim PRIVATE -Wall -Wextra)

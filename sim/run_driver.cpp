@@ -2,19 +2,22 @@
 
 #include <omp.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <fstream>
+#include <csignal>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/observables.hpp"
-#include "sim/scene/random_fill.hpp"
-#include "sim/simulation.hpp"
+#include "sim/io/checkpoint.hpp"
 #include "sim/io/snapshot_writer.hpp"
+#include "sim/observables.hpp"
 #include "sim/physics/time_step.hpp"
+#include "sim/scene/random_fill.hpp"
+#include "sim/scene/scene_parser.hpp"
+#include "sim/simulation.hpp"
 
 namespace sandpile {
 namespace {
@@ -29,7 +32,7 @@ double seconds_since(Clock::time_point start) {
 // checked every millisecond of simulated time from rest_check_from on.
 class RestDetector {
  public:
-  explicit RestDetector(const Scene& scene) : scene_(scene) {}
+  RestDetector(const Scene& scene, std::optional<double> since) : scene_(scene), since_(since) {}
   bool enabled() const { return scene_.at_rest_speed > 0.0; }
   // Returns true once rest has lasted at_rest_duration.
   bool update(double time, double max_watched_speed) {
@@ -48,69 +51,105 @@ class RestDetector {
   std::optional<double> since_;
 };
 
-}  // namespace
+// SIGINT/SIGTERM only raise this flag; the loop checkpoints and stops between steps.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void request_stop(int signal) { stop_signal = signal; }
 
-void require_writable_directory(const std::filesystem::path& dir) {
-  std::error_code error;
-  if (!std::filesystem::is_directory(dir, error)) {
-    throw std::runtime_error(dir.string() + ": output directory does not exist (create it first, "
-                             "e.g. mkdir -p " + dir.string() + ")");
+class StopOnSignals {
+ public:
+  explicit StopOnSignals(bool enabled) : enabled_(enabled) {
+    if (!enabled_) return;
+    stop_signal = 0;
+    previous_int_ = std::signal(SIGINT, request_stop);
+    previous_term_ = std::signal(SIGTERM, request_stop);
   }
-  const auto probe = dir / ".sandpile-write-test";
-  {
-    std::ofstream out(probe);
-    if (!out) throw std::runtime_error(dir.string() + ": output directory is not writable");
+  ~StopOnSignals() {
+    if (!enabled_) return;
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
   }
-  std::filesystem::remove(probe, error);
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  bool enabled_;
+  void (*previous_int_)(int) = SIG_DFL;
+  void (*previous_term_)(int) = SIG_DFL;
+};
+
+void set_threads(int threads, std::ostream& log) {
+  const int cores = omp_get_num_procs();
+  if (threads > cores) {
+    log << "warning: --threads " << threads << " exceeds the " << cores
+        << " cores available; threads beyond the core count only slow the run down\n";
+  }
+  omp_set_num_threads(threads);
 }
 
-RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {
-  require_writable_directory(options.out_dir);
-  omp_set_num_threads(options.threads);
-  for (const std::string& w : scene.warnings) log << "warning: " << w << "\n";
+void remove_if_there(const std::filesystem::path& file) {
+  std::error_code error;
+  std::filesystem::remove(file, error);
+  if (error) throw std::runtime_error(file.string() + ": cannot remove the stale file: " + error.message());
+}
 
-  const std::vector<ParticleSpec> particles = initial_particles(scene);
-  const TimeStepChoice dt = choose_time_step(scene, particles);
-  Simulation sim(scene, particles, dt.time_step);
+// Sampling times are counted in steps so they do not drift with rounding.
+std::uint64_t steps_for(double seconds, double time_step) {
+  return std::max<std::uint64_t>(1, std::uint64_t(std::llround(seconds / time_step)));
+}
 
-  log << "scene: " << scene.source_path << "\n"
-      << "particles: " << sim.particles().size() << ", threads: " << options.threads << "\n"
-      << "effects: " << sim.effects().describe() << "\n"
-      << "time step: " << dt.time_step << " s (" << dt.explanation << ")\n";
-
-  SnapshotWriter writer(options.out_dir / "run.h5", sim, dt.explanation, scene.output_contacts);
-  RestDetector rest(scene);
+// One session of the time loop, fresh or resumed; everything it keeps across a checkpoint is
+// in the simulation, the writer and `loop`.
+RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer, RunLoopState loop,
+                    const RunOptions& options, std::ostream& log) {
+  const OutputFiles files{options.out_dir};
+  const StopOnSignals signals(options.stop_on_signals);
+  const double dt = sim.time_step();
+  RestDetector rest(scene, loop.rest_since);
   const double check_every = 1e-3;
-  // Sampling times are counted in steps so they do not drift with rounding.
-  auto steps_for = [&](double seconds) {
-    return std::max<std::uint64_t>(1, std::uint64_t(std::llround(seconds / dt.time_step)));
-  };
-  const std::uint64_t frame_every = steps_for(scene.output_interval);
-  const std::uint64_t observe_every = steps_for(scene.observables_interval);
-  const std::uint64_t rest_every = steps_for(check_every);
-  const std::uint64_t last_step = std::uint64_t(std::ceil(scene.end_time / dt.time_step - 1e-9));
+  const std::uint64_t frame_every = steps_for(scene.output_interval, dt);
+  const std::uint64_t observe_every = steps_for(scene.observables_interval, dt);
+  const std::uint64_t rest_every = steps_for(check_every, dt);
+  const double checkpoint_seconds =
+      options.checkpoint_interval.value_or(scene.checkpoint_interval.value_or(scene.output_interval));
+  const std::uint64_t checkpoint_every = checkpoint_seconds > 0.0 ? steps_for(checkpoint_seconds, dt) : 0;
+  const std::uint64_t last_step = std::uint64_t(std::ceil(scene.end_time / dt - 1e-9));
 
-  writer.write_frame(sim);
-  writer.write_observables(sim, observe(sim));
   const auto start = Clock::now();
+  const std::uint64_t session_first_step = sim.step();
+  auto save = [&] {
+    loop.rest_since = rest.since();
+    loop.written = writer.counts();
+    Checkpoint k{scene.source_text, scene.source_path, sim.export_state(), loop};
+    k.loop.wall_seconds = loop.wall_seconds + seconds_since(start);  // earlier sessions and this one
+    write_checkpoint(files.checkpoint(), k);
+  };
+  if (sim.step() == 0 && checkpoint_every > 0) save();  // a run killed at any moment can resume
+
   auto last_progress = start;
   bool at_rest = false;
-  std::uint64_t particle_steps = 0;
+  int interrupted_by = 0;
   while (sim.step() < last_step && !at_rest) {
+    if (stop_signal != 0) {
+      interrupted_by = stop_signal;
+      save();
+      break;
+    }
     sim.advance();
-    particle_steps += sim.particles().size();
+    loop.particle_steps += sim.particles().size();
     const std::uint64_t s = sim.step();
     if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));
     if (s % observe_every == 0) writer.write_observables(sim, observe(sim));
     // A periodic frame this close to the end would nearly repeat the final one.
     if (s % frame_every == 0 && s + frame_every / 2 < last_step && !at_rest) writer.write_frame(sim);
+    // Not once at rest: the loop ends there, and a resumed run would not know it had.
+    if (checkpoint_every > 0 && s % checkpoint_every == 0 && !at_rest && s < last_step) save();
     if (options.progress_every_seconds > 0.0 &&
         std::chrono::duration<double>(Clock::now() - last_progress).count() >=
             options.progress_every_seconds) {
       last_progress = Clock::now();
       const double elapsed = seconds_since(start);
       const Observables o = observe(sim);
-      const double rate = double(s) / elapsed;
+      const double rate = double(s - session_first_step) / elapsed;
       std::ostringstream line;  // its own stream, so the log's number format is untouched
       line << std::fixed << std::setprecision(3) << "t = " << sim.time() << " s  steps/s = "
            << std::setprecision(0) << rate << "  particles = " << o.particle_count
@@ -121,30 +160,124 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
       log.flush();
     }
   }
-  writer.write_frame(sim);
-  const Observables final_state = observe(sim);
-  writer.write_observables(sim, final_state);
 
   RunSummary summary;
   summary.scene_path = scene.source_path;
   summary.effects = sim.effects().describe();
-  summary.time_step_choice = dt.explanation;
+  summary.time_step_choice = loop.time_step_choice;
   summary.threads = options.threads;
   summary.steps = sim.step();
   summary.rebuilds = sim.rebuilds();
-  summary.time_step = dt.time_step;
+  summary.time_step = dt;
   summary.simulated_time = sim.time();
-  summary.wall_seconds = seconds_since(start);
-  summary.particle_steps_per_second = double(particle_steps) / std::max(summary.wall_seconds, 1e-9);
+  summary.wall_seconds = loop.wall_seconds + seconds_since(start);
+  summary.particle_steps_per_second = double(loop.particle_steps) / std::max(summary.wall_seconds, 1e-9);
   summary.initial_particles = sim.initial_count();
   summary.final_particles = sim.particles().size();
+  if (session_first_step > 0) summary.resumed_from_step = session_first_step;
+  if (interrupted_by != 0) {
+    writer.close();
+    summary.frames = writer.frames();
+    summary.interrupted_by_signal = interrupted_by;
+    return summary;
+  }
+
+  writer.write_frame(sim);
+  const Observables final_state = observe(sim);
+  writer.write_observables(sim, final_state);
+  writer.close();
   summary.particles_on_plate = final_state.particles_above_plate;
   summary.frames = writer.frames();
   summary.at_rest = at_rest;
   if (at_rest) summary.rest_time = rest.since();
   summary.final_kinetic_energy = final_state.kinetic_energy();
-  write_summary_json(summary, options.out_dir / "summary.json");
+  write_summary_json(summary, files.summary());
+  remove_if_there(files.checkpoint());  // the run is complete: nothing left to resume
   return summary;
+}
+
+void print_header(const Scene& scene, const Simulation& sim, int threads, const std::string& dt_choice,
+                  std::ostream& log) {
+  log << "scene: " << scene.source_path << "\n"
+      << "particles: " << sim.particles().size() << ", threads: " << threads << "\n"
+      << "effects: " << sim.effects().describe() << "\n"
+      << "time step: " << sim.time_step() << " s (" << dt_choice << ")\n";
+}
+
+}  // namespace
+
+RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {
+  require_writable_directory(options.out_dir);
+  const OutputLock lock(options.out_dir);
+  const OutputFiles files{options.out_dir};
+  std::error_code error;
+  if (std::filesystem::exists(files.run(), error) && !options.force) {
+    throw std::runtime_error(files.run().string() + " already exists: give --force to overwrite it, --resume to "
+                             "continue an interrupted run, or another --out");
+  }
+  // Whatever an earlier run left here is not this run's: a failed run must not leave its partial
+  // run.h5 beside an old summary.
+  for (const auto& stale : {files.summary(), files.checkpoint(), files.run()}) remove_if_there(stale);
+  set_threads(options.threads, log);
+  for (const std::string& w : scene.warnings) log << "warning: " << w << "\n";
+
+  const std::vector<ParticleSpec> particles = initial_particles(scene);
+  const TimeStepChoice dt = choose_time_step(scene, particles);
+  Simulation sim(scene, particles, dt.time_step);
+  print_header(scene, sim, options.threads, dt.explanation, log);
+
+  SnapshotWriter writer(files.run(), sim, dt.explanation, scene.output_contacts);
+  writer.write_frame(sim);
+  writer.write_observables(sim, observe(sim));
+  RunLoopState loop;
+  loop.time_step_choice = dt.explanation;
+  loop.threads = options.threads;
+  return run_loop(scene, sim, writer, loop, options, log);
+}
+
+RunSummary resume_run(const RunOptions& options, std::ostream& log) {
+  require_writable_directory(options.out_dir);
+  const OutputLock lock(options.out_dir);
+  const OutputFiles files{options.out_dir};
+  std::error_code error;
+  if (!std::filesystem::exists(files.checkpoint(), error)) {
+    if (std::filesystem::exists(files.summary(), error)) {
+      throw std::runtime_error(options.out_dir.string() + ": the run there finished (summary.json); nothing to resume");
+    }
+    throw std::runtime_error(files.checkpoint().string() + ": no checkpoint to resume from (the run stopped before "
+                             "its first one, or checkpoints were off): start it again with --force");
+  }
+  if (!std::filesystem::exists(files.run(), error)) {
+    throw std::runtime_error(files.run().string() + ": missing, so the checkpoint has no frames to continue");
+  }
+  const Checkpoint checkpoint = read_checkpoint(files.checkpoint());
+  Scene scene = parse_scene(checkpoint.scene_toml, checkpoint.scene_path);
+  remove_if_there(files.summary());
+  set_threads(options.threads, log);
+  if (options.threads != checkpoint.loop.threads) {
+    log << "warning: the run was started with --threads " << checkpoint.loop.threads
+        << "; bit-identical continuation is promised for the same thread count\n";
+  }
+
+  // Any particles of the right size build the simulation; the checkpoint's state then replaces them.
+  const SimulationState& state = checkpoint.simulation;
+  std::vector<ParticleSpec> particles;
+  for (std::size_t i = 0; i < state.particles.size(); ++i) {
+    particles.push_back(ParticleSpec{state.particles.position[i], state.particles.velocity[i],
+                                     state.particles.angular_velocity[i], 2.0 * state.particles.radius[i]});
+  }
+  Simulation sim(scene, particles, state.time_step);
+  try {
+    sim.import_state(state);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(files.checkpoint().string() + ": " + e.what());
+  }
+  print_header(scene, sim, options.threads, checkpoint.loop.time_step_choice, log);
+  log << "resuming at step " << sim.step() << ", t = " << sim.time() << " s (" << checkpoint.loop.written.frames
+      << " frames kept)\n";
+
+  SnapshotWriter writer(files.run(), checkpoint.loop.written, scene.output_contacts);
+  return run_loop(scene, sim, writer, checkpoint.loop, options, log);
 }
 
 }  // namespace sandpile

@@ -14,6 +14,20 @@
 
 namespace sandpile {
 
+// Everything a run needs to continue bit for bit (a checkpoint): rows in their current order,
+// the Verlet lists with their history and last results, and the rebuild bookkeeping. Filled by
+// Simulation::export_state and taken back by import_state (sim/simulation_state.cpp).
+struct SimulationState {
+  double time = 0.0, time_step = 0.0;
+  std::uint64_t step = 0, rebuilds = 0;
+  std::size_t initial_count = 0;
+  bool rebuild_requested = false;
+  ParticleArrays particles;
+  ContactList pairs, wall_contacts;
+  std::vector<Vec3> positions_at_rebuild;
+  std::vector<std::uint8_t> wall_removed;  // per scene wall: 1 once it is gone (gates opened)
+};
+
 class Simulation {
  public:
   // `particles` are the initial spheres (initial_particles(scene)); ids follow their order.
@@ -35,6 +49,10 @@ class Simulation {
   const std::vector<Wall>& walls() const { return walls_; }
   const ContactParameters& particle_particle() const { return particle_particle_; }
   const ContactParameters& particle_wall() const { return particle_wall_; }
+
+  SimulationState export_state() const;
+  // Replaces the whole state; throws std::runtime_error if it does not fit this scene.
+  void import_state(const SimulationState& state);
 
   // For tests and experiments that set up a state by hand (rows are current rows).
   ParticleArrays& mutable_particles() { return particles_; }

@@ -69,3 +69,8 @@ add_test(NAME vtk_of_liggghts_dumps
          COMMAND sandpile vtk ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
                  --liggghts-contacts pos,id,force_normal,force_tangential --out ${CMAKE_CURRENT_BINARY_DIR}/liggghts_vtk)
 set_tests_properties(vtk_of_liggghts_dumps PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "wrote 1 frames")
+
+# Output safety and restart (issue 10): tools and checks run through the command line.
+add_executable(h5_identical h5_identical.cpp)
+target_link_libraries(h5_identical PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(h5_identical PRIVATE ${HDF5_C_INCLUDE_DIRS})

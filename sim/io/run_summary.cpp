@@ -3,33 +3,45 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "sim/io/json_writer.hpp"
+#include <nlohmann/json.hpp>
 
 namespace sandpile {
 
 void write_summary_json(const RunSummary& s, const std::filesystem::path& path) {
-  JsonObject j;
-  j.add("scene", s.scene_path)
-      .add("effects", s.effects)
-      .add("threads", s.threads)
-      .add("time_step", s.time_step)
-      .add("time_step_choice", s.time_step_choice)
-      .add("steps", (unsigned long long)s.steps)
-      .add("neighbor_rebuilds", (unsigned long long)s.rebuilds)
-      .add("simulated_time", s.simulated_time)
-      .add("wall_seconds", s.wall_seconds)
-      .add("particle_steps_per_second", s.particle_steps_per_second)
-      .add("initial_particles", s.initial_particles)
-      .add("final_particles", s.final_particles)
-      .add("particles_on_plate", s.particles_on_plate)
-      .add("frames", s.frames)
-      .add("final_kinetic_energy", s.final_kinetic_energy)
-      .add("at_rest", s.at_rest);
-  if (s.rest_time) j.add("rest_time", *s.rest_time);
-  else j.add_null("rest_time");
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path.string() + ": cannot write the run summary");
-  out << j.str() << "\n";
+  nlohmann::ordered_json j;
+  j["scene"] = s.scene_path;
+  j["effects"] = s.effects;
+  j["threads"] = s.threads;
+  j["time_step"] = s.time_step;
+  j["time_step_choice"] = s.time_step_choice;
+  j["steps"] = s.steps;
+  j["neighbor_rebuilds"] = s.rebuilds;
+  j["simulated_time"] = s.simulated_time;
+  j["wall_seconds"] = s.wall_seconds;
+  j["particle_steps_per_second"] = s.particle_steps_per_second;
+  j["initial_particles"] = s.initial_particles;
+  j["final_particles"] = s.final_particles;
+  j["particles_on_plate"] = s.particles_on_plate;
+  j["frames"] = s.frames;
+  j["final_kinetic_energy"] = s.final_kinetic_energy;
+  j["at_rest"] = s.at_rest;
+  j["rest_time"] = s.rest_time ? nlohmann::ordered_json(*s.rest_time) : nlohmann::ordered_json(nullptr);
+  if (s.resumed_from_step) j["resumed_from_step"] = *s.resumed_from_step;
+  // Written beside and renamed over: a reader never sees half a summary.
+  const std::filesystem::path partial = path.string() + ".partial";
+  {
+    std::ofstream out(partial);
+    out << j.dump(2) << "\n";
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(partial, ignored);
+      throw std::runtime_error(path.string() + ": cannot write the run summary (disk full?)");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(partial, path, error);
+  if (error) throw std::runtime_error(path.string() + ": cannot write the run summary: " + error.message());
 }
 
 }  // namespace sandpile

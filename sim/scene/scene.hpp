@@ -63,6 +63,7 @@ struct Scene {
   double output_interval = 0.0;         // seconds between snapshots
   double observables_interval = 0.0;    // seconds between observable samples
   bool output_contacts = true;
+  std::optional<double> checkpoint_interval;  // s between checkpoints; default: output_interval
 
   std::vector<std::string> warnings;    // accepted but worth telling (e.g. nu >= 0.5)
 

@@ -168,6 +168,7 @@ void read_output(TableReader t, Scene& scene) {
   scene.observables_interval = t.has("observables_interval")
                                    ? t.positive("observables_interval", "s")
                                    : scene.output_interval / 10.0;
+  scene.checkpoint_interval = t.optional_positive("checkpoint_interval", "s of simulated time between checkpoints");
   t.finish();
 }
 

@@ -1,0 +1,69 @@
+// Simulation's state out and back in, for checkpoints. Copies what the time loop reads, so a
+// run continued from a state repeats the uninterrupted run bit for bit (same rebuild schedule,
+// same contact order, same history).
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "sim/simulation.hpp"
+
+namespace sandpile {
+
+SimulationState Simulation::export_state() const {
+  SimulationState s;
+  s.time = time_;
+  s.time_step = time_step_;
+  s.step = step_;
+  s.rebuilds = rebuilds_;
+  s.initial_count = initial_count_;
+  s.rebuild_requested = rebuild_requested_;
+  s.particles = particles_;
+  s.pairs = pairs_;
+  s.wall_contacts = wall_contacts_;
+  s.positions_at_rebuild = positions_at_rebuild_;
+  for (const Wall& w : walls_) s.wall_removed.push_back(is_active(w, time_) ? 0 : 1);
+  return s;
+}
+
+void Simulation::import_state(const SimulationState& s) {
+  auto refuse = [](const std::string& what) {
+    throw std::runtime_error("the saved state does not fit this scene: " + what);
+  };
+  const std::size_t n = s.particles.size();
+  if (s.time_step != time_step_) refuse("its time step differs");
+  if (s.wall_removed.size() != walls_.size()) refuse("it has a different number of walls");
+  if (s.positions_at_rebuild.size() != n) refuse("positions at the last rebuild do not match the particles");
+  if (n > s.initial_count) refuse("more particles than it started with");
+  for (const ContactList* list : {&s.pairs, &s.wall_contacts}) {
+    for (std::size_t c = 0; c < list->size(); ++c) {
+      if (list->particle[c] >= n) refuse("a contact names a particle row that does not exist");
+    }
+    if (list->by_particle.size() != n + 1) refuse("a contact index does not match the particles");
+  }
+  for (std::size_t c = 0; c < s.pairs.size(); ++c) {
+    if (s.pairs.other[c] >= n) refuse("a pair contact names a particle row that does not exist");
+  }
+  for (std::size_t c = 0; c < s.wall_contacts.size(); ++c) {
+    if (s.wall_contacts.other[c] >= walls_.size()) refuse("a wall contact names a wall that does not exist");
+  }
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    // Which walls are gone follows from the time; a state that disagrees belongs to another scene.
+    if ((s.wall_removed[w] != 0) == is_active(walls_[w], s.time)) {
+      refuse("wall " + walls_[w].name + " is " + (s.wall_removed[w] ? "gone" : "present") +
+             " in the saved state but not at its time in this scene");
+    }
+  }
+  time_ = s.time;
+  step_ = s.step;
+  rebuilds_ = s.rebuilds;
+  initial_count_ = s.initial_count;
+  rebuild_requested_ = s.rebuild_requested;
+  particles_ = s.particles;
+  pairs_ = s.pairs;
+  wall_contacts_ = s.wall_contacts;
+  positions_at_rebuild_ = s.positions_at_rebuild;
+  update_edge_cover(walls_, time_);
+  active_walls_ = std::count_if(walls_.begin(), walls_.end(), [&](const Wall& w) { return is_active(w, time_); });
+}
+
+}  // namespace sandpile
