@@ -74,3 +74,10 @@ set_tests_properties(vtk_of_liggghts_dumps PROPERTIES LABELS integration PASS_RE
 add_executable(h5_identical h5_identical.cpp)
 target_link_libraries(h5_identical PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(h5_identical PRIVATE ${HDF5_C_INCLUDE_DIRS})
+
+# A timeout per case: reading a damaged file once slept for ever inside HDF5.
+add_executable(test_output_safety test_output_safety.cpp)
+target_link_libraries(test_output_safety PRIVATE sandpile_sim sandpile_analysis nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_output_safety PRIVATE SANDPILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_output_safety DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
