@@ -102,7 +102,6 @@ std::uint64_t steps_for(double seconds, double time_step) {
 RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer, RunLoopState loop,
                     const RunOptions& options, std::ostream& log) {
   const OutputFiles files{options.out_dir};
-  const StopOnSignals signals(options.stop_on_signals);
   const double dt = sim.time_step();
   RestDetector rest(scene, loop.rest_since);
   const double check_every = 1e-3;
@@ -207,6 +206,7 @@ void print_header(const Scene& scene, const Simulation& sim, int threads, const 
 }  // namespace
 
 RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {
+  const StopOnSignals signals(options.stop_on_signals);  // early: a signal during the fill still checkpoints
   require_writable_directory(options.out_dir);
   const OutputLock lock(options.out_dir);
   const OutputFiles files{options.out_dir};
@@ -236,6 +236,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
 }
 
 RunSummary resume_run(const RunOptions& options, std::ostream& log) {
+  const StopOnSignals signals(options.stop_on_signals);
   require_writable_directory(options.out_dir);
   const OutputLock lock(options.out_dir);
   const OutputFiles files{options.out_dir};

@@ -81,3 +81,9 @@ target_link_libraries(test_output_safety PRIVATE sandpile_sim sandpile_analysis 
 target_compile_definitions(test_output_safety PRIVATE SANDPILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_output_safety DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# SIGTERM and SIGKILL at random moments, two resumes: run.h5 bit-identical to an uninterrupted run.
+add_test(NAME kill_and_resume_is_bit_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_check.sh $<TARGET_FILE:sandpile> $<TARGET_FILE:h5_identical>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+set_tests_properties(kill_and_resume_is_bit_identical PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
