@@ -87,3 +87,11 @@ add_test(NAME kill_and_resume_is_bit_identical
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_check.sh $<TARGET_FILE:sandpile> $<TARGET_FILE:h5_identical>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
 set_tests_properties(kill_and_resume_is_bit_identical PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+
+# history, arches and network refuse a run written without contacts.
+add_test(NAME analysis_refuses_runs_without_contacts
+         COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/no_contacts -P ${CMAKE_CURRENT_SOURCE_DIR}/no_contacts_check.cmake)
+set_tests_properties(analysis_refuses_runs_without_contacts PROPERTIES LABELS integration TIMEOUT 120)
+sandpile_test(test_checkpoint)
