@@ -1,4 +1,4 @@
-# The simulator library. toml++ is private to scene/scene_parser.cpp and HDF5 to io/snapshot_writer.cpp,
+# The simulator library. toml++ is private to scene/scene_parser.cpp and HDF5 to io/snapshot_writer.cpp and io/checkpoint.cpp,
 # so a change to a contact law recompiles neither.
 add_library(sandpile_sim
   observables.cpp
