@@ -237,10 +237,13 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
 
 RunSummary resume_run(const RunOptions& options, std::ostream& log) {
   const StopOnSignals signals(options.stop_on_signals);
+  std::error_code error;
+  if (!std::filesystem::is_directory(options.out_dir, error)) {
+    throw std::runtime_error(options.out_dir.string() + ": no such run directory to resume");
+  }
   require_writable_directory(options.out_dir);
   const OutputLock lock(options.out_dir);
   const OutputFiles files{options.out_dir};
-  std::error_code error;
   if (!std::filesystem::exists(files.checkpoint(), error)) {
     if (std::filesystem::exists(files.summary(), error)) {
       throw std::runtime_error(options.out_dir.string() + ": the run there finished (summary.json); nothing to resume");
