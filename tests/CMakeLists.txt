@@ -79,10 +79,12 @@ target_include_directories(h5_identical PRIVATE ${HDF5_C_INCLUDE_DIRS})
 add_executable(test_output_safety test_output_safety.cpp)
 target_link_libraries(test_output_safety PRIVATE sandpile_sim sandpile_analysis nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_output_safety PRIVATE SANDPILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(test_output_safety PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(test_output_safety PRIVATE ${HDF5_C_INCLUDE_DIRS})
 gtest_discover_tests(test_output_safety DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
 
-# SIGTERM and SIGKILL at random moments, two resumes: run.h5 bit-identical to an uninterrupted run.
+# SIGINT, SIGTERM and SIGKILL at random moments, three resumes: run.h5 bit-identical to an uninterrupted run.
 add_test(NAME kill_and_resume_is_bit_identical
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_check.sh $<TARGET_FILE:sandpile> $<TARGET_FILE:h5_identical>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Kill and resume: a run stopped by SIGTERM at a random moment, resumed, killed by SIGKILL at a
-# random moment, and resumed again must end with a run.h5 bit-identical to an uninterrupted
-# run's (same thread count), with no frame lost or repeated.
+# Kill and resume: a run stopped by SIGINT at a random moment, resumed and stopped by SIGTERM,
+# resumed and killed by SIGKILL, and resumed to the end must leave a run.h5 bit-identical to an
+# uninterrupted run's (same thread count), with no frame lost or repeated.
 # Usage: kill_resume_check.sh SANDPILE H5_IDENTICAL SCENE WORK_DIR
 set -uo pipefail
 sandpile=$1 identical=$2 scene=$3 work=$4
@@ -16,22 +16,36 @@ start=$(now)
 took=$(awk -v a="$start" -v b="$(now)" 'BEGIN { print b - a }')
 echo "uninterrupted run: $took s"
 
-# 1. SIGTERM: a checkpoint is written and the run exits cleanly with 128 + 15.
-delay=$(fraction "$took" 0.15 0.45)
-"${run[@]}" "$scene" --out "$work/interrupted" > "$work/term.log" 2>&1 &
-pid=$!
-sleep "$delay"
-kill -TERM "$pid"
-wait "$pid"
-status=$?
-echo "SIGTERM after $delay s: exit $status; $(tail -1 "$work/term.log")"
-[ "$status" -eq 143 ] || fail "SIGTERM: expected exit 143, got $status: $(cat "$work/term.log")"
-grep -q "checkpoint written" "$work/term.log" || fail "SIGTERM: no checkpoint reported"
-[ -f "$work/interrupted/checkpoint.h5" ] || fail "SIGTERM: no checkpoint.h5"
-[ ! -f "$work/interrupted/summary.json" ] || fail "SIGTERM: an interrupted run wrote summary.json"
+# 1. SIGINT (Ctrl-C), then 2. SIGTERM on the resumed run: each writes a checkpoint and exits
+# cleanly with 128 + the signal number, leaving no summary.json.
+interrupt() {  # interrupt SIGNAL EXPECTED_STATUS LOG DELAY_FRACTIONS... ; then the run command
+  local signal=$1 expected=$2 log=$3 lo=$4 hi=$5
+  shift 5
+  local delay
+  delay=$(fraction "$took" "$lo" "$hi")
+  "$@" > "$log" 2>&1 &
+  local pid=$!
+  sleep "$delay"
+  kill "-$signal" "$pid"
+  wait "$pid"
+  local status=$?
+  echo "SIG$signal after $delay s: exit $status; $(tail -1 "$log")"
+  [ "$status" -eq "$expected" ] || fail "SIG$signal: expected exit $expected, got $status: $(cat "$log")"
+}
+for stage in "INT 130 0.10 0.30" "TERM 143 0.10 0.25"; do
+  read -r signal expected lo hi <<< "$stage"
+  if [ "$signal" = INT ]; then
+    interrupt "$signal" "$expected" "$work/$signal.log" "$lo" "$hi" "${run[@]}" "$scene" --out "$work/interrupted"
+  else
+    interrupt "$signal" "$expected" "$work/$signal.log" "$lo" "$hi" "${run[@]}" --resume "$work/interrupted"
+  fi
+  grep -q "checkpoint written" "$work/$signal.log" || fail "SIG$signal: no checkpoint reported"
+  [ -f "$work/interrupted/checkpoint.h5" ] || fail "SIG$signal: no checkpoint.h5"
+  [ ! -f "$work/interrupted/summary.json" ] || fail "SIG$signal: an interrupted run wrote summary.json"
+done
 
-# 2. Resumed, then SIGKILL at a random moment: nothing is written on the way out.
-delay=$(fraction "$took" 0.10 0.30)
+# 3. Resumed, then SIGKILL at a random moment: nothing is written on the way out.
+delay=$(fraction "$took" 0.10 0.25)
 "${run[@]}" --resume "$work/interrupted" > "$work/kill.log" 2>&1 &
 pid=$!
 sleep "$delay"
@@ -41,7 +55,7 @@ status=$?
 echo "SIGKILL after $delay s of the resumed run: exit $status"
 [ "$status" -eq 137 ] || fail "SIGKILL: the resumed run ended before the kill (exit $status): $(cat "$work/kill.log")"
 
-# 3. Resumed to the end.
+# 4. Resumed to the end.
 "${run[@]}" --resume "$work/interrupted" > "$work/final.log" 2>&1 || fail "final resume failed: $(cat "$work/final.log")"
 grep "resuming at" "$work/final.log"
 [ ! -f "$work/interrupted/checkpoint.h5" ] || fail "a finished run left its checkpoint"
@@ -49,4 +63,4 @@ grep "resuming at" "$work/final.log"
 "$identical" "$work/whole/run.h5" "$work/interrupted/run.h5" || fail "the resumed run.h5 differs from the uninterrupted one"
 steps() { sed -n 's/.*"steps": \([0-9]*\).*/\1/p' "$1"; }
 [ "$(steps "$work/whole/summary.json")" = "$(steps "$work/interrupted/summary.json")" ] || fail "step counts differ"
-echo "bit-identical after SIGTERM, SIGKILL and two resumes"
+echo "bit-identical after SIGINT, SIGTERM, SIGKILL and three resumes"

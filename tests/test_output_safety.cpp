@@ -2,6 +2,7 @@
 // runs never overwrite or share a directory, a full disk is one line, summaries are valid JSON.
 #include <gtest/gtest.h>
 
+#include <hdf5.h>
 #include <omp.h>
 #include <sched.h>
 #include <sys/mount.h>
@@ -131,6 +132,8 @@ TEST(DamagedRunFile, EveryDamageIsDetectedOrHarmlessAndNamesTheLastGoodFrame) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_NE(outcome, Outcome::silently_wrong) << "damage at " << fraction;
     EXPECT_LT(seconds, 10.0) << "damage at " << fraction;
+    // Every handle is owned: an exception out of the reader leaves no file, dataset or space open.
+    EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0) << "damage at " << fraction;
     if (outcome == Outcome::detected) {
       ++detected;
       EXPECT_NE(message.find(copy.string()), std::string::npos) << message;
