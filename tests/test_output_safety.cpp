@@ -316,3 +316,23 @@ TEST(DiskFull, IsReportedInOneLineAndTheFramesWrittenBeforeAreKept) {
   diagnostics << printed.rdbuf();
   EXPECT_EQ(diagnostics.str(), "") << "HDF5 printed its error stack";
 }
+
+TEST(Resume, SaysWhyThereIsNothingToResume) {
+  auto error_of = [](const std::filesystem::path& dir) {
+    std::ostringstream log;
+    try {
+      resume_run(RunOptions{dir, 1, 0.0}, log);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of(temp_path("no-such-run")).find("no such run directory"), std::string::npos);
+  const auto empty = fresh_directory("resume-empty");
+  EXPECT_NE(error_of(empty).find("no checkpoint to resume from"), std::string::npos) << error_of(empty);
+  const auto finished = fresh_directory("resume-finished");
+  std::ostringstream log;
+  run_scene(short_ci_scene(0.02, 0.01), RunOptions{finished, 1, 0.0}, log);
+  EXPECT_FALSE(std::filesystem::exists(finished / "checkpoint.h5"));  // a finished run leaves none
+  EXPECT_NE(error_of(finished).find("finished"), std::string::npos) << error_of(finished);
+}
