@@ -70,3 +70,31 @@ add_test(NAME vtk_of_liggghts_dumps
          COMMAND sandpile vtk ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
                  --liggghts-contacts pos,id,force_normal,force_tangential --out ${CMAKE_CURRENT_BINARY_DIR}/liggghts_vtk)
 set_tests_properties(vtk_of_liggghts_dumps PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "wrote 1 frames")
+
+# Output safety and restart (issue 10): tools and checks run through the command line.
+add_executable(h5_identical h5_identical.cpp)
+target_link_libraries(h5_identical PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(h5_identical PRIVATE ${HDF5_C_INCLUDE_DIRS})
+
+# A timeout per case: reading a damaged file once slept for ever inside HDF5.
+add_executable(test_output_safety test_output_safety.cpp)
+target_link_libraries(test_output_safety PRIVATE sandpile_sim sandpile_analysis nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_output_safety PRIVATE SANDPILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(test_output_safety PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(test_output_safety PRIVATE ${HDF5_C_INCLUDE_DIRS})
+gtest_discover_tests(test_output_safety DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# SIGINT, SIGTERM and SIGKILL at random moments, three resumes: run.h5 bit-identical to an uninterrupted run.
+add_test(NAME kill_and_resume_is_bit_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_check.sh $<TARGET_FILE:sandpile> $<TARGET_FILE:h5_identical>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+set_tests_properties(kill_and_resume_is_bit_identical PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+
+# history, arches and network refuse a run written without contacts.
+add_test(NAME analysis_refuses_runs_without_contacts
+         COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/no_contacts -P ${CMAKE_CURRENT_SOURCE_DIR}/no_contacts_check.cmake)
+set_tests_properties(analysis_refuses_runs_without_contacts PROPERTIES LABELS integration TIMEOUT 120)
+sandpile_test(test_checkpoint)
