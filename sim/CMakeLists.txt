@@ -6,6 +6,7 @@ add_library(sandpile_sim
   simulation.cpp
   io/run_summary.cpp
   io/snapshot_writer.cpp
+  physics/contact/restitution.cpp
   physics/contact_history.cpp
   physics/contact_list.cpp
   physics/effects.cpp

@@ -12,6 +12,7 @@
 
 #include "sim/observables.hpp"
 #include "sim/scene/random_fill.hpp"
+#include "sim/scene/damping_report.hpp"
 #include "sim/simulation.hpp"
 #include "sim/io/snapshot_writer.hpp"
 #include "sim/physics/time_step.hpp"
@@ -76,6 +77,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
   log << "scene: " << scene.source_path << "\n"
       << "particles: " << sim.particles().size() << ", threads: " << options.threads << "\n"
       << "effects: " << sim.effects().describe() << "\n"
+      << "damping: " << describe_damping(scene) << "\n"
       << "time step: " << dt.time_step << " s (" << dt.explanation << ")\n";
 
   SnapshotWriter writer(options.out_dir / "run.h5", sim, dt.explanation, scene.output_contacts);

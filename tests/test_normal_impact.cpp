@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "scene_fixtures.hpp"
+#include "sim/physics/contact/restitution.hpp"
 #include "sim/simulation.hpp"
 
 using namespace sandpile;
@@ -148,3 +149,42 @@ TEST_P(DampedImpact, RestitutionMatchesIndependentIntegrationAtAnySpeed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperRange, DampedImpact, ::testing::Values(0.1, 0.4, 0.8));
+
+// `restitution = e` in a scene: the c it maps to must give that e in a full simulation, sphere on
+// sphere and on a wall, at every impact speed and for other sizes and moduli (the map has no
+// speed, size or modulus in it), and agree with the independent integration above.
+class RestitutionInput : public ::testing::TestWithParam<double> {};
+
+TEST_P(RestitutionInput, GivesThatRestitutionAtAnySpeedSizeAndStiffness) {
+  const double e = GetParam();
+  const double c = restitution::damping_for(e);
+  Scene scene = bare_scene();
+  scene.particle_particle.damping = c;
+  scene.particle_wall.damping = c;
+  const double d = 0.01, m = sphere_mass(scene, d);
+  EXPECT_NEAR(reference_restitution(c, 1.0, 0.5 * m, 0.25 * d, scene.material.effective_modulus()), e, 2e-3 * e);
+  for (double v : {0.1, 1.0, 3.0}) {
+    EXPECT_NEAR(impact(scene, v, false, 2e-6).restitution, e, 0.01 * e) << "sphere on sphere, v = " << v;
+    EXPECT_NEAR(impact(scene, v, true, 2e-6).restitution, e, 0.01 * e) << "sphere on wall, v = " << v;
+  }
+  Scene stiff = scene;
+  stiff.material.youngs_modulus *= 50.0;
+  EXPECT_NEAR(impact(stiff, 1.0, false, 3e-7).restitution, e, 0.01 * e) << "E x 50";
+}
+
+INSTANTIATE_TEST_SUITE_P(FromElasticToDull, RestitutionInput, ::testing::Values(0.9, 0.5, 0.2, 0.05));
+
+TEST(RestitutionMap, FallsMonotonicallyFromOneAndInvertsItself) {
+  EXPECT_NEAR(restitution::of_damping(0.0), 1.0, 1e-7);  // undamped Hertz: elastic
+  EXPECT_EQ(restitution::damping_for(1.0), 0.0);
+  double previous = 1.0;
+  for (double c = 0.05; c < 6.0; c *= 1.5) {
+    const double e = restitution::of_damping(c);
+    EXPECT_LT(e, previous) << "c = " << c;
+    EXPECT_NEAR(restitution::damping_for(e), c, 1e-6 * c);
+    previous = e;
+  }
+  EXPECT_THROW(restitution::damping_for(0.0), std::invalid_argument);
+  EXPECT_THROW(restitution::damping_for(1.5), std::invalid_argument);
+  EXPECT_THROW(restitution::damping_for(0.5 * restitution::smallest_reachable()), std::invalid_argument);
+}

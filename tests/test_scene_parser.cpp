@@ -6,6 +6,7 @@
 #include <fstream>
 #include <regex>
 
+#include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/random_fill.hpp"
 #include "sim/run_driver.hpp"
 #include "sim/scene/scene_error.hpp"
@@ -159,4 +160,26 @@ TEST(SceneParser, MissingOrUnwritableOutputDirectoryIsRefused) {
   // /proc is a directory no one can create files in, root included.
   EXPECT_THROW(require_writable_directory("/proc"), std::runtime_error);
   EXPECT_NO_THROW(require_writable_directory(std::filesystem::temp_directory_path()));
+}
+
+TEST(SceneParser, RestitutionReplacesDampingWithTheCOfOurLaw) {
+  const Scene s = parse_scene(with("damping = 0.4", "restitution = 0.5"), "e.toml");
+  ASSERT_TRUE(s.particle_particle.restitution.has_value());
+  EXPECT_DOUBLE_EQ(*s.particle_particle.restitution, 0.5);
+  EXPECT_DOUBLE_EQ(s.particle_particle.damping, restitution::damping_for(0.5));
+  EXPECT_FALSE(s.particle_wall.restitution.has_value());
+  EXPECT_DOUBLE_EQ(s.particle_wall.damping, 0.4);
+  // e = 1 is an elastic contact: no damping term at all.
+  EXPECT_EQ(parse_scene(with("damping = 0.4", "restitution = 1.0"), "e.toml").particle_particle.damping, 0.0);
+}
+
+TEST(SceneParser, DampingAndRestitutionTogetherOrOutOfRangeAreRefused) {
+  EXPECT_TRUE(std::regex_search(error_of(with("damping = 0.4", "damping = 0.4\nrestitution = 0.5")),
+                                std::regex(R"(bad\.toml:14: \[contact\.particle_particle\] restitution: either damping or restitution, not both)")));
+  EXPECT_TRUE(std::regex_search(error_of(with("damping = 0.4", "restitution = 1.2")),
+                                std::regex(R"(bad\.toml:13: \[contact\.particle_particle\] restitution: a restitution coefficient in \[.*, 1\], got 1\.2)")));
+  EXPECT_TRUE(std::regex_search(error_of(with("damping = 0.4", "restitution = 0.0")),
+                                std::regex(R"(restitution: a restitution coefficient in)")));
+  EXPECT_TRUE(std::regex_search(error_of(with("damping = 0.4", "")),
+                                std::regex(R"(\[contact\.particle_particle\] damping: missing: .*or give restitution)")));
 }

@@ -2,7 +2,7 @@
 // The time step: bounded by the Rayleigh time T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766)
 // and the Hertz contact duration t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5) at the largest expected
 // impact speed v. "auto" takes a fraction of the smaller; an explicit step above the stability
-// limit is refused.
+// limit is refused (docs/MODEL.md, "Time step").
 #include <string>
 #include <vector>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Walls: infinite planes (half-spaces: a sphere behind the plane is still pushed back out, so
 // nothing leaks through) and finite rectangles (plates) whose faces, edges and corners are all
-// contact points. Any wall can be removed at a given time (the outlet gates).
+// contact points. Any wall can be removed at a given time (the outlet gates). docs/MODEL.md.
 #include <array>
 #include <limits>
 #include <optional>

@@ -1,6 +1,7 @@
 #pragma once
-// Material of the spheres (walls are of the same material, MODEL.md) and the per-pairing
+// Material of the spheres (walls are of the same material, docs/MODEL.md) and the per-pairing
 // contact coefficients as a scene states them.
+#include <optional>
 
 namespace sandpile {
 
@@ -20,6 +21,7 @@ struct ContactCoefficients {
   double sliding_friction = 0.0;  // mu_s, dimensionless
   double rolling_friction = 0.0;  // mu_r, a length in metres
   double damping = 0.0;           // c = c_n = c_t, dimensionless
+  std::optional<double> restitution;  // the e that damping was computed from, when the scene gave e
 };
 
 }  // namespace sandpile

@@ -61,6 +61,10 @@ class OccupancyGrid {
 }  // namespace
 
 std::vector<ParticleSpec> initial_particles(const Scene& scene) {
+  if (scene.particles_from) {
+    throw SceneError(scene.source_path + ": [particles] from = \"" + scene.particles_from->path +
+                     "\" has not been read (load_imported_particles() reads it)");
+  }
   std::vector<ParticleSpec> out = scene.particles;
   if (!scene.fill || scene.fill->count == 0) return out;
   const RandomFill& fill = *scene.fill;

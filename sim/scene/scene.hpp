@@ -33,6 +33,14 @@ struct HeapRegion {
   bool contains(const Vec3& x) const { return x.z() > plate_top && x.x() >= x_min && x.x() <= x_max; }
 };
 
+// `[particles] from = "file"`: the initial state comes from a LIGGGHTS/LAMMPS dump frame or a
+// LAMMPS data file. The scene only names it; the file is read outside sim/ (see
+// analysis/particle_import.hpp) so one reader per format serves both import and analysis.
+struct ParticleImport {
+  std::string path;  // resolved against the scene file's folder
+  long frame = -1;   // dump frame index, negative from the end
+};
+
 struct Scene {
   std::string source_path;
   std::string source_text;
@@ -43,6 +51,7 @@ struct Scene {
   std::optional<double> max_impact_speed;  // for the Hertz contact time; empty: from the scene
   std::uint64_t seed = 1;
   double neighbor_skin = 0.0;           // metres
+  double neighbor_skin_diameters = 0.3; // the same in units of the largest diameter, as given
 
   Material material;
   ContactCoefficients particle_particle, particle_wall;
@@ -51,6 +60,7 @@ struct Scene {
   std::vector<Wall> walls;
   std::vector<ParticleSpec> particles;  // listed explicitly
   std::optional<RandomFill> fill;       // generated at start
+  std::optional<ParticleImport> particles_from;  // read into `particles` before the run
   std::optional<HeapRegion> heap_region;
   std::optional<double> sink_below_height;  // particles whose centre falls below are removed
 

@@ -1,11 +1,13 @@
 #include "sim/scene/scene_parser.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/discharge_box.hpp"
 #include "sim/scene/toml_table_reader.hpp"
 #include "sim/scene/scene_error.hpp"
@@ -41,7 +43,7 @@ void read_run(TableReader t, Scene& scene) {
     if (seed < 0) t.fail("seed", "a non-negative integer");
     scene.seed = std::uint64_t(seed);
   }
-  scene.neighbor_skin = t.has("neighbor_skin") ? t.positive("neighbor_skin", "units of the largest diameter") : 0.3;
+  scene.neighbor_skin_diameters = t.has("neighbor_skin") ? t.positive("neighbor_skin", "units of the largest diameter") : 0.3;
   scene.max_impact_speed = t.optional_positive("max_impact_speed", "m/s");
   t.finish();
 }
@@ -60,11 +62,28 @@ void read_material(TableReader t, Scene& scene) {
   t.finish();
 }
 
+// `damping = c` as the paper gives it, or `restitution = e`, turned into the c of our own law.
+void read_damping_or_restitution(TableReader& t, ContactCoefficients& c) {
+  if (t.has("damping") && t.has("restitution")) {
+    t.fail("restitution", "either damping or restitution, not both (restitution sets the damping)");
+  }
+  if (!t.has("restitution")) {
+    c.damping = t.non_negative("damping", "dimensionless; or give restitution instead");
+    return;
+  }
+  const std::string expected = "a restitution coefficient in [" +
+                               std::to_string(restitution::smallest_reachable()) + ", 1]";
+  const double e = t.number("restitution", expected);
+  if (!(e >= restitution::smallest_reachable() && e <= 1.0)) t.fail("restitution", expected);
+  c.restitution = e;
+  c.damping = restitution::damping_for(e);
+}
+
 ContactCoefficients read_contact(TableReader t) {
   ContactCoefficients c;
   c.sliding_friction = t.non_negative("sliding_friction", "dimensionless");
   c.rolling_friction = t.non_negative("rolling_friction", "a length in m");
-  c.damping = t.non_negative("damping", "dimensionless");
+  read_damping_or_restitution(t, c);
   t.finish();
   return c;
 }
@@ -103,8 +122,27 @@ ParticleSpec read_listed_particle(TableReader t) {
   return p;
 }
 
+// `from = "file"` (and `frame`): resolved against the scene file's folder.
+void read_particle_import(TableReader& t, Scene& scene, bool has_container) {
+  if (t.has("count")) t.fail("count", "no count with from: the spheres come from the file");
+  ParticleImport import;
+  const std::filesystem::path given = t.string("from", "a file name (LIGGGHTS/LAMMPS dump or LAMMPS data file)");
+  import.path = given.is_absolute() ? given.string()
+                                    : (std::filesystem::path(t.file()).parent_path() / given).lexically_normal().string();
+  if (t.has("frame")) import.frame = long(t.integer("frame", "a dump frame index (negative from the end)"));
+  scene.particles_from = import;
+  if (has_container) {
+    // The container is sized in units of d: say which d.
+    RandomFill none;
+    none.diameter = t.positive("diameter", "m, the d the [container] sizes are given in");
+    scene.fill = none;
+  }
+}
+
 void read_particles(TableReader t, Scene& scene, bool has_container) {
-  if (t.has("count")) {
+  if (t.has("from")) {
+    read_particle_import(t, scene, has_container);
+  } else if (t.has("count")) {
     const std::int64_t count = t.integer("count", "a non-negative integer");
     if (count < 0 || count > 100'000'000) t.fail("count", "a non-negative integer (at most 1e8)");
     RandomFill fill;
@@ -119,7 +157,7 @@ void read_particles(TableReader t, Scene& scene, bool has_container) {
     }
     scene.fill = fill;
   } else if (has_container) {
-    t.fail("count", "missing: the number of spheres to generate in the container");
+    t.fail("count", "missing: the number of spheres to generate in the container (or from = \"file\")");
   }
   if (const toml::array* list = t.array_of_tables("list")) {
     for (std::size_t k = 0; k < list->size(); ++k) {
@@ -218,10 +256,11 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
   read_output(required_table(root, "output"), scene);
   root.finish();
 
-  if (scene.particles.empty() && (!scene.fill || scene.fill->count == 0)) {
+  if (scene.particles.empty() && (!scene.fill || scene.fill->count == 0) && !scene.particles_from) {
     root.fail("", "no particles: give [particles] count (random fill) or [[particles.list]] entries");
   }
-  scene.neighbor_skin *= scene.largest_diameter();
+  // Imported spheres are not known yet: their reader sets the skin again once they are.
+  scene.neighbor_skin = scene.neighbor_skin_diameters * scene.largest_diameter();
   return scene;
 }
 

@@ -2,6 +2,7 @@
 // The whole contact law, composed in a fixed order (normal, damping, tangential, rolling) from
 // the one-law headers beside it. The effects are template switches chosen once per scene
 // (see effects.hpp), so a scene without damping or friction never evaluates those terms.
+// The law, its signs and units: docs/MODEL.md.
 #include <algorithm>
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Everything the contact law needs about one kind of pairing (particle-particle or
-// particle-wall), computed once per scene so the inner loop only multiplies.
+// particle-wall), computed once per scene so the inner loop only multiplies (docs/MODEL.md).
 #include "sim/scene/material.hpp"
 
 namespace sandpile {

@@ -1,5 +1,5 @@
 #pragma once
-// Hertz elastic normal force between two spheres (or a sphere and a wall, R* = R_i).
+// Hertz elastic normal force between two spheres (or a sphere and a wall, R* = R_i); docs/MODEL.md.
 #include <cmath>
 
 namespace sandpile::hertz {

@@ -1,5 +1,5 @@
 #pragma once
-// Mindlin-Deresiewicz tangential force with contact history (MODEL.md):
+// Mindlin-Deresiewicz tangential force with contact history (docs/MODEL.md):
 //   F_ct = mu_s F_cn [1 - (1 - x)^(3/2)] along d_t,   x = min(|d_t|, d_tmax) / d_tmax,
 //   F_dt = c_t sqrt(6 m* mu_s F_cn sqrt(1 - x) / d_tmax) |V_t| against the tangential motion,
 // with the total capped at the Coulomb limit mu_s F_cn. All forces are those on particle i;

@@ -1,5 +1,5 @@
 #pragma once
-// Tsuji-type normal damping of MODEL.md: F_dn = c_n sqrt(6 m* E* sqrt(R* d_n)) |V.n|.
+// Tsuji-type normal damping of docs/MODEL.md: F_dn = c_n sqrt(6 m* E* sqrt(R* d_n)) |V.n|.
 // The coefficient grows with d_n^(1/4) like sqrt(k_n m*), which makes the restitution
 // coefficient independent of the impact speed.
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
-// Rolling friction of Zhou et al. (1999): a torque M = mu_r F_cn against the particle's own
-// spin. The torque is summed per particle as a magnitude (every contact's share points along
+// Rolling friction of Zhou et al. (1999), docs/MODEL.md: a torque M = mu_r F_cn against the
+// particle's own spin. The torque is summed per particle as a magnitude (every contact's share points along
 // -w/|w|) and applied by reduce_spin(), which may stop a spin within a step but never reverses it.
 #include "sim/physics/vector.hpp"
 
