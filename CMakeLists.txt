@@ -21,6 +21,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(GSL REQUIRED)
+find_package(ZLIB REQUIRED)  # .gz dumps
 find_package(CGAL REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage RenderingCore
              RenderingOpenGL2 RenderingFreeType RenderingAnnotation FiltersSources FiltersCore

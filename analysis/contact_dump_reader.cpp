@@ -1,13 +1,14 @@
 #include "analysis/contact_dump_reader.hpp"
 
 #include <charconv>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <limits>
 #include <unordered_map>
+
+#include "analysis/line_source.hpp"
 
 namespace sandpile {
 namespace {
@@ -80,23 +81,21 @@ std::vector<ContactFrame> read_contact_dump(const std::filesystem::path& path,
     throw std::invalid_argument("contact columns need a force: fx fy fz, or fnx.. (and ftx..)");
   }
   // The columns are checked before the file is opened: a wrong flag is reported as such.
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open the contact dump");
+  LineSource in(path, "contact dump");  // plain or .gz
   std::size_t number = 0;
   auto fail = [&](const std::string& problem) -> void {
     throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": " + problem);
   };
   std::string line;
   auto next = [&](const std::string& what) {
-    if (!std::getline(in, line)) {
+    if (!in.next(line)) {
       ++number;
       fail("the file ends where " + what + " was expected (truncated frame?)");
     }
     ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
   };
   std::vector<ContactFrame> frames;
-  while (std::getline(in, line)) {
+  while (in.next(line)) {
     ++number;
     if (words_of(line).empty()) continue;
     if (line.rfind("ITEM: TIMESTEP", 0) != 0) fail("expected \"ITEM: TIMESTEP\", got \"" + line + "\"");

@@ -1,24 +1,22 @@
 #include "analysis/dump_reader.hpp"
 
 #include <charconv>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "analysis/line_source.hpp"
 
 namespace sandpile {
 namespace {
 
 class LineReader {
  public:
-  explicit LineReader(const std::filesystem::path& path) : path_(path), in_(path) {
-    if (!in_) throw std::runtime_error(path.string() + ": cannot open the dump file");
-  }
+  explicit LineReader(const std::filesystem::path& path) : path_(path), in_(path) {}
   bool next(std::string& line) {
-    if (!std::getline(in_, line)) return false;
+    if (!in_.next(line)) return false;
     ++number_;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     return true;
   }
   std::string expect(const std::string& what) {
@@ -35,7 +33,7 @@ class LineReader {
 
  private:
   std::filesystem::path path_;
-  std::ifstream in_;
+  LineSource in_;  // plain or .gz
   std::size_t number_ = 0;
 };
 
