@@ -1,4 +1,4 @@
-add_executable(sandpile main.cpp run_command.cpp angle_command.cpp frame_source.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp viz_commands.cpp figures_command.cpp)
+add_executable(sandpile main.cpp run_command.cpp angle_command.cpp frame_source.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp)
 target_link_libraries(sandpile PRIVATE sandpile_sim sandpile_analysis sandpile_viz CLI11::CLI11)
 # The executable lives at build/sandpile, where the README and scripts call it.
 set_target_properties(sandpile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -14,6 +14,8 @@ void add_arches_command(CLI::App& app);
 void add_network_command(CLI::App& app);
 void add_viz_commands(CLI::App& app);  // vtk, render
 void add_figures_command(CLI::App& app);
+void add_restitution_command(CLI::App& app);  // e <-> c of the contact law
+void add_export_command(CLI::App& app);       // LIGGGHTS dumps, LAMMPS data file and deck
 
 // Runs a subcommand's work; errors become a message on stderr and a non-zero exit code.
 void run_reporting_errors(const std::function<void()>& work);

@@ -3,6 +3,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "analysis/particle_import.hpp"
 #include "cli/commands.hpp"
 #include "sim/run_driver.hpp"
 #include "sim/scene/scene_error.hpp"
@@ -61,7 +62,8 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   run->callback([args] {
     run_reporting_errors([&] {
-      const Scene scene = load_scene(args->scene);
+      Scene scene = load_scene(args->scene);
+      load_imported_particles(scene);  // [particles] from = "file"
       prepare_output_directory(*args);
       const RunSummary s = run_scene(scene, RunOptions{args->out, args->threads, args->progress}, std::cout);
       std::cout << "done: " << s.steps << " steps, " << s.simulated_time << " s simulated in "

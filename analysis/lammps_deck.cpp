@@ -1,0 +1,293 @@
+#include "analysis/lammps_deck.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/lammps_data_file.hpp"
+#include "analysis/particle_import.hpp"
+#include "sim/physics/time_step.hpp"
+#include "sim/scene/random_fill.hpp"
+
+namespace sandpile {
+namespace {
+
+// Our damping c sqrt(6 m* E* a) is Tsuji's alpha sqrt(m* k_n) with k_n = 4/3 E* a: alpha = c sqrt(9/2).
+constexpr double kAlphaPerDamping = 2.1213203435596424;
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+// The axis a unit vector lies along (0, 1, 2), or -1 when it is not axis-aligned.
+int axis_of(const Vec3& v) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(std::abs(v[k]) - 1.0) < 1e-12) return k;
+  }
+  return -1;
+}
+
+const char* kAxis[3] = {"x", "y", "z"};
+
+// A rectangle as an axis-aligned box [lo, hi] in the plane's two axes, at `level` along `normal_axis`.
+struct PlateBox {
+  int normal_axis = 2;
+  double sign = 1.0;  // +1: the face looks along +axis
+  double level = 0.0;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // the normal axis component is unused
+};
+
+PlateBox plate_box(const Wall& w) {
+  const int n = axis_of(w.normal);
+  if (n < 0 || axis_of(w.axis_a) < 0 || axis_of(w.axis_b) < 0) {
+    throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned rectangles can be written as LAMMPS region blocks");
+  }
+  PlateBox b;
+  b.normal_axis = n;
+  b.sign = w.normal[n] > 0 ? 1.0 : -1.0;
+  b.level = w.point[n];
+  const Vec3 far = w.point + w.edge_a + w.edge_b;
+  b.lo = w.point.cwiseMin(far);
+  b.hi = w.point.cwiseMax(far);
+  return b;
+}
+
+// Two coplanar plates that share a whole edge are one plate while both exist (the seam is not an
+// edge, as in sandpile: sim/physics/wall.hpp).
+bool merge_into(PlateBox& a, const PlateBox& b) {
+  if (a.normal_axis != b.normal_axis || a.sign != b.sign || std::abs(a.level - b.level) > 1e-12) return false;
+  const double tolerance = 1e-9 * std::max((a.hi - a.lo).norm(), (b.hi - b.lo).norm());
+  for (int k = 0; k < 3; ++k) {
+    if (k == a.normal_axis) continue;
+    const int other = 3 - k - a.normal_axis;
+    const bool same_span = std::abs(a.lo[other] - b.lo[other]) < tolerance && std::abs(a.hi[other] - b.hi[other]) < tolerance;
+    const bool touching = std::abs(a.hi[k] - b.lo[k]) < tolerance || std::abs(b.hi[k] - a.lo[k]) < tolerance;
+    if (same_span && touching) {
+      a.lo[k] = std::min(a.lo[k], b.lo[k]);
+      a.hi[k] = std::max(a.hi[k], b.hi[k]);
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<PlateBox> merged(std::vector<PlateBox> plates) {
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t i = 0; i < plates.size() && !again; ++i) {
+      for (std::size_t j = i + 1; j < plates.size() && !again; ++j) {
+        if (merge_into(plates[i], plates[j])) {
+          plates.erase(plates.begin() + long(j));
+          again = true;
+        }
+      }
+    }
+  }
+  return plates;
+}
+
+// The granular model arguments of one pairing (pair_coeff or wall fix).
+std::string model_arguments(const Scene& scene, const ContactCoefficients& c, double youngs_modulus,
+                            double reduced_radius, double reduced_mass, double inertia) {
+  const double nu = scene.material.poisson_ratio;
+  std::ostringstream s;
+  s << "hertz/material " << number(youngs_modulus) << " ";
+  if (c.damping > 0.0) {
+    s << number(lammps_tsuji_restitution_for(kAlphaPerDamping * c.damping)) << " " << number(nu) << " damping tsuji";
+  } else {
+    s << "0 " << number(nu) << " damping velocity";
+  }
+  // Tangential damping: ours at x = 0 is sqrt(8 (1 - nu) / (3 (2 - nu))) times the normal one.
+  const double tangential_damping = c.damping > 0.0 ? std::sqrt(8.0 * (1.0 - nu) / (3.0 * (2.0 - nu))) : 0.0;
+  s << " tangential mindlin NULL " << number(tangential_damping) << " " << number(c.sliding_friction);
+  if (c.rolling_friction > 0.0) {
+    // The rolling spring's cap mu_roll F_n times the lever R* is our torque mu_r F_cn. Its
+    // stiffness is the tangential one, k_t a, at the overlap a sphere's weight makes; critically
+    // damped, so the spring does not ring.
+    const double weight = reduced_mass * std::max(scene.gravity.norm(), 1e-300);
+    const double effective = scene.material.effective_modulus();
+    const double overlap = std::pow(weight / ((4.0 / 3.0) * effective * std::sqrt(reduced_radius)), 2.0 / 3.0);
+    const double k_roll = 2.0 * scene.material.youngs_modulus / ((1.0 + nu) * (2.0 - nu)) * std::sqrt(reduced_radius * overlap);
+    const double gamma_roll = 2.0 * std::sqrt(k_roll * inertia) / reduced_radius;
+    s << " rolling sds " << number(k_roll) << " " << number(gamma_roll) << " " << number(c.rolling_friction / reduced_radius);
+  }
+  s << " limit_damping";
+  return s.str();
+}
+
+}  // namespace
+
+double lammps_tsuji_alpha(double e) {
+  const double c[7] = {1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218};
+  double value = 0.0;
+  for (int k = 6; k >= 0; --k) value = value * e + c[k];
+  return value;
+}
+
+double lammps_tsuji_restitution_for(double alpha) {
+  if (alpha > lammps_tsuji_alpha(0.0)) {
+    throw std::runtime_error("a damping of alpha = " + number(alpha) + " (c = " + number(alpha / kAlphaPerDamping) +
+                             ") is beyond LAMMPS's Tsuji damping, whose largest alpha is 1.2728 (c = 0.600)");
+  }
+  double low = 0.0, high = 1.0;  // alpha(low) >= alpha >= alpha(high)
+  for (int k = 0; k < 60; ++k) {
+    const double middle = 0.5 * (low + high);
+    (lammps_tsuji_alpha(middle) > alpha ? low : high) = middle;
+  }
+  return 0.5 * (low + high);
+}
+
+LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& dir) {
+  Scene scene = given;
+  load_imported_particles(scene);
+  const std::vector<ParticleSpec> particles = initial_particles(scene);
+  if (particles.empty()) throw std::runtime_error(scene.source_path + ": no particles to export");
+  const TimeStepChoice dt = choose_time_step(scene, particles);
+  LammpsDeck deck;
+  deck.input = dir / "in.sandpile";
+  deck.data = dir / "data.initial.lammps";
+
+  // The initial spheres; LAMMPS ids start at 1.
+  Frame initial;
+  initial.source = scene.source_path;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    initial.id.push_back(std::int64_t(k) + 1);
+    initial.position.push_back(particles[k].position);
+    initial.velocity.push_back(particles[k].velocity);
+    initial.angular_velocity.push_back(particles[k].angular_velocity);
+    initial.radius.push_back(0.5 * particles[k].diameter);
+    smallest = std::min(smallest, particles[k].diameter);
+  }
+  DumpBox box = box_around(initial);
+  for (const Wall& w : scene.walls) {
+    box.lo = box.lo.cwiseMin(w.point);
+    box.hi = box.hi.cwiseMax(w.point);
+    if (w.shape == WallShape::rectangle) {
+      box.lo = box.lo.cwiseMin(w.point + w.edge_a + w.edge_b);
+      box.hi = box.hi.cwiseMax(w.point + w.edge_a + w.edge_b);
+    }
+  }
+  {
+    std::ofstream data(deck.data);
+    if (!data) throw std::runtime_error(deck.data.string() + ": cannot write");
+    write_lammps_data(data, initial, scene.material.density, box,
+                      "LAMMPS data file (atom_style sphere): the initial spheres of " + scene.source_path +
+                          " (sandpile id + 1)");
+  }
+
+  // Coefficients for two of the smallest spheres (pairs) and one against a wall.
+  const double r = 0.5 * smallest;
+  const double mass = scene.material.density * std::numbers::pi * smallest * smallest * smallest / 6.0;
+  const double inertia = 0.4 * mass * r * r;
+  const double nu = scene.material.poisson_ratio;
+  // LAMMPS 29 Sep 2021's wall/gran takes E* = E / (2 (1 - nu)) for hertz/material (its pair style
+  // takes E / (2 (1 - nu^2))): giving the walls E / (1 + nu) makes both our E*.
+  const std::string pair_model =
+      model_arguments(scene, scene.particle_particle, scene.material.youngs_modulus, 0.5 * r, 0.5 * mass, inertia);
+  const std::string wall_model =
+      model_arguments(scene, scene.particle_wall, scene.material.youngs_modulus / (1.0 + nu), r, mass, inertia);
+
+  const std::int64_t every = std::max<std::int64_t>(1, std::llround(scene.output_interval / dt.time_step));
+  const std::int64_t last = std::int64_t(std::ceil(scene.end_time / dt.time_step - 1e-9));
+
+  std::ofstream in(deck.input);
+  if (!in) throw std::runtime_error(deck.input.string() + ": cannot write");
+  in << "# LAMMPS deck of " << scene.source_path << ", written by `sandpile export --lammps-input`.\n"
+     << "# Run: mpirun -np 4 lmp -in in.sandpile. How its contact model differs from sandpile's:\n"
+     << "# docs/MODEL.md, \"Model differences in the LAMMPS deck\". Tested with LAMMPS 29 Sep 2021.\n"
+     << "units si\natom_style sphere\natom_modify map array\nboundary m m m\nnewton off\ncomm_modify vel yes\n"
+     << "read_data " << deck.data.filename().string() << "\n"
+     << "neighbor " << number(scene.neighbor_skin) << " bin\nneigh_modify delay 0\n"
+     << "pair_style granular\npair_coeff * * " << pair_model << "\n"
+     << "timestep " << number(dt.time_step) << "\n"
+     << "fix integrate all nve/sphere\n";
+  if (scene.gravity.norm() > 0.0) {
+    const Vec3 g = scene.gravity;
+    in << "fix gravity all gravity " << number(g.norm()) << " vector " << number(g.x()) << " " << number(g.y()) << " "
+       << number(g.z()) << "\n";
+  }
+  if (scene.sink_below_height) {
+    in << "region sink block INF INF INF INF INF " << number(*scene.sink_below_height) << " units box\n"
+       << "fix sink all evaporate 100 1000000000 sink 4242\n";
+  }
+  // Planes stay until removed; rectangles are re-created per phase so that coplanar neighbours
+  // (plate and closed gate) act as one plate.
+  std::set<double> cues;
+  for (const Wall& w : scene.walls) {
+    if (std::isfinite(w.removed_at) && w.removed_at < scene.end_time) cues.insert(w.removed_at);
+  }
+  for (std::size_t k = 0; k < scene.walls.size(); ++k) {
+    const Wall& w = scene.walls[k];
+    if (w.shape != WallShape::plane) continue;
+    const int a = axis_of(w.normal);
+    if (a < 0) throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned planes can be written as LAMMPS walls");
+    const std::string level = number(w.point[a]);
+    in << "fix wall_" << k << " all wall/gran granular " << wall_model << " " << kAxis[a] << "plane "
+       << (w.normal[a] > 0 ? level + " NULL" : "NULL " + level) << "  # " << w.name << "\n";
+  }
+  in << "compute contact_ids all property/local patom1 patom2 cutoff radius\n"
+     << "compute contact_forces all pair/local fx fy fz p1 p2 p3 cutoff radius\n"
+     << "dump particles all custom " << every << " particles.*.lammps id type x y z vx vy vz omegax omegay omegaz radius\n"
+     << "dump contacts all local " << every << " contacts.*.lammps c_contact_ids[1] c_contact_ids[2] "
+     << "c_contact_forces[1] c_contact_forces[2] c_contact_forces[3] c_contact_forces[4] c_contact_forces[5] "
+        "c_contact_forces[6]\n"
+     << "thermo " << every << "\nthermo_style custom step time atoms ke\n";
+
+  std::vector<double> phase_starts{0.0};
+  phase_starts.insert(phase_starts.end(), cues.begin(), cues.end());
+  int previous_plates = 0;
+  for (std::size_t phase = 0; phase < phase_starts.size(); ++phase) {
+    const double start = phase_starts[phase];
+    for (int p = 0; p < previous_plates; ++p) in << "unfix plate_" << phase - 1 << "_" << p << "\n";
+    for (std::size_t k = 0; k < scene.walls.size(); ++k) {
+      const Wall& w = scene.walls[k];
+      if (w.shape == WallShape::plane && std::isfinite(w.removed_at) && w.removed_at == start) {
+        in << "unfix wall_" << k << "  # " << w.name << " removed at t = " << number(start) << " s\n";
+      }
+    }
+    std::vector<PlateBox> plates;
+    for (const Wall& w : scene.walls) {
+      if (w.shape == WallShape::rectangle && w.removed_at > start) plates.push_back(plate_box(w));
+    }
+    plates = merged(plates);
+    in << "# phase " << phase << ": from t = " << number(start) << " s\n";
+    for (std::size_t p = 0; p < plates.size(); ++p) {
+      const PlateBox& b = plates[p];
+      // A block a hundredth of a diameter thick behind the face; particles meet it from outside.
+      Vec3 lo = b.lo, hi = b.hi;
+      const double thickness = 0.01 * smallest;
+      if (b.sign > 0) lo[b.normal_axis] = b.level - thickness, hi[b.normal_axis] = b.level;
+      else lo[b.normal_axis] = b.level, hi[b.normal_axis] = b.level + thickness;
+      const std::string name = "plate_" + std::to_string(phase) + "_" + std::to_string(p);
+      in << "region " << name << " block " << number(lo.x()) << " " << number(hi.x()) << " " << number(lo.y()) << " "
+         << number(hi.y()) << " " << number(lo.z()) << " " << number(hi.z()) << " side out units box\n"
+         << "fix " << name << " all wall/gran/region granular " << wall_model << " region " << name << "\n";
+    }
+    previous_plates = int(plates.size());
+    const double end = phase + 1 < phase_starts.size() ? phase_starts[phase + 1] : scene.end_time;
+    const std::int64_t until = phase + 1 < phase_starts.size() ? std::llround(end / dt.time_step) : last;
+    in << "run " << until << " upto\n";
+  }
+
+  const auto& pp = scene.particle_particle;
+  deck.differences = {
+      "Tsuji damping at LAMMPS's e for alpha = " + number(kAlphaPerDamping * pp.damping) +
+          ": the same normal damping as c = " + number(pp.damping),
+      "tangential: linear Mindlin stiffness up to the Coulomb cap (no (1 - x)^(3/2) softening), cap on the total "
+      "normal force",
+      "rolling: sds spring-dashpot on relative rolling, capped at mu_r F_n (sandpile: mu_r F_cn against each "
+      "sphere's own spin)",
+      "wall contact history restarts at each cue (the wall fixes are re-created)"};
+  return deck;
+}
+
+}  // namespace sandpile

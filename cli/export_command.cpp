@@ -1,0 +1,117 @@
+// `sandpile export`: a frame (or every frame) of run.h5 or of dumps written for LIGGGHTS tools
+// (dump custom particles, pair/gran/local and wall/gran/local contacts) and as a LAMMPS data
+// file; with --lammps-input also a LAMMPS input deck of the scene (analysis/lammps_deck.hpp).
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "analysis/lammps_data_file.hpp"
+#include "analysis/lammps_deck.hpp"
+#include "analysis/liggghts_writer.hpp"
+#include "analysis/run_file_reader.hpp"
+#include "cli/commands.hpp"
+#include "cli/frame_source.hpp"
+#include "sim/scene/scene_parser.hpp"
+
+namespace sandpile::cli {
+namespace {
+
+struct ExportArguments {
+  FrameSource source;
+  std::string out;
+  bool all_frames = false;
+  std::optional<double> density;  // kg/m^3; default: the scene's
+  bool lammps_input = false;
+};
+
+std::ofstream open_for_writing(const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  return out;
+}
+
+// The scene behind the input: --scene, else the one stored in run.h5.
+std::optional<Scene> scene_of(const FrameSource& source) {
+  if (!source.scene.empty()) return load_scene(source.scene);
+  if (source.is_run_file()) return read_run_scene(source.input());
+  return std::nullopt;
+}
+
+void export_frame(const Frame& frame, const std::filesystem::path& dir, const DumpBox& box, bool write_data,
+                  double density) {
+  const std::string step = std::to_string(frame.step);
+  auto particles = open_for_writing(dir / ("particles." + step + ".liggghts"));
+  write_liggghts_particles(particles, frame, box);
+  std::cout << "wrote " << (dir / ("particles." + step + ".liggghts")).string() << "\n";
+  if (!frame.contacts.empty()) {
+    auto pairs = open_for_writing(dir / ("pairs." + step + ".local"));
+    write_liggghts_pair_contacts(pairs, frame, box);
+    auto walls = open_for_writing(dir / ("walls." + step + ".local"));
+    write_liggghts_wall_contacts(walls, frame, box);
+    std::cout << "wrote " << (dir / ("pairs." + step + ".local")).string() << " and walls." << step << ".local\n";
+  }
+  if (write_data) {
+    auto data = open_for_writing(dir / ("data." + step + ".lammps"));
+    write_lammps_data(data, frame, density, box,
+                      "LAMMPS data file (atom_style sphere) by sandpile export: " + frame.source +
+                          ", step " + step + ", t = " + std::to_string(frame.time) + " s");
+    std::cout << "wrote " << (dir / ("data." + step + ".lammps")).string() << "\n";
+  }
+}
+
+void write_deck(const Scene& scene, const std::filesystem::path& dir) {
+  const LammpsDeck deck = write_lammps_deck(scene, dir);
+  std::cout << "wrote " << deck.input.string() << " and " << deck.data.string() << "\n"
+            << "run it: cd " << dir.string() << " && mpirun -np 4 lmp -in " << deck.input.filename().string() << "\n";
+  for (const std::string& note : deck.differences) std::cout << "model difference: " << note << "\n";
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app) {
+  auto args = std::make_shared<ExportArguments>();
+  CLI::App* command = app.add_subcommand(
+      "export", "write a frame as LIGGGHTS dumps (particles, pair and wall contacts) and a LAMMPS data file; "
+                "--lammps-input adds a LAMMPS deck of the scene");
+  args->source.add_options(*command);  // the input may also be a scene file (with --lammps-input)
+  command->add_option("--out", args->out, "output directory (created)")->required();
+  command->add_flag("--all-frames", args->all_frames, "every frame, not only --frame (LAMMPS data file: the last)");
+  command->add_option("--density", args->density, "particle density for the data file, kg/m^3 (default: the scene's)");
+  command->add_flag("--lammps-input", args->lammps_input,
+                    "also write in.sandpile, a LAMMPS deck of the scene (needs run.h5 or --scene) with its data file");
+  command->callback([args] {
+    run_reporting_errors([&] {
+      const std::filesystem::path dir = args->out;
+      std::filesystem::create_directories(dir);
+      // A scene file itself: its deck and initial state only (there is no frame yet).
+      if (args->source.input().ends_with(".toml")) {
+        if (!args->lammps_input) throw std::runtime_error(args->source.input() + ": a scene has no frames to export; add --lammps-input for its LAMMPS deck");
+        write_deck(load_scene(args->source.input()), dir);
+        return;
+      }
+      const std::optional<Scene> scene = scene_of(args->source);
+      const std::optional<double> density =
+          args->density ? args->density : scene ? std::optional<double>(scene->material.density) : std::nullopt;
+      if (!density) {
+        throw std::runtime_error(args->source.input() + ": dumps carry no density: give --density (kg/m^3) or --scene");
+      }
+      std::vector<Frame> frames;
+      if (args->all_frames) frames = args->source.load_series();
+      else frames.push_back(args->source.load());
+      for (std::size_t k = 0; k < frames.size(); ++k) {
+        export_frame(frames[k], dir, box_around(frames[k]), k + 1 == frames.size(), *density);
+      }
+      std::cout << "read back: sandpile angle " << (dir / "particles.*.liggghts").string()
+                << " --contacts " << (dir / "pairs.*.local").string()
+                << " --liggghts-contacts pos,id,force_normal,force_tangential ...\n";
+      if (args->lammps_input) {
+        if (!scene) throw std::runtime_error("--lammps-input needs the scene: give run.h5 or --scene SCENE.toml");
+        write_deck(*scene, dir);
+      }
+    });
+  });
+}
+
+}  // namespace sandpile::cli

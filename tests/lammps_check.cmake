@@ -1,0 +1,67 @@
+# The scale-out path end to end: `sandpile export --lammps-input` on a tiny discharge scene, Debian's
+# LAMMPS running the deck on two MPI ranks, and sandpile reading LAMMPS's dumps back. Skipped
+# (SKIP_REGULAR_EXPRESSION "LAMMPS not installed") where lmp or mpirun is missing.
+find_program(LMP lmp)
+find_program(MPIRUN mpirun)
+if(NOT LMP OR NOT MPIRUN)
+  message("LAMMPS not installed (apt-get install --no-install-recommends lammps): skipped")
+  return()
+endif()
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${SANDPILE} export ${SCENE} --lammps-input --out ${OUT}
+                RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
+message("${output}${errors}")
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "sandpile export failed (${result})")
+endif()
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+set(ENV{OMP_NUM_THREADS} 1)
+execute_process(COMMAND ${MPIRUN} -np 2 --oversubscribe ${LMP} -in in.sandpile -log lammps.log
+                WORKING_DIRECTORY ${OUT} RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
+if(NOT result EQUAL 0)
+  message("${output}${errors}")
+  message(FATAL_ERROR "LAMMPS failed on the exported deck (${result})")
+endif()
+file(GLOB dumps ${OUT}/particles.*.lammps)
+file(GLOB contacts ${OUT}/contacts.*.lammps)
+list(LENGTH dumps frames)
+# 0.8 s written every 0.1 s: frames at 0, 0.1, ..., 0.8.
+if(NOT frames EQUAL 9)
+  message(FATAL_ERROR "expected 9 particle dumps from LAMMPS, got ${frames}")
+endif()
+# sandpile reads LAMMPS's particle and contact dumps: the heap history over every frame.
+execute_process(COMMAND ${SANDPILE} history ${dumps} --contacts ${contacts}
+                        --contact-columns id1,id2,fnx,fny,fnz,ftx,fty,ftz --scene ${SCENE} --density 2500
+                        --rolling-friction 5e-5
+                RESULT_VARIABLE result OUTPUT_VARIABLE history ERROR_VARIABLE errors)
+message("${history}${errors}")
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "sandpile history failed on LAMMPS's dumps (${result})")
+endif()
+# Rows: time,step,spheres on the plate (above it, within its x extent),... While the gates are
+# closed (frames at 0 to 0.3 s) the fill rests on plate and gates; once they open (0.3 s) spheres
+# leave through the outlets: the count falls, but a heap stays.
+string(STRIP "${history}" history)
+string(REPLACE "\n" ";" rows "${history}")
+set(closed 0)
+foreach(k 1 2 3 4)
+  list(GET rows ${k} row)
+  string(REPLACE "," ";" fields "${row}")
+  list(GET fields 2 count)
+  if(count GREATER closed)
+    set(closed ${count})
+  endif()
+endforeach()
+list(GET rows -1 last_row)
+string(REPLACE "," ";" last_fields "${last_row}")
+list(GET last_fields 2 last_count)
+if(closed LESS 10)
+  message(FATAL_ERROR "with the gates closed only ${closed} spheres were above the plate")
+endif()
+if(last_count EQUAL 0 OR NOT last_count LESS closed)
+  message(FATAL_ERROR "at 0.8 s ${last_count} spheres on the plate (${closed} before the gates opened): "
+                      "the gates did not open, or the plate let everything through")
+endif()
+message("LAMMPS: ${closed} spheres above the plate with the gates closed, ${last_count} at 0.8 s")
