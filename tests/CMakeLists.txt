@@ -69,3 +69,42 @@ add_test(NAME vtk_of_liggghts_dumps
          COMMAND sandpile vtk ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
                  --liggghts-contacts pos,id,force_normal,force_tangential --out ${CMAKE_CURRENT_BINARY_DIR}/liggghts_vtk)
 set_tests_properties(vtk_of_liggghts_dumps PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "wrote 1 frames")
+
+# LIGGGHTS/LAMMPS interoperability: export round trips, .gz dumps, import, the LAMMPS deck.
+sandpile_test(test_interop)
+target_link_libraries(test_interop PRIVATE sandpile_analysis ZLIB::ZLIB)
+
+# `sandpile export` of LIGGGHTS's own files, read back by `sandpile history` unchanged.
+add_test(NAME export_of_liggghts_dumps
+         COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile> -DDATA=${LIGGGHTS_DATA}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/liggghts_export -P ${CMAKE_CURRENT_SOURCE_DIR}/export_check.cmake)
+set_tests_properties(export_of_liggghts_dumps PROPERTIES LABELS integration)
+
+# The exported LAMMPS deck of a tiny scene run by Debian's LAMMPS on 2 ranks, its dumps read by sandpile.
+add_test(NAME lammps_runs_exported_deck
+         COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/lammps/tiny_discharge.toml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/lammps_deck -P ${CMAKE_CURRENT_SOURCE_DIR}/lammps_check.cmake)
+set_tests_properties(lammps_runs_exported_deck PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
+                     SKIP_REGULAR_EXPRESSION "LAMMPS not installed")
+
+# docs/PYTHON.md's h5py snippet, and MDAnalysis's H5MD reader, on the CI scene's run.h5.
+find_program(DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME python_snippet_of_docs
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON} -DDOC=${PROJECT_SOURCE_DIR}/docs/PYTHON.md
+                 -DRUN=${CMAKE_CURRENT_BINARY_DIR}/reference_ci -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/python_docs_check.cmake)
+set_tests_properties(python_snippet_of_docs PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run)
+add_test(NAME mdanalysis_reads_run_file
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mdanalysis_check.py ${CMAKE_CURRENT_BINARY_DIR}/reference_ci/run.h5)
+set_tests_properties(mdanalysis_reads_run_file PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run
+                     SKIP_RETURN_CODE 77)
+
+# viz/paraview/load_run.py under pvpython (ParaView is not a dependency: skipped where absent).
+find_program(PVPYTHON pvpython)
+add_test(NAME paraview_loads_run
+         COMMAND ${CMAKE_COMMAND} -DPVPYTHON=${PVPYTHON} -DSANDPILE=$<TARGET_FILE:sandpile>
+                 -DRUN=${CMAKE_CURRENT_BINARY_DIR}/reference_ci -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paraview
+                 -DSCRIPT=${PROJECT_SOURCE_DIR}/viz/paraview/load_run.py -P ${CMAKE_CURRENT_SOURCE_DIR}/paraview_check.cmake)
+set_tests_properties(paraview_loads_run PROPERTIES LABELS slow FIXTURES_REQUIRED reference_ci_run
+                     SKIP_REGULAR_EXPRESSION "pvpython not installed")

@@ -65,3 +65,23 @@ if(last_count EQUAL 0 OR NOT last_count LESS closed)
                       "the gates did not open, or the plate let everything through")
 endif()
 message("LAMMPS: ${closed} spheres above the plate with the gates closed, ${last_count} at 0.8 s")
+
+# And back: LAMMPS's last frame as the initial state of a sandpile run ([particles] from), the
+# gates already open. Every sphere LAMMPS kept must start the run.
+list(SORT dumps COMPARE NATURAL)
+list(GET dumps -1 last_dump)
+file(READ ${SCENE} scene_text)
+string(REGEX REPLACE "count = [0-9]+" "from = \"${last_dump}\"" scene_text "${scene_text}")
+string(REGEX REPLACE "gates_open_at = [0-9.]+" "gates_open_at = 0.0" scene_text "${scene_text}")
+string(REGEX REPLACE "end_time = [0-9.]+" "end_time = 0.05" scene_text "${scene_text}")
+file(WRITE ${OUT}/from_lammps.toml "${scene_text}")
+file(STRINGS ${last_dump} atom_lines REGEX "^[0-9]+ 1 ")
+list(LENGTH atom_lines kept)
+file(MAKE_DIRECTORY ${OUT}/from_lammps)
+execute_process(COMMAND ${SANDPILE} run ${OUT}/from_lammps.toml --out ${OUT}/from_lammps --threads 1 --progress 0
+                RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
+message("${output}${errors}")
+if(NOT result EQUAL 0 OR NOT output MATCHES "particles: ${kept},")
+  message(FATAL_ERROR "sandpile did not start from LAMMPS's ${kept} spheres (${result})")
+endif()
+message("sandpile ran on from LAMMPS's final ${kept} spheres")
