@@ -1,5 +1,6 @@
 #include "sim/io/snapshot_writer.hpp"
 
+#include "sim/io/h5md_units.hpp"
 #include "sim/io/hdf5_output.hpp"
 
 #include <array>
@@ -188,6 +189,7 @@ SnapshotWriter::SnapshotWriter(const std::filesystem::path& path, const Simulati
   numeric_attribute<double>(parameters, "time_step", H5T_NATIVE_DOUBLE, {sim.time_step()});
   H5Gclose(parameters);
 
+  add_h5md_units(m.file);  // before SWMR: attributes cannot be added after it starts
   check(H5Fstart_swmr_write(m.file), "starting SWMR write");
 }
 
