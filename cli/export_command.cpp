@@ -39,13 +39,14 @@ std::optional<Scene> scene_of(const FrameSource& source) {
   return std::nullopt;
 }
 
-void export_frame(const Frame& frame, const std::filesystem::path& dir, const DumpBox& box, bool write_data,
-                  double density) {
+void export_frame(const Frame& frame, const std::filesystem::path& dir, const DumpBox& box, bool with_contacts,
+                  bool write_data, double density) {
   const std::string step = std::to_string(frame.step);
   auto particles = open_for_writing(dir / ("particles." + step + ".liggghts"));
   write_liggghts_particles(particles, frame, box);
   std::cout << "wrote " << (dir / ("particles." + step + ".liggghts")).string() << "\n";
-  if (!frame.contacts.empty()) {
+  // Written even when empty (a frame before any contact): each particle file has its contact files.
+  if (with_contacts) {
     auto pairs = open_for_writing(dir / ("pairs." + step + ".local"));
     write_liggghts_pair_contacts(pairs, frame, box);
     auto walls = open_for_writing(dir / ("walls." + step + ".local"));
@@ -100,8 +101,11 @@ void add_export_command(CLI::App& app) {
       std::vector<Frame> frames;
       if (args->all_frames) frames = args->source.load_series();
       else frames.push_back(args->source.load());
+      // run.h5 holds contacts unless the run was told not to write them; dumps have them when given.
+      bool with_contacts = !args->source.contact_files.empty();
+      for (const Frame& f : frames) with_contacts = with_contacts || !f.contacts.empty();
       for (std::size_t k = 0; k < frames.size(); ++k) {
-        export_frame(frames[k], dir, box_around(frames[k]), k + 1 == frames.size(), *density);
+        export_frame(frames[k], dir, box_around(frames[k]), with_contacts, k + 1 == frames.size(), *density);
       }
       std::cout << "read back: sandpile angle " << (dir / "particles.*.liggghts").string()
                 << " --contacts " << (dir / "pairs.*.local").string()

@@ -108,3 +108,8 @@ add_test(NAME paraview_loads_run
                  -DSCRIPT=${PROJECT_SOURCE_DIR}/viz/paraview/load_run.py -P ${CMAKE_CURRENT_SOURCE_DIR}/paraview_check.cmake)
 set_tests_properties(paraview_loads_run PROPERTIES LABELS slow FIXTURES_REQUIRED reference_ci_run
                      SKIP_REGULAR_EXPRESSION "pvpython not installed")
+add_test(NAME export_of_run_file
+         COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile> -DRUN=${CMAKE_CURRENT_BINARY_DIR}/reference_ci
+                 -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_export
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/export_run_check.cmake)
+set_tests_properties(export_of_run_file PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run)
