@@ -1,5 +1,5 @@
 #pragma once
-// The paper's averaged force measures for the n spheres above the plate (MODEL.md):
+// The paper's averaged force measures for the n spheres above the plate (docs/MODEL.md):
 //   F_t = (1/n) sum_i |sum_j (F_ct + F_dt)_ij| / (m_i g)         dimensionless
 //   M   = (1/n) sum_i sum_j mu_r |F_cn,ij| / I_i                   1/s^2, as printed
 // and M also as a torque normalised by m_i g d_i. Wall contacts count as contacts.
