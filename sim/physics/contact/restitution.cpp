@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -60,13 +62,18 @@ double damping_for(double restitution) {
                                 " (that of damping " + std::to_string(kLargestDamping) + "), got " +
                                 std::to_string(restitution));
   }
+  // A scene is parsed again by every command that reads its run.h5: each e is solved once.
+  static std::mutex guard;
+  static std::map<double, double> solved;
+  const std::lock_guard<std::mutex> lock(guard);
+  if (const auto known = solved.find(restitution); known != solved.end()) return known->second;
   // e(c) falls monotonically from 1 at c = 0.
   double low = 0.0, high = kLargestDamping;
   while (high - low > 1e-8) {
     const double middle = 0.5 * (low + high);
     (of_damping(middle) > restitution ? low : high) = middle;
   }
-  return 0.5 * (low + high);
+  return solved[restitution] = 0.5 * (low + high);
 }
 
 }  // namespace sandpile::restitution
