@@ -75,7 +75,7 @@ void add_export_command(CLI::App& app) {
   auto args = std::make_shared<ExportArguments>();
   CLI::App* command = app.add_subcommand(
       "export", "write a frame as LIGGGHTS dumps (particles, pair and wall contacts) and a LAMMPS data file; "
-                "--lammps-input adds a LAMMPS deck of the scene");
+                "--lammps-input adds a LAMMPS deck of the scene (the input may then be the scene file itself)");
   args->source.add_options(*command);  // the input may also be a scene file (with --lammps-input)
   command->add_option("--out", args->out, "output directory (created)")->required();
   command->add_flag("--all-frames", args->all_frames, "every frame, not only --frame (LAMMPS data file: the last)");
