@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "analysis/particle_import.hpp"
 #include "cli/commands.hpp"
 #include "sim/run_driver.hpp"
 #include "sim/scene/scene_error.hpp"
@@ -103,7 +104,8 @@ void add_run_command(CLI::App& app) {
         return;
       }
       if (args->scene.empty()) throw std::runtime_error("run: give a SCENE file (or --resume DIR)");
-      const Scene scene = load_scene(args->scene);
+      Scene scene = load_scene(args->scene);
+      load_imported_particles(scene);  // [particles] from = "file"
       prepare_output_directory(*args);
       options.out_dir = args->out;
       report(run_scene(scene, options, std::cout), args->out);

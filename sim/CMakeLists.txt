@@ -9,6 +9,7 @@ add_library(sandpile_sim
   io/output_directory.cpp
   io/run_summary.cpp
   io/snapshot_writer.cpp
+  physics/contact/restitution.cpp
   physics/contact_history.cpp
   physics/contact_list.cpp
   physics/effects.cpp

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "sim/io/checkpoint.hpp"
+#include "sim/scene/damping_report.hpp"
 #include "sim/io/snapshot_writer.hpp"
 #include "sim/observables.hpp"
 #include "sim/physics/time_step.hpp"
@@ -200,6 +201,7 @@ void print_header(const Scene& scene, const Simulation& sim, int threads, const 
   log << "scene: " << scene.source_path << "\n"
       << "particles: " << sim.particles().size() << ", threads: " << threads << "\n"
       << "effects: " << sim.effects().describe() << "\n"
+      << "damping: " << describe_damping(scene) << "\n"
       << "time step: " << sim.time_step() << " s (" << dt_choice << ")\n";
 }
 

@@ -1,5 +1,6 @@
 #include "sim/io/snapshot_writer.hpp"
 
+#include "sim/io/h5md_units.hpp"
 #include "sim/io/hdf5_output.hpp"
 
 #include <array>
@@ -189,6 +190,7 @@ struct SnapshotWriter::Impl {
       string_attribute(parameters, "time_step_choice", time_step_explanation);
       numeric_attribute<double>(parameters, "time_step", H5T_NATIVE_DOUBLE, {sim.time_step()});
     }
+    add_h5md_units(file);  // before SWMR: attributes cannot be added after it starts
     check(H5Fstart_swmr_write(file), "starting SWMR write");
   }
 
