@@ -49,8 +49,18 @@ std::vector<std::pair<std::string, std::vector<char>>> attributes(hid_t file, co
     char name[256] = {0};
     H5Aget_name(a, sizeof name - 1, name);
     const hid_t type = H5Aget_type(a), space = H5Aget_space(a);
-    std::vector<char> bytes(std::size_t(H5Sget_simple_extent_npoints(space)) * H5Tget_size(type));
-    H5Aread(a, type, bytes.data());
+    const std::size_t count = std::size_t(H5Sget_simple_extent_npoints(space));
+    std::vector<char> bytes;
+    if (H5Tis_variable_str(type) > 0) {
+      // Variable-length strings read as pointers: compare what they point to.
+      std::vector<char*> strings(count, nullptr);
+      H5Aread(a, type, strings.data());
+      for (const char* text : strings) bytes.insert(bytes.end(), text, text + std::strlen(text) + 1);
+      H5Dvlen_reclaim(type, space, H5P_DEFAULT, strings.data());  // HDF5 1.10: no H5Treclaim
+    } else {
+      bytes.resize(count * H5Tget_size(type));
+      H5Aread(a, type, bytes.data());
+    }
     out.emplace_back(name, bytes);
     H5Sclose(space);
     H5Tclose(type);

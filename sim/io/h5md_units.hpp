@@ -31,24 +31,22 @@ inline void add_h5md_units(hid_t file) {
       {"walls/removed_at", "s"}};
   // Variable-length UTF-8, as h5py writes strings: readers get "m", not the bytes b"m" that a
   // fixed-length attribute reads as (MDAnalysis compares with str and would not recognise it).
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  const hid_t space = H5Screate(H5S_SCALAR);
+  const Type type(H5Tcopy(H5T_C_S1), "copying the string type");
+  check(H5Tset_size(type, H5T_VARIABLE), "making the unit type variable-length");
+  check(H5Tset_cset(type, H5T_CSET_UTF8), "making the unit type UTF-8");
+  const Space space(H5Screate(H5S_SCALAR), "creating a scalar dataspace");
   auto label = [&](const std::string& path, const std::string& unit) {
     // Checked level by level: H5Lexists fails (loudly) on a path whose parent is missing, as
     // contacts/particle_particle is when contacts are not written.
     for (std::size_t slash = path.find('/'); ; slash = path.find('/', slash + 1)) {
       const std::string prefix = path.substr(0, slash);
-      if (H5Lexists(file, prefix.c_str(), H5P_DEFAULT) <= 0) return;
+      if (!check_tri(H5Lexists(file, prefix.c_str(), H5P_DEFAULT), "looking for " + prefix)) return;
       if (slash == std::string::npos) break;
     }
-    const hid_t set = checked(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "opening " + path);
-    const hid_t attribute = checked(H5Acreate2(set, "unit", type, space, H5P_DEFAULT, H5P_DEFAULT), "unit of " + path);
+    const Dataset set(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "opening " + path);
+    const Attribute attribute(H5Acreate2(set, "unit", type, space, H5P_DEFAULT, H5P_DEFAULT), "unit of " + path);
     const char* text = unit.c_str();
     check(H5Awrite(attribute, type, &text), "writing the unit of " + path);
-    H5Aclose(attribute);
-    H5Dclose(set);
   };
   for (const auto& [path, unit] : units) label(path, unit);
   // Every time series' time axis is in seconds.
@@ -58,8 +56,6 @@ inline void add_h5md_units(hid_t file) {
                             "observables/mean_speed", "observables/particles_above_plate", "observables/particle_count"}) {
     label(std::string(group) + "/time", "s");
   }
-  H5Sclose(space);
-  H5Tclose(type);
 }
 
 }  // namespace sandpile::hdf5
