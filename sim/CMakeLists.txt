@@ -3,6 +3,7 @@
 add_library(sandpile_sim
   observables.cpp
   run_driver.cpp
+  run_guard.cpp
   simulation.cpp
   io/run_summary.cpp
   io/snapshot_writer.cpp
@@ -19,6 +20,8 @@ add_library(sandpile_sim
   scene/random_fill.cpp
   scene/scene.cpp
   scene/scene_parser.cpp
+  scene/scene_limits.cpp
+  scene/initial_geometry.cpp
 )
 target_include_directories(sandpile_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX

@@ -38,7 +38,9 @@ double max_watched_speed(const Simulation& sim) {
   double fastest = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!region || p.position[i].z() > region->plate_top) {
-      fastest = std::max(fastest, p.velocity[i].squaredNorm());
+      // A sphere spinning in place is not at rest: its surface moves at |w| R.
+      const double spin = p.angular_velocity[i].squaredNorm() * p.radius[i] * p.radius[i];
+      fastest = std::max({fastest, p.velocity[i].squaredNorm(), spin});
     }
   }
   return std::sqrt(fastest);

@@ -15,7 +15,8 @@ struct Observables {
   std::size_t particles_above_plate = 0;  // inside the heap region (all, without a plate)
   double mean_speed = 0.0;                // m/s over all particles
   // The largest speed among the particles the rest criterion watches: those above the plate's
-  // top (over the plate or an outlet), or all particles in a scene without a plate.
+  // top (over the plate or an outlet), or all particles in a scene without a plate. A particle's
+  // speed here is the larger of |v| and its spin's surface speed |w| R, so spin counts too.
   double max_watched_speed = 0.0;
 
   double kinetic_energy() const { return translational_energy + rotational_energy; }

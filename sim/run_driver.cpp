@@ -11,6 +11,9 @@
 #include <stdexcept>
 
 #include "sim/observables.hpp"
+#include "sim/run_guard.hpp"
+#include "sim/scene/initial_geometry.hpp"
+#include "sim/scene/scene_limits.hpp"
 #include "sim/scene/random_fill.hpp"
 #include "sim/simulation.hpp"
 #include "sim/io/snapshot_writer.hpp"
@@ -69,14 +72,22 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
   omp_set_num_threads(options.threads);
   for (const std::string& w : scene.warnings) log << "warning: " << w << "\n";
 
-  const std::vector<ParticleSpec> particles = initial_particles(scene);
+  std::vector<ParticleSpec> particles = initial_particles(scene);
+  const GeometryReport geometry = check_initial_geometry(scene, particles);
   const TimeStepChoice dt = choose_time_step(scene, particles);
+  check_step_count(scene, dt.time_step);
   Simulation sim(scene, particles, dt.time_step);
+  const RunGuard guard(scene, dt.impact_speed);
 
   log << "scene: " << scene.source_path << "\n"
       << "particles: " << sim.particles().size() << ", threads: " << options.threads << "\n"
       << "effects: " << sim.effects().describe() << "\n"
-      << "time step: " << dt.time_step << " s (" << dt.explanation << ")\n";
+      << "time step: " << dt.time_step << " s (" << dt.explanation << ")\n"
+      << "guard: " << guard.describe() << "\n";
+  if (geometry.moved) {
+    log << "start: separated overlapping spheres: " << geometry.moved << " moved, at most "
+        << geometry.largest_move << " m; largest overlap left " << geometry.largest_overlap << " m\n";
+  }
 
   SnapshotWriter writer(options.out_dir / "run.h5", sim, dt.explanation, scene.output_contacts);
   RestDetector rest(scene);
@@ -100,6 +111,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
     sim.advance();
     particle_steps += sim.particles().size();
     const std::uint64_t s = sim.step();
+    if (guard.due(s) || s % frame_every == 0) guard.enforce(sim);  // no bad state reaches run.h5
     if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));
     if (s % observe_every == 0) writer.write_observables(sim, observe(sim));
     // A periodic frame this close to the end would nearly repeat the final one.
@@ -121,6 +133,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
       log.flush();
     }
   }
+  guard.enforce(sim);
   writer.write_frame(sim);
   const Observables final_state = observe(sim);
   writer.write_observables(sim, final_state);

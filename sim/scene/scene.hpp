@@ -33,6 +33,19 @@ struct HeapRegion {
   bool contains(const Vec3& x) const { return x.z() > plate_top && x.x() >= x_min && x.x() <= x_max; }
 };
 
+// Explicit spheres that start overlapping each other or a wall (sim/scene/initial_geometry.hpp).
+struct StartOptions {
+  double tolerated_overlap = 0.05;  // fraction of the smaller radius accepted as a resting contact
+  bool separate_overlaps = false;   // push overlapping spheres apart (positions only) instead of refusing
+};
+
+// The run guard (sim/run_guard.hpp): stops the run at once on NaN, a deep overlap or a fast sphere.
+struct GuardOptions {
+  double max_overlap = 0.3;              // fraction of the smaller radius of the contact
+  std::optional<double> max_speed;       // m/s; empty: five times the time step's impact speed
+  std::uint64_t check_every = 1;         // steps
+};
+
 struct Scene {
   std::string source_path;
   std::string source_text;
@@ -63,6 +76,9 @@ struct Scene {
   double output_interval = 0.0;         // seconds between snapshots
   double observables_interval = 0.0;    // seconds between observable samples
   bool output_contacts = true;
+
+  StartOptions start;
+  GuardOptions guard;
 
   std::vector<std::string> warnings;    // accepted but worth telling (e.g. nu >= 0.5)
 

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include "sim/scene/discharge_box.hpp"
+#include "sim/scene/scene_limits.hpp"
 #include "sim/scene/toml_table_reader.hpp"
 #include "sim/scene/scene_error.hpp"
 
@@ -171,6 +172,32 @@ void read_output(TableReader t, Scene& scene) {
   t.finish();
 }
 
+// [start]: what to do with spheres that start overlapping (sim/scene/initial_geometry.hpp).
+void read_start(TableReader t, Scene& scene) {
+  if (t.has("tolerated_overlap")) {
+    scene.start.tolerated_overlap = t.non_negative("tolerated_overlap", "a fraction of the smaller radius");
+  }
+  if (t.has("overlaps")) {
+    const std::string expected = "\"refuse\" or \"separate\"";
+    const std::string mode = t.string("overlaps", expected);
+    if (mode != "refuse" && mode != "separate") t.fail("overlaps", expected);
+    scene.start.separate_overlaps = mode == "separate";
+  }
+  t.finish();
+}
+
+// [guard]: the bounds at which a run stops at once (sim/run_guard.hpp).
+void read_guard(TableReader t, Scene& scene) {
+  if (t.has("max_overlap")) scene.guard.max_overlap = t.positive("max_overlap", "a fraction of the smaller radius");
+  scene.guard.max_speed = t.optional_positive("max_speed", "m/s");
+  if (t.has("check_every")) {
+    const std::int64_t every = t.integer("check_every", "a positive number of steps");
+    if (every < 1) t.fail("check_every", "a positive number of steps");
+    scene.guard.check_every = std::uint64_t(every);
+  }
+  t.finish();
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
@@ -216,12 +243,15 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
     sink.finish();
   }
   read_output(required_table(root, "output"), scene);
+  if (root.has("start")) read_start(required_table(root, "start"), scene);
+  if (root.has("guard")) read_guard(required_table(root, "guard"), scene);
   root.finish();
 
   if (scene.particles.empty() && (!scene.fill || scene.fill->count == 0)) {
     root.fail("", "no particles: give [particles] count (random fill) or [[particles.list]] entries");
   }
   scene.neighbor_skin *= scene.largest_diameter();
+  check_scene_limits(scene);
   return scene;
 }
 

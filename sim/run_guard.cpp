@@ -1,0 +1,111 @@
+#include "sim/run_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/simulation.hpp"
+
+namespace sandpile {
+namespace {
+
+std::string header(const Simulation& sim) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "run guard stopped the run at step " << sim.step() << " (t = " << sim.time() << " s): ";
+  return s.str();
+}
+
+// The first particle whose state is not finite or whose speed (translation, or spin at its
+// surface) is above the bound. The comparisons are written so that NaN fails them.
+std::optional<std::string> check_particles(const Simulation& sim, double max_speed) {
+  const ParticleArrays& p = sim.particles();
+  const double limit = max_speed * max_speed;
+  const std::size_t n = p.size();
+  double position_sum = 0.0;  // finite exactly when every coordinate is (bounded positions cannot overflow it)
+  std::size_t bad = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double speed = p.velocity[i].squaredNorm();
+    const double spin = p.angular_velocity[i].squaredNorm() * p.radius[i] * p.radius[i];
+    position_sum += p.position[i].sum();
+    if (!(speed <= limit && spin <= limit)) {
+      bad = i;
+      break;
+    }
+  }
+  if (bad == n && std::isfinite(position_sum)) return std::nullopt;
+  if (bad == n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!p.position[i].allFinite()) bad = i;
+      if (bad != n) break;
+    }
+  }
+  std::ostringstream s;
+  s.precision(6);
+  s << header(sim) << "particle id " << p.id[bad];
+  const bool finite = p.position[bad].allFinite() && p.velocity[bad].allFinite() &&
+                      p.angular_velocity[bad].allFinite();
+  if (!finite) s << " has a non-finite state";
+  else s << " moves faster than the bound of " << max_speed << " m/s";
+  s << ": position (" << p.position[bad].transpose() << ") m, velocity (" << p.velocity[bad].transpose()
+    << ") m/s, angular velocity (" << p.angular_velocity[bad].transpose() << ") rad/s, force ("
+    << p.force[bad].transpose() << ") N";
+  return s.str();
+}
+
+// The first touching contact deeper than the fraction of its smaller radius (or with a NaN overlap).
+std::optional<std::string> check_contacts(const Simulation& sim, const ContactList& contacts, bool pairs,
+                                          double fraction, double smallest_radius) {
+  const ParticleArrays& p = sim.particles();
+  // Most contacts are far below the bound for the smallest sphere: only those above it gather radii.
+  const double quick = fraction * smallest_radius;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const double overlap = contacts.overlap[c];
+    if (overlap <= quick) continue;
+    const std::uint32_t i = contacts.particle[c];
+    const double radius = pairs ? std::min(p.radius[i], p.radius[contacts.other[c]]) : p.radius[i];
+    if (overlap <= fraction * radius) continue;
+    std::ostringstream s;
+    s.precision(6);
+    s << header(sim) << "the contact of particle id " << p.id[i] << " with ";
+    if (pairs) s << "particle id " << p.id[contacts.other[c]];
+    else s << "wall '" << sim.walls()[contacts.other[c]].name << "'";
+    s << " overlaps by " << overlap << " m = " << overlap / radius << " of the smaller radius (bound: "
+      << fraction << ", [guard] max_overlap); normal force (" << contacts.normal_force[c].transpose()
+      << ") N, tangential force (" << contacts.tangential_force[c].transpose() << ") N";
+    return s.str();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+RunGuard::RunGuard(const Scene& scene, double impact_speed)
+    : max_overlap_fraction_(scene.guard.max_overlap),
+      max_speed_(scene.guard.max_speed ? *scene.guard.max_speed
+                                       : std::max(kImpactSpeedFactor * impact_speed, kMinSpeedBound)),
+      check_every_(scene.guard.check_every) {}
+
+std::optional<std::string> RunGuard::inspect(const Simulation& sim) const {
+  if (auto bad = check_particles(sim, max_speed_)) return bad;
+  const ParticleArrays& p = sim.particles();
+  const double smallest = p.size() ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
+  if (auto bad = check_contacts(sim, sim.pair_contacts(), true, max_overlap_fraction_, smallest)) return bad;
+  return check_contacts(sim, sim.wall_contacts(), false, max_overlap_fraction_, smallest);
+}
+
+void RunGuard::enforce(const Simulation& sim) const {
+  if (auto bad = inspect(sim)) {
+    throw RunGuardError(*bad + "\nthe frames already written to run.h5 are all from before this step");
+  }
+}
+
+std::string RunGuard::describe() const {
+  std::ostringstream s;
+  s.precision(4);
+  s << "stops on NaN/Inf, an overlap above " << max_overlap_fraction_ << " of the smaller radius, or a speed above "
+    << max_speed_ << " m/s; checked every " << check_every_ << " step" << (check_every_ > 1 ? "s" : "");
+  return s.str();
+}
+
+}  // namespace sandpile

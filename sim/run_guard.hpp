@@ -1,0 +1,46 @@
+#pragma once
+// The run guard: after a step, a scan of the particle and contact arrays that stops the run at once
+// on NaN or Inf, an overlap beyond a fraction of the smaller radius, or a speed beyond a bound,
+// naming the step, the particles and the contact. Frames already on disk are all good ones: the
+// driver checks a state before it writes it.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "sim/scene/scene.hpp"
+
+namespace sandpile {
+
+class Simulation;
+
+// Thrown by RunGuard::enforce; the message is the whole report.
+struct RunGuardError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class RunGuard {
+ public:
+  // Speeds are bounded by scene.guard.max_speed, or else by kImpactSpeedFactor times the impact
+  // speed the time step was chosen for (and at least kMinSpeedBound).
+  RunGuard(const Scene& scene, double impact_speed);
+
+  static constexpr double kImpactSpeedFactor = 5.0;
+  static constexpr double kMinSpeedBound = 1.0;  // m/s, for scenes where nothing is expected to move
+
+  bool due(std::uint64_t step) const { return step % check_every_ == 0; }
+  // What is wrong with the state, worded for the user; empty when it is sound.
+  std::optional<std::string> inspect(const Simulation& simulation) const;
+  // Throws RunGuardError with inspect()'s report.
+  void enforce(const Simulation& simulation) const;
+  std::string describe() const;  // the bounds, for the run's header
+
+  double max_overlap_fraction() const { return max_overlap_fraction_; }
+  double max_speed() const { return max_speed_; }
+
+ private:
+  double max_overlap_fraction_, max_speed_;
+  std::uint64_t check_every_;
+};
+
+}  // namespace sandpile

@@ -1,0 +1,102 @@
+#include "sim/scene/scene_limits.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/scene/scene_error.hpp"
+
+namespace sandpile {
+namespace {
+
+[[noreturn]] void refuse(const Scene& scene, const std::string& where, double value,
+                         const std::string& expected) {
+  std::ostringstream s;
+  s.precision(6);
+  s << scene.source_path << ": " << where << " = " << value << ": expected " << expected;
+  throw SceneError(s.str());
+}
+
+void check_range(const Scene& scene, const std::string& where, double value, double lo, double hi,
+                 const std::string& unit) {
+  if (value >= lo && value <= hi) return;
+  std::ostringstream expected;
+  expected << "a value in [" << lo << ", " << hi << "] " << unit;
+  refuse(scene, where, value, expected.str());
+}
+
+void check_position(const Scene& scene, const std::string& where, const Vec3& x) {
+  const double largest = x.cwiseAbs().maxCoeff();
+  if (largest <= SceneLimits::max_coordinate) return;
+  std::ostringstream expected;
+  expected << "every coordinate within +-" << SceneLimits::max_coordinate << " m";
+  refuse(scene, where + " (largest coordinate)", largest, expected.str());
+}
+
+}  // namespace
+
+void check_scene_limits(const Scene& scene) {
+  std::ostringstream g;
+  g << "a magnitude of at most " << SceneLimits::max_gravity << " m/s^2";
+  // stableNorm: |(0, 0, -1e300)| is 1e300, not the inf of squaring it.
+  if (!(scene.gravity.stableNorm() <= SceneLimits::max_gravity)) {
+    refuse(scene, "[gravity] acceleration (magnitude)", scene.gravity.stableNorm(), g.str());
+  }
+  check_range(scene, "[material] density", scene.material.density, SceneLimits::min_density,
+              SceneLimits::max_density, "kg/m^3");
+  check_range(scene, "[material] youngs_modulus", scene.material.youngs_modulus,
+              SceneLimits::min_youngs_modulus, SceneLimits::max_youngs_modulus, "Pa");
+  if (scene.fill && scene.fill->count > 0) {
+    check_range(scene, "[particles] diameter", scene.fill->diameter, SceneLimits::min_diameter,
+                SceneLimits::max_diameter, "m");
+    check_position(scene, "[particles] region_min", scene.fill->region_min);
+    check_position(scene, "[particles] region_max", scene.fill->region_max);
+  }
+  for (std::size_t k = 0; k < scene.particles.size(); ++k) {
+    const ParticleSpec& p = scene.particles[k];
+    const std::string table = "[particles.list." + std::to_string(k) + "] ";
+    check_range(scene, table + "diameter", p.diameter, SceneLimits::min_diameter,
+                SceneLimits::max_diameter, "m");
+    check_position(scene, table + "position", p.position);
+    check_range(scene, table + "velocity (speed)", p.velocity.stableNorm(), 0.0, SceneLimits::max_speed, "m/s");
+    check_range(scene, table + "angular_velocity (times the radius)",
+                p.angular_velocity.stableNorm() * 0.5 * p.diameter, 0.0, SceneLimits::max_speed, "m/s");
+  }
+  for (std::size_t k = 0; k < scene.walls.size(); ++k) {
+    const Wall& w = scene.walls[k];
+    const std::string table = "[walls." + std::to_string(k) + "] (" + w.name + ") ";
+    check_position(scene, table + (w.shape == WallShape::plane ? "point" : "corner"), w.point);
+    if (w.shape == WallShape::rectangle) {
+      check_position(scene, table + "corner + edge_a + edge_b", w.point + w.edge_a + w.edge_b);
+    }
+  }
+  if (scene.max_impact_speed) {
+    check_range(scene, "[run] max_impact_speed", *scene.max_impact_speed, 0.0,
+                2.0 * SceneLimits::max_speed, "m/s");
+  }
+}
+
+void check_step_count(const Scene& scene, double time_step) {
+  std::ostringstream bound;
+  bound << "at most " << SceneLimits::max_steps << " steps of dt = " << time_step << " s";
+  const double steps = scene.end_time / time_step;
+  if (!(steps <= SceneLimits::max_steps)) {
+    std::ostringstream s;
+    s << scene.source_path << ": [run] end_time = " << scene.end_time << " s with time_step = "
+      << time_step << " s would need " << steps << " steps: expected " << bound.str()
+      << " (raise time_step or lower end_time)";
+    throw SceneError(s.str());
+  }
+  // The run counts sampling intervals in steps too.
+  const struct {
+    const char* key;
+    double seconds;
+  } intervals[] = {{"[output] interval", scene.output_interval},
+                   {"[output] observables_interval", scene.observables_interval}};
+  for (const auto& interval : intervals) {
+    if (!(interval.seconds / time_step <= SceneLimits::max_steps)) {
+      refuse(scene, interval.key, interval.seconds, bound.str());
+    }
+  }
+}
+
+}  // namespace sandpile
