@@ -15,6 +15,7 @@ function(sandpile_test name)
 endfunction()
 
 sandpile_test(test_contact_law)
+add_subdirectory(stability)
 sandpile_test(test_normal_impact)
 sandpile_test(test_rolling)
 sandpile_test(test_tangential_history)
