@@ -10,7 +10,7 @@ endfunction()
 
 stability_test(test_stiffness)
 stability_test(test_material_values)
-#stability_test(test_frictions)
+stability_test(test_frictions)
 #stability_test(test_contact_onset)
 #stability_test(test_bad_input)
 #stability_test(test_run_guard sandpile_analysis)
