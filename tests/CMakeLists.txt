@@ -15,6 +15,7 @@ function(sandpile_test name)
 endfunction()
 
 sandpile_test(test_contact_law)
+sandpile_test(test_contact_models)
 add_subdirectory(stability)
 sandpile_test(test_normal_impact)
 sandpile_test(test_rolling)
