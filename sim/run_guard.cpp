@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "sim/simulation.hpp"
@@ -18,28 +19,29 @@ std::string header(const Simulation& sim) {
 
 // The first particle whose state is not finite or whose speed (translation, or spin at its
 // surface) is above the bound. The comparisons are written so that NaN fails them.
-std::optional<std::string> check_particles(const Simulation& sim, double max_speed) {
+std::optional<std::string> check_particles(const Simulation& sim, double max_speed, double& smallest_radius) {
   const ParticleArrays& p = sim.particles();
   const double limit = max_speed * max_speed;
   const std::size_t n = p.size();
-  double position_sum = 0.0;  // finite exactly when every coordinate is (bounded positions cannot overflow it)
-  std::size_t bad = n;
+  // One branch-free pass: the largest squared speed, and a sum that is finite exactly when every
+  // coordinate and speed is (bounded values cannot overflow it). Only a failure looks closer.
+  double worst = 0.0, sum = 0.0, smallest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const double speed = p.velocity[i].squaredNorm();
     const double spin = p.angular_velocity[i].squaredNorm() * p.radius[i] * p.radius[i];
-    position_sum += p.position[i].sum();
-    if (!(speed <= limit && spin <= limit)) {
-      bad = i;
-      break;
-    }
+    worst = std::max(worst, std::max(speed, spin));
+    sum += p.position[i].sum() + speed + spin;
+    smallest = std::min(smallest, p.radius[i]);
   }
-  if (bad == n && std::isfinite(position_sum)) return std::nullopt;
-  if (bad == n) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!p.position[i].allFinite()) bad = i;
-      if (bad != n) break;
-    }
+  smallest_radius = smallest;
+  if (worst <= limit && std::isfinite(sum)) return std::nullopt;
+  std::size_t bad = n;
+  for (std::size_t i = 0; i < n && bad == n; ++i) {
+    const double speed = p.velocity[i].squaredNorm();
+    const double spin = p.angular_velocity[i].squaredNorm() * p.radius[i] * p.radius[i];
+    if (!(speed <= limit && spin <= limit) || !p.position[i].allFinite()) bad = i;
   }
+  if (bad == n) return std::nullopt;  // not reached: the pass above saw something
   std::ostringstream s;
   s.precision(6);
   s << header(sim) << "particle id " << p.id[bad];
@@ -87,9 +89,8 @@ RunGuard::RunGuard(const Scene& scene, double impact_speed)
       check_every_(scene.guard.check_every) {}
 
 std::optional<std::string> RunGuard::inspect(const Simulation& sim) const {
-  if (auto bad = check_particles(sim, max_speed_)) return bad;
-  const ParticleArrays& p = sim.particles();
-  const double smallest = p.size() ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
+  double smallest = 0.0;
+  if (auto bad = check_particles(sim, max_speed_, smallest)) return bad;
   if (auto bad = check_contacts(sim, sim.pair_contacts(), true, max_overlap_fraction_, smallest)) return bad;
   return check_contacts(sim, sim.wall_contacts(), false, max_overlap_fraction_, smallest);
 }

@@ -43,7 +43,7 @@ struct StartOptions {
 struct GuardOptions {
   double max_overlap = 0.3;              // fraction of the smaller radius of the contact
   std::optional<double> max_speed;       // m/s; empty: five times the time step's impact speed
-  std::uint64_t check_every = 1;         // steps
+  std::uint64_t check_every = 10;        // steps (and before every frame)
 };
 
 struct Scene {

@@ -71,6 +71,7 @@ TEST(RunGuard, SpeedBeyondTheBoundStopsTheRunAndKeepsTheGoodFrames) {
   scene.output_interval = 0.01;
   scene.observables_interval = 0.001;
   scene.guard.max_speed = 0.3;
+  scene.guard.check_every = 1;  // so the stop step is exactly the first step past the bound
   const auto dir = temp_path("guard-run");
   std::filesystem::create_directories(dir);
   std::ostringstream log;
