@@ -5,7 +5,7 @@ function(stability_test name)
   target_link_libraries(${name} PRIVATE sandpile_sim GTest::gtest_main ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE SANDPILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;stability" ENVIRONMENT OMP_NUM_THREADS=1)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stability ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
 stability_test(test_stiffness)
