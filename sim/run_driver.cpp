@@ -134,6 +134,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
     }
   }
   guard.enforce(sim);
+  log << guard.overlap_report() << "\n";
   writer.write_frame(sim);
   const Observables final_state = observe(sim);
   writer.write_observables(sim, final_state);

@@ -57,12 +57,14 @@ std::optional<std::string> check_particles(const Simulation& sim, double max_spe
 
 // The first touching contact deeper than the fraction of its smaller radius (or with a NaN overlap).
 std::optional<std::string> check_contacts(const Simulation& sim, const ContactList& contacts, bool pairs,
-                                          double fraction, double smallest_radius) {
+                                          double fraction, double smallest_radius, double& deepest) {
   const ParticleArrays& p = sim.particles();
   // Most contacts are far below the bound for the smallest sphere: only those above it gather radii.
   const double quick = fraction * smallest_radius;
+  double deepest_here = deepest;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const double overlap = contacts.overlap[c];
+    deepest_here = std::max(deepest_here, overlap);
     if (overlap <= quick) continue;
     const std::uint32_t i = contacts.particle[c];
     const double radius = pairs ? std::min(p.radius[i], p.radius[contacts.other[c]]) : p.radius[i];
@@ -77,6 +79,7 @@ std::optional<std::string> check_contacts(const Simulation& sim, const ContactLi
       << ") N, tangential force (" << contacts.tangential_force[c].transpose() << ") N";
     return s.str();
   }
+  deepest = deepest_here;
   return std::nullopt;
 }
 
@@ -91,14 +94,29 @@ RunGuard::RunGuard(const Scene& scene, double impact_speed)
 std::optional<std::string> RunGuard::inspect(const Simulation& sim) const {
   double smallest = 0.0;
   if (auto bad = check_particles(sim, max_speed_, smallest)) return bad;
-  if (auto bad = check_contacts(sim, sim.pair_contacts(), true, max_overlap_fraction_, smallest)) return bad;
-  return check_contacts(sim, sim.wall_contacts(), false, max_overlap_fraction_, smallest);
+  smallest_radius_ = smallest;
+  if (auto bad = check_contacts(sim, sim.pair_contacts(), true, max_overlap_fraction_, smallest, deepest_overlap_)) {
+    return bad;
+  }
+  return check_contacts(sim, sim.wall_contacts(), false, max_overlap_fraction_, smallest, deepest_overlap_);
 }
 
 void RunGuard::enforce(const Simulation& sim) const {
   if (auto bad = inspect(sim)) {
     throw RunGuardError(*bad + "\nthe frames already written to run.h5 are all from before this step");
   }
+}
+
+std::string RunGuard::overlap_report() const {
+  std::ostringstream s;
+  s.precision(4);
+  s << "deepest overlap seen by the guard: " << deepest_overlap_ << " m = " << deepest_overlap_fraction()
+    << " of the smallest radius";
+  if (deepest_overlap_fraction() > kLargeOverlap) {
+    s << " (warning: above " << kLargeOverlap << ", where the Hertz law's small-overlap assumption is stretched;"
+      << " a stiffer material or a smaller load keeps it small)";
+  }
+  return s.str();
 }
 
 std::string RunGuard::describe() const {

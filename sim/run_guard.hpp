@@ -36,10 +36,17 @@ class RunGuard {
   std::string describe() const;  // the bounds, for the run's header
 
   double max_overlap_fraction() const { return max_overlap_fraction_; }
+  // The deepest overlap the checks have seen (m) and as a fraction of the smallest radius; beyond
+  // kLargeOverlap the Hertz law's small-strain assumption is stretched, and the run says so.
+  double deepest_overlap() const { return deepest_overlap_; }
+  double deepest_overlap_fraction() const { return smallest_radius_ > 0.0 ? deepest_overlap_ / smallest_radius_ : 0.0; }
+  static constexpr double kLargeOverlap = 0.1;
+  std::string overlap_report() const;
   double max_speed() const { return max_speed_; }
 
  private:
   double max_overlap_fraction_, max_speed_;
+  mutable double deepest_overlap_ = 0.0, smallest_radius_ = 0.0;  // statistics of the checks, not state
   std::uint64_t check_every_;
 };
 

@@ -7,6 +7,7 @@
 
 #include "scene_fixtures.hpp"
 #include "sim/physics/time_step.hpp"
+#include "sim/run_guard.hpp"
 #include "stability_checks.hpp"
 
 using namespace sandpile;
@@ -120,4 +121,31 @@ TEST(Stiffness, SoftColumnSettlesAtHertzOverlapsWithoutBlowUp) {
     EXPECT_NEAR(overlap, theory, 0.01 * theory);
   }
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_LT(p.velocity[i].norm(), 1e-4);
+}
+
+TEST(Stiffness, SoftColumnsLargeOverlapIsReportedNotFatal) {
+  // A shorter soft column (its contacts overlap about 15% of the radius, more while it settles):
+  // below the guard's stop bound (0.3), above the warning level (0.1), and reported as such.
+  Scene scene = bare_scene();
+  scene.material.youngs_modulus = 1e5;
+  scene.gravity = Vec3(0, 0, -9.81);
+  scene.particle_particle = scene.particle_wall = ContactCoefficients{0.4, 5e-5, 0.4};
+  scene.walls.push_back(Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ()));
+  const int count = 8;
+  const double m = sphere_mass(scene, kDiameter);
+  const double floor_overlap = std::pow(3.0 * count * m * 9.81 / (4.0 * scene.material.effective_modulus() * std::sqrt(kRadius)), 2.0 / 3.0);
+  std::vector<ParticleSpec> column;
+  // Placed at the floor contact's static overlap so the start is near equilibrium.
+  for (int k = 0; k < count; ++k) column.push_back(sphere(Vec3(0, 0, kRadius - floor_overlap + k * kDiameter)));
+  scene.start.tolerated_overlap = 0.3;
+  const TimeStepChoice dt = choose_time_step(scene, column);
+  Simulation sim(scene, column, dt.time_step);
+  const RunGuard guard(scene, dt.impact_speed);
+  for (int k = 0; k < 200; ++k) {
+    sim.advance();
+    const auto bad = guard.inspect(sim);
+    ASSERT_FALSE(bad) << *bad;
+  }
+  EXPECT_GT(guard.deepest_overlap(), 0.9 * floor_overlap);
+  EXPECT_NE(guard.overlap_report().find("warning: above 0.1"), std::string::npos) << guard.overlap_report();
 }
