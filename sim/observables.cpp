@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/physics/contact/hertz_normal.hpp"
+#include "sim/physics/contact/linear_tangential.hpp"
 #include "sim/physics/contact/mindlin_tangential.hpp"
 #include "sim/simulation.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 
 // Hertz normal springs plus Mindlin tangential springs of the touching contacts.
 double stored_energy(const ContactList& contacts, const ParticleArrays& p,
-                     const ContactParameters& params, bool pairs) {
+                     const ContactParameters& params, bool pairs, bool linear_tangential) {
   double energy = 0.0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const double overlap = contacts.overlap[c];
@@ -22,6 +23,12 @@ double stored_energy(const ContactList& contacts, const ParticleArrays& p,
     const double reduced_radius = pairs ? ri * p.radius[contacts.other[c]] / (ri + p.radius[contacts.other[c]]) : ri;
     energy += hertz::stored_energy(params.effective_modulus, reduced_radius, overlap);
     if (contacts.tangential_displacement.empty()) continue;
+    if (linear_tangential) {
+      energy += linear_tangential::stored_energy(
+          linear_tangential::stiffness(params, std::sqrt(reduced_radius * overlap)),
+          contacts.tangential_displacement[c].norm());
+      continue;
+    }
     const double max_displacement = params.sliding_onset_ratio * overlap;
     const double x = std::min(1.0, contacts.tangential_displacement[c].norm() / max_displacement);
     const double normal = hertz::normal_force(params.effective_modulus, reduced_radius, overlap);
@@ -64,8 +71,10 @@ Observables observe(const Simulation& sim) {
   if (!p.size()) return o;
   o.mean_speed = speed_sum / double(p.size());
 
-  o.elastic_energy = stored_energy(sim.pair_contacts(), p, sim.particle_particle(), true) +
-                     stored_energy(sim.wall_contacts(), p, sim.particle_wall(), false);
+  const Effects& e = sim.effects();
+  o.elastic_energy =
+      stored_energy(sim.pair_contacts(), p, sim.particle_particle(), true, e.particle_particle.linear_tangential) +
+      stored_energy(sim.wall_contacts(), p, sim.particle_wall(), false, e.particle_wall.linear_tangential);
   return o;
 }
 

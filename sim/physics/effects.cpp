@@ -6,7 +6,7 @@ namespace {
 std::string describe_contact(const ContactEffects& e) {
   std::string s = "hertz";
   if (e.damping) s += ", normal-damping";
-  if (e.tangential) s += ", tangential-history";
+  if (e.tangential) s += e.linear_tangential ? ", tangential-history (linear spring)" : ", tangential-history";
   if (e.tangential && e.damping) s += ", tangential-damping";
   if (e.rolling) s += ", rolling-friction";
   return s;

@@ -11,9 +11,11 @@ struct ContactEffects {
   bool damping = false;     // normal damping, and tangential damping where tangential is on
   bool tangential = false;  // Mindlin tangential force with per-contact history
   bool rolling = false;     // rolling-friction torque
+  bool linear_tangential = false;  // the tangential spring is linear_tangential.hpp, not Mindlin's
 
   static ContactEffects from(const ContactCoefficients& c) {
-    return {c.damping > 0.0, c.sliding_friction > 0.0, c.rolling_friction > 0.0};
+    return {c.damping > 0.0, c.sliding_friction > 0.0, c.rolling_friction > 0.0,
+            c.sliding_friction > 0.0 && c.linear_tangential};
   }
   bool operator==(const ContactEffects&) const = default;
 };

@@ -24,10 +24,10 @@ void clear(ContactList& contacts, std::size_t c, double overlap, bool has_histor
   if (has_history) contacts.tangential_displacement[c].setZero();  // an opened contact forgets
 }
 
-template <bool kDamping, bool kTangential, bool kRolling>
+template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void pair_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs,
                  double time_step) {
-  using Law = ContactLaw<kDamping, kTangential, kRolling>;
+  using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const std::int64_t n = std::int64_t(pairs.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t c = 0; c < n; ++c) {
@@ -52,10 +52,10 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   }
 }
 
-template <bool kDamping, bool kTangential, bool kRolling>
+template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void wall_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& contacts,
                  const std::vector<Wall>& walls, double time_step) {
-  using Law = ContactLaw<kDamping, kTangential, kRolling>;
+  using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const std::int64_t n = std::int64_t(contacts.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t c = 0; c < n; ++c) {
@@ -76,24 +76,28 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   }
 }
 
-template <template <bool, bool, bool> class Table, class Kernel>
+template <template <bool, bool, bool, bool> class Table, class Kernel>
 Kernel select(const ContactEffects& e) {
-  // The eight combinations, looked up once per scene.
-  static constexpr Kernel table[8] = {
-      Table<false, false, false>::kernel, Table<false, false, true>::kernel,
-      Table<false, true, false>::kernel,  Table<false, true, true>::kernel,
-      Table<true, false, false>::kernel,  Table<true, false, true>::kernel,
-      Table<true, true, false>::kernel,   Table<true, true, true>::kernel};
+  // The combinations, looked up once per scene; the linear tangential spring only matters with
+  // tangential friction on.
+  static constexpr Kernel table[12] = {
+      Table<false, false, false, false>::kernel, Table<false, false, true, false>::kernel,
+      Table<false, true, false, false>::kernel,  Table<false, true, true, false>::kernel,
+      Table<true, false, false, false>::kernel,  Table<true, false, true, false>::kernel,
+      Table<true, true, false, false>::kernel,   Table<true, true, true, false>::kernel,
+      Table<false, true, false, true>::kernel,   Table<false, true, true, true>::kernel,
+      Table<true, true, false, true>::kernel,    Table<true, true, true, true>::kernel};
+  if (e.tangential && e.linear_tangential) return table[8 + (e.damping ? 2 : 0) + (e.rolling ? 1 : 0)];
   return table[(e.damping ? 4 : 0) + (e.tangential ? 2 : 0) + (e.rolling ? 1 : 0)];
 }
 
-template <bool D, bool T, bool R>
+template <bool D, bool T, bool R, bool L>
 struct PairTable {
-  static constexpr ForceComputation::PairKernel kernel = &pair_kernel<D, T, R>;
+  static constexpr ForceComputation::PairKernel kernel = &pair_kernel<D, T, R, L>;
 };
-template <bool D, bool T, bool R>
+template <bool D, bool T, bool R, bool L>
 struct WallTable {
-  static constexpr ForceComputation::WallKernel kernel = &wall_kernel<D, T, R>;
+  static constexpr ForceComputation::WallKernel kernel = &wall_kernel<D, T, R, L>;
 };
 
 }  // namespace

@@ -20,6 +20,8 @@ struct ContactCoefficients {
   double sliding_friction = 0.0;  // mu_s, dimensionless
   double rolling_friction = 0.0;  // mu_r, a length in metres
   double damping = 0.0;           // c = c_n = c_t, dimensionless
+  // [contact] tangential_model = "linear": a linear spring with Mindlin's initial stiffness.
+  bool linear_tangential = false;
 };
 
 }  // namespace sandpile

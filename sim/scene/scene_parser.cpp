@@ -220,6 +220,12 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
     TableReader contact = required_table(root, "contact");
     scene.particle_particle = read_contact(required_table(contact, "particle_particle"));
     scene.particle_wall = read_contact(required_table(contact, "particle_wall"));
+    if (contact.has("tangential_model")) {
+      const std::string expected = "\"mindlin\" (Mindlin-Deresiewicz) or \"linear\" (a linear spring of the same initial stiffness)";
+      const std::string model = contact.string("tangential_model", expected);
+      if (model != "mindlin" && model != "linear") contact.fail("tangential_model", expected);
+      scene.particle_particle.linear_tangential = scene.particle_wall.linear_tangential = model == "linear";
+    }
     contact.finish();
   }
   {

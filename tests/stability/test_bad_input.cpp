@@ -143,3 +143,12 @@ TEST(BadGeometry, SeparationIsGentleAndBounded) {
   for (const Vec3& v : sim.particles().velocity) EXPECT_LE(v.norm(), speed_bound);
   EXPECT_LT(speed_bound, 1e-3) << "gentle: well under a millimetre per second";
 }
+
+TEST(ExtremeValues, UnknownTangentialModelIsRefusedNamingTheKey) {
+  std::string text = scene_text(kRun, kDown, two_spheres(0.02));
+  text.replace(text.find("[contact.particle_particle]"), 0, "[contact]\ntangential_model = \"hooke\"\n");
+  const std::string e = error_of([&] { parse_scene(text, "bad.toml"); });
+  EXPECT_NE(e.find("[contact] tangential_model"), std::string::npos) << e;
+  text.replace(text.find("\"hooke\""), 7, "\"linear\"");
+  EXPECT_TRUE(parse_scene(text, "ok.toml").particle_wall.linear_tangential);
+}

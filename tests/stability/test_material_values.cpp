@@ -97,3 +97,20 @@ TEST_P(Damping, DroppedSphereRestsAtTheStaticOverlapOrBouncesForever) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperRangeAndNone, Damping, ::testing::Values(0.0, 0.1, 0.8));
+
+// The scene's linear tangential spring ([contact] tangential_model = "linear") reaches the same
+// end state: angular momentum about the contact point does not depend on the tangential law.
+TEST(LinearTangentialModel, SlidingSphereEndsRollingAtFiveSeventhsOfItsSpeed) {
+  ContactCoefficients rough{0.4, 0.0, 0.4};
+  rough.linear_tangential = true;
+  Scene scene = floor_scene(0.3, rough);
+  const double v0 = 0.5, overlap = resting_overlap(scene);
+  const std::vector<ParticleSpec> spheres = {sphere(Vec3(0, 0, kRadius - overlap), kDiameter, Vec3(v0, 0, 0))};
+  const TimeStepChoice dt = choose_time_step(scene, spheres);
+  Simulation sim(scene, spheres, dt.time_step);
+  ASSERT_NE(sim.effects().describe().find("linear spring"), std::string::npos);
+  StepChecks checks(sim, 1e-9, 0.5 * sphere_mass(scene, kDiameter) * v0 * v0);
+  ASSERT_TRUE(run_checked(sim, std::uint64_t(0.3 / dt.time_step), checks));
+  EXPECT_NEAR(sim.particles().velocity[0].x(), 5.0 / 7.0 * v0, 2e-3 * v0);
+  EXPECT_NEAR(sim.particles().angular_velocity[0].y() * kRadius, sim.particles().velocity[0].x(), 2e-3 * v0);
+}

@@ -7,6 +7,7 @@
 
 #include "sim/physics/contact/contact_parameters.hpp"
 #include "sim/physics/contact/hertz_normal.hpp"
+#include "sim/physics/contact/linear_tangential.hpp"
 #include "sim/physics/contact/mindlin_tangential.hpp"
 #include "sim/physics/contact/normal_damping.hpp"
 #include "sim/physics/contact/rolling_friction.hpp"
@@ -29,7 +30,8 @@ struct ContactForces {
   double rolling_resistance = 0.0;       // mu_r F_cn (N m), against the spin of each body
 };
 
-template <bool kDamping, bool kTangential, bool kRolling>
+// kLinearTangential picks linear_tangential.hpp instead of Mindlin-Deresiewicz for the tangential term.
+template <bool kDamping, bool kTangential, bool kRolling, bool kLinearTangential = false>
 struct ContactLaw {
   static ContactForces evaluate(const ContactParameters& p, const ContactKinematics& k,
                                 double time_step, Vec3* tangential_displacement) {
@@ -50,8 +52,13 @@ struct ContactLaw {
     if constexpr (kTangential) {
       const mindlin::ContactState state{k.overlap, out.normal_elastic, k.reduced_mass, contact_radius, k.normal,
                                         k.relative_velocity - normal_speed * k.normal};
-      out.tangential_force =
-          mindlin::tangential_force<kDamping>(p, state, time_step, *tangential_displacement);
+      if constexpr (kLinearTangential) {
+        out.tangential_force =
+            linear_tangential::tangential_force<kDamping>(p, state, time_step, *tangential_displacement);
+      } else {
+        out.tangential_force =
+            mindlin::tangential_force<kDamping>(p, state, time_step, *tangential_displacement);
+      }
     }
     if constexpr (kRolling) {
       out.rolling_resistance =
