@@ -12,7 +12,10 @@
 #include <stdexcept>
 
 #include "sim/io/checkpoint.hpp"
+#include "sim/run_guard.hpp"
 #include "sim/scene/damping_report.hpp"
+#include "sim/scene/initial_geometry.hpp"
+#include "sim/scene/scene_limits.hpp"
 #include "sim/io/snapshot_writer.hpp"
 #include "sim/observables.hpp"
 #include "sim/physics/time_step.hpp"
@@ -105,6 +108,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   const OutputFiles files{options.out_dir};
   const double dt = sim.time_step();
   RestDetector rest(scene, loop.rest_since);
+  const RunGuard guard(scene, loop.impact_speed);
   const double check_every = 1e-3;
   const std::uint64_t frame_every = steps_for(scene.output_interval, dt);
   const std::uint64_t observe_every = steps_for(scene.observables_interval, dt);
@@ -137,6 +141,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
     sim.advance();
     loop.particle_steps += sim.particles().size();
     const std::uint64_t s = sim.step();
+    if (guard.due(s) || s % frame_every == 0) guard.enforce(sim);  // no bad state reaches run.h5
     if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));
     if (s % observe_every == 0) writer.write_observables(sim, observe(sim));
     // A periodic frame this close to the end would nearly repeat the final one.
@@ -182,6 +187,8 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
     return summary;
   }
 
+  guard.enforce(sim);
+  log << guard.overlap_report() << "\n";
   writer.write_frame(sim);
   const Observables final_state = observe(sim);
   writer.write_observables(sim, final_state);
@@ -196,13 +203,14 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   return summary;
 }
 
-void print_header(const Scene& scene, const Simulation& sim, int threads, const std::string& dt_choice,
+void print_header(const Scene& scene, const Simulation& sim, const RunLoopState& loop, int threads,
                   std::ostream& log) {
   log << "scene: " << scene.source_path << "\n"
       << "particles: " << sim.particles().size() << ", threads: " << threads << "\n"
       << "effects: " << sim.effects().describe() << "\n"
       << "damping: " << describe_damping(scene) << "\n"
-      << "time step: " << sim.time_step() << " s (" << dt_choice << ")\n";
+      << "time step: " << sim.time_step() << " s (" << loop.time_step_choice << ")\n"
+      << "guard: " << RunGuard(scene, loop.impact_speed).describe() << "\n";
 }
 
 }  // namespace
@@ -223,17 +231,24 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, std::ostream
   set_threads(options.threads, log);
   for (const std::string& w : scene.warnings) log << "warning: " << w << "\n";
 
-  const std::vector<ParticleSpec> particles = initial_particles(scene);
+  std::vector<ParticleSpec> particles = initial_particles(scene);
+  const GeometryReport geometry = check_initial_geometry(scene, particles);
   const TimeStepChoice dt = choose_time_step(scene, particles);
+  check_step_count(scene, dt.time_step);
   Simulation sim(scene, particles, dt.time_step);
-  print_header(scene, sim, options.threads, dt.explanation, log);
+  RunLoopState loop;
+  loop.time_step_choice = dt.explanation;
+  loop.threads = options.threads;
+  loop.impact_speed = dt.impact_speed;
+  print_header(scene, sim, loop, options.threads, log);
+  if (geometry.moved) {
+    log << "start: separated overlapping spheres: " << geometry.moved << " moved, at most "
+        << geometry.largest_move << " m; largest overlap left " << geometry.largest_overlap << " m\n";
+  }
 
   SnapshotWriter writer(files.run(), sim, dt.explanation, scene.output_contacts);
   writer.write_frame(sim);
   writer.write_observables(sim, observe(sim));
-  RunLoopState loop;
-  loop.time_step_choice = dt.explanation;
-  loop.threads = options.threads;
   return run_loop(scene, sim, writer, loop, options, log);
 }
 
@@ -278,7 +293,7 @@ RunSummary resume_run(const RunOptions& options, std::ostream& log) {
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(files.checkpoint().string() + ": " + e.what());
   }
-  print_header(scene, sim, options.threads, checkpoint.loop.time_step_choice, log);
+  print_header(scene, sim, checkpoint.loop, options.threads, log);
   log << "resuming at step " << sim.step() << ", t = " << sim.time() << " s (" << checkpoint.loop.written.frames
       << " frames kept)\n";
 

@@ -82,6 +82,7 @@ void write_file(const std::filesystem::path& path, const Checkpoint& k) {
   scalar<std::uint64_t>(file, "wall_contact_rows_written", loop.written.wall_rows);
   string_attribute(file, "time_step_choice", loop.time_step_choice);
   scalar<std::int32_t>(file, "threads", loop.threads);
+  scalar(file, "impact_speed", loop.impact_speed);
   {
     const Group g = make_group(file, "particles");
     const ParticleArrays& p = s.particles;
@@ -241,6 +242,7 @@ Checkpoint read_file(const Reader& r) {
   loop.written.wall_rows = r.scalar<std::uint64_t>("wall_contact_rows_written");
   loop.time_step_choice = r.string_attribute("time_step_choice");
   loop.threads = r.scalar<std::int32_t>("threads");
+  loop.impact_speed = r.scalar<double>("impact_speed");
 
   ParticleArrays& p = s.particles;
   p.id = r.array<std::uint32_t>("particles/id", 1);

@@ -21,6 +21,7 @@ struct RunLoopState {
   SnapshotCounts written;              // how far run.h5 is vouched for
   std::string time_step_choice;        // explanation of dt, for the summary
   int threads = 1;                     // the thread count results are reproducible for
+  double impact_speed = 0.0;           // m/s, that dt was chosen for: the run guard's speed bound
 };
 
 struct Checkpoint {

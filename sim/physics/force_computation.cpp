@@ -28,16 +28,38 @@ void clear(ContactList& contacts, std::size_t c, double overlap, bool has_histor
 }
 
 // A candidate farther apart than this squared distance is certainly not touching (the margin
-// covers the rounding of reach * reach); the batch decides every closer one exactly.
+// covers the rounding of reach * reach); the law decides every closer one exactly.
 inline bool surely_apart(double squared_distance, double reach) {
   return squared_distance > reach * reach * (1.0 + 1e-12);
 }
 
+// One near contact through the one-contact law: the path of models PairBatch does not cover.
+template <class Law, bool kTangential>
+void evaluate_one(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs, std::int64_t c,
+                  std::uint32_t i, std::uint32_t j, const Vec3& delta, double time_step) {
+  const double distance = delta.norm();
+  const double overlap = p.radius[i] + p.radius[j] - distance;
+  // Coincident centres have no normal; the contact is skipped rather than made NaN.
+  if (overlap <= 0.0 || distance == 0.0) {
+    clear(pairs, c, 0.0, kTangential);
+    return;
+  }
+  const Vec3 normal = delta / distance;
+  const Vec3 relative_velocity = p.velocity[j] - p.velocity[i] - p.angular_velocity[j].cross(p.radius[j] * normal) -
+                                 p.angular_velocity[i].cross(p.radius[i] * normal);
+  const ContactKinematics k{normal, overlap, relative_velocity, p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
+                            p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])};
+  Vec3* history = kTangential ? &pairs.tangential_displacement[c] : nullptr;
+  store(pairs, c, Law::evaluate(params, k, time_step, history), normal, overlap);
+}
+
 // Distant candidates are settled here, without a square root and, when they were apart at the
-// last step too, without a store; the near ones go through PairBatch in groups.
-template <bool kDamping, bool kTangential, bool kRolling>
+// last step too, without a store. The near ones go through PairBatch in groups (the paper's
+// law), or one at a time through ContactLaw for the linear tangential spring.
+template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void pair_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs,
                  double time_step) {
+  using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const std::int64_t n = std::int64_t(pairs.size());
   const int threads = n >= kMinParallelLoop ? omp_get_max_threads() : 1;
 #pragma omp parallel num_threads(threads)
@@ -55,6 +77,10 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
         if (touched) clear(pairs, c, 0.0, kTangential);
         continue;
       }
+      if constexpr (kLinear) {
+        evaluate_one<Law, kTangential>(params, p, pairs, c, i, j, delta, time_step);
+        continue;
+      }
       batch.add(std::uint32_t(c), i, j, p, delta, kTangential ? &pairs.tangential_displacement[c] : nullptr);
       if (batch.full()) {
         batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
@@ -69,10 +95,10 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   }
 }
 
-template <bool kDamping, bool kTangential, bool kRolling>
+template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void wall_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& contacts,
                  const std::vector<Wall>& walls, double time_step) {
-  using Law = ContactLaw<kDamping, kTangential, kRolling>;
+  using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const std::int64_t n = std::int64_t(contacts.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t c = 0; c < n; ++c) {
@@ -93,24 +119,28 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   }
 }
 
-template <template <bool, bool, bool> class Table, class Kernel>
+template <template <bool, bool, bool, bool> class Table, class Kernel>
 Kernel select(const ContactEffects& e) {
-  // The eight combinations, looked up once per scene.
-  static constexpr Kernel table[8] = {
-      Table<false, false, false>::kernel, Table<false, false, true>::kernel,
-      Table<false, true, false>::kernel,  Table<false, true, true>::kernel,
-      Table<true, false, false>::kernel,  Table<true, false, true>::kernel,
-      Table<true, true, false>::kernel,   Table<true, true, true>::kernel};
+  // The combinations, looked up once per scene; the linear tangential spring only matters with
+  // tangential friction on.
+  static constexpr Kernel table[12] = {
+      Table<false, false, false, false>::kernel, Table<false, false, true, false>::kernel,
+      Table<false, true, false, false>::kernel,  Table<false, true, true, false>::kernel,
+      Table<true, false, false, false>::kernel,  Table<true, false, true, false>::kernel,
+      Table<true, true, false, false>::kernel,   Table<true, true, true, false>::kernel,
+      Table<false, true, false, true>::kernel,   Table<false, true, true, true>::kernel,
+      Table<true, true, false, true>::kernel,    Table<true, true, true, true>::kernel};
+  if (e.tangential && e.linear_tangential) return table[8 + (e.damping ? 2 : 0) + (e.rolling ? 1 : 0)];
   return table[(e.damping ? 4 : 0) + (e.tangential ? 2 : 0) + (e.rolling ? 1 : 0)];
 }
 
-template <bool D, bool T, bool R>
+template <bool D, bool T, bool R, bool L>
 struct PairTable {
-  static constexpr ForceComputation::PairKernel kernel = &pair_kernel<D, T, R>;
+  static constexpr ForceComputation::PairKernel kernel = &pair_kernel<D, T, R, L>;
 };
-template <bool D, bool T, bool R>
+template <bool D, bool T, bool R, bool L>
 struct WallTable {
-  static constexpr ForceComputation::WallKernel kernel = &wall_kernel<D, T, R>;
+  static constexpr ForceComputation::WallKernel kernel = &wall_kernel<D, T, R, L>;
 };
 
 }  // namespace

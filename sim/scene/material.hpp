@@ -22,6 +22,8 @@ struct ContactCoefficients {
   double rolling_friction = 0.0;  // mu_r, a length in metres
   double damping = 0.0;           // c = c_n = c_t, dimensionless
   std::optional<double> restitution;  // the e that damping was computed from, when the scene gave e
+  // [contact] tangential_model = "linear": a linear spring with Mindlin's initial stiffness.
+  bool linear_tangential = false;
 };
 
 }  // namespace sandpile

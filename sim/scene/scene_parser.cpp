@@ -9,6 +9,7 @@
 
 #include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/discharge_box.hpp"
+#include "sim/scene/scene_limits.hpp"
 #include "sim/scene/toml_table_reader.hpp"
 #include "sim/scene/scene_error.hpp"
 
@@ -210,6 +211,32 @@ void read_output(TableReader t, Scene& scene) {
   t.finish();
 }
 
+// [start]: what to do with spheres that start overlapping (sim/scene/initial_geometry.hpp).
+void read_start(TableReader t, Scene& scene) {
+  if (t.has("tolerated_overlap")) {
+    scene.start.tolerated_overlap = t.non_negative("tolerated_overlap", "a fraction of the smaller radius");
+  }
+  if (t.has("overlaps")) {
+    const std::string expected = "\"refuse\" or \"separate\"";
+    const std::string mode = t.string("overlaps", expected);
+    if (mode != "refuse" && mode != "separate") t.fail("overlaps", expected);
+    scene.start.separate_overlaps = mode == "separate";
+  }
+  t.finish();
+}
+
+// [guard]: the bounds at which a run stops at once (sim/run_guard.hpp).
+void read_guard(TableReader t, Scene& scene) {
+  if (t.has("max_overlap")) scene.guard.max_overlap = t.positive("max_overlap", "a fraction of the smaller radius");
+  scene.guard.max_speed = t.optional_positive("max_speed", "m/s");
+  if (t.has("check_every")) {
+    const std::int64_t every = t.integer("check_every", "a positive number of steps");
+    if (every < 1) t.fail("check_every", "a positive number of steps");
+    scene.guard.check_every = std::uint64_t(every);
+  }
+  t.finish();
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
@@ -232,6 +259,12 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
     TableReader contact = required_table(root, "contact");
     scene.particle_particle = read_contact(required_table(contact, "particle_particle"));
     scene.particle_wall = read_contact(required_table(contact, "particle_wall"));
+    if (contact.has("tangential_model")) {
+      const std::string expected = "\"mindlin\" (Mindlin-Deresiewicz) or \"linear\" (a linear spring of the same initial stiffness)";
+      const std::string model = contact.string("tangential_model", expected);
+      if (model != "mindlin" && model != "linear") contact.fail("tangential_model", expected);
+      scene.particle_particle.linear_tangential = scene.particle_wall.linear_tangential = model == "linear";
+    }
     contact.finish();
   }
   {
@@ -255,6 +288,8 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
     sink.finish();
   }
   read_output(required_table(root, "output"), scene);
+  if (root.has("start")) read_start(required_table(root, "start"), scene);
+  if (root.has("guard")) read_guard(required_table(root, "guard"), scene);
   root.finish();
 
   if (scene.particles.empty() && (!scene.fill || scene.fill->count == 0) && !scene.particles_from) {
@@ -262,6 +297,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
   }
   // Imported spheres are not known yet: their reader sets the skin again once they are.
   scene.neighbor_skin = scene.neighbor_skin_diameters * scene.largest_diameter();
+  check_scene_limits(scene);
   return scene;
 }
 
