@@ -1,11 +1,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "cli/commands.hpp"
 #include "sim/run_driver.hpp"
 #include "sim/scene/scene_error.hpp"
+#include "sim/scene/scene_overrides.hpp"
 #include "sim/scene/scene_parser.hpp"
 
 namespace sandpile::cli {
@@ -18,6 +20,8 @@ struct RunArguments {
   std::string out;  // default: out/<scene file name without extension>, created
   int threads = 1;
   double progress = 5.0;
+  std::vector<std::string> set;     // --set table.key=value
+  std::optional<std::int64_t> seed;  // --seed N: run.seed
 };
 
 // No --out: out/<scene name>, ours to create. A named directory may lack only its last level;
@@ -59,9 +63,14 @@ void add_run_command(CLI::App& app) {
   run->add_option("--threads", args->threads, "OpenMP threads")->check(CLI::Range(1, 1024))->capture_default_str();
   run->add_option("--progress", args->progress, "seconds of wall time between progress lines (0: none)")
       ->capture_default_str();
+  run->add_option("--set", args->set, "override a scene key: --set table.key=value (repeatable; docs/SCENE.md)");
+  run->add_option("--seed", args->seed, "seed of the random fill (same as --set run.seed=N)");
   run->callback([args] {
     run_reporting_errors([&] {
-      const Scene scene = load_scene(args->scene);
+      std::vector<SceneOverride> overrides;
+      if (args->seed) overrides.push_back({"run.seed", std::to_string(*args->seed)});
+      for (const std::string& s : args->set) overrides.push_back(parse_override(s));
+      const Scene scene = load_scene_with_overrides(args->scene, overrides);
       prepare_output_directory(*args);
       const RunSummary s = run_scene(scene, RunOptions{args->out, args->threads, args->progress}, std::cout);
       std::cout << "done: " << s.steps << " steps, " << s.simulated_time << " s simulated in "

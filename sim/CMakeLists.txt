@@ -18,6 +18,7 @@ add_library(sandpile_sim
   scene/discharge_box.cpp
   scene/random_fill.cpp
   scene/scene.cpp
+  scene/scene_overrides.cpp
   scene/scene_parser.cpp
 )
 target_include_directories(sandpile_sim PUBLIC ${PROJECT_SOURCE_DIR})
