@@ -10,6 +10,7 @@ add_library(sandpile_analysis
   scene_plate.cpp
   run_file_reader.cpp
   surface_profile.cpp
+  tail_criteria.cpp
   thickness_fit.cpp
   wall_arches.cpp
 )

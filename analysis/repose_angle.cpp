@@ -26,19 +26,25 @@ std::string FitWindow::describe() const {
 }
 
 SideFit fit_side(const std::vector<ProfilePoint>& side, const FitWindow& window) {
-  SideFit fit;
   double side_height = 0.0;
   for (const ProfilePoint& p : side) side_height = std::max(side_height, p.height);
-  std::vector<double> s, h;
+  std::vector<ProfilePoint> kept;
   for (const ProfilePoint& p : side) {
     const double coordinate = window.kind == FitWindow::Kind::height_fraction ? p.height / side_height : p.distance_from_edge;
-    if (coordinate >= window.lower && coordinate <= window.upper) {
-      s.push_back(p.distance_from_edge);
-      h.push_back(p.height);
-    }
+    if (coordinate >= window.lower && coordinate <= window.upper) kept.push_back(p);
+  }
+  return fit_points(kept, side.empty());
+}
+
+SideFit fit_points(const std::vector<ProfilePoint>& points, bool side_empty) {
+  SideFit fit;
+  std::vector<double> s, h;
+  for (const ProfilePoint& p : points) {
+    s.push_back(p.distance_from_edge);
+    h.push_back(p.height);
   }
   fit.points = s.size();
-  if (side.empty()) {
+  if (side_empty) {
     fit.problem = "no spheres on this side of the plate";
     return fit;
   }
@@ -63,11 +69,10 @@ SideFit fit_side(const std::vector<ProfilePoint>& side, const FitWindow& window)
   return fit;
 }
 
-AngleResult repose_angle(const SurfaceProfile& profile, const FitWindow& window) {
+AngleResult combine_sides(const SideFit& left, const SideFit& right, std::size_t heap_particles) {
   AngleResult r;
-  r.window = window;
-  r.left = fit_side(profile.left, window);
-  r.right = fit_side(profile.right, window);
+  r.left = left;
+  r.right = right;
   r.sides_used = int(r.left.ok) + int(r.right.ok);
   r.ok = r.sides_used > 0;
   if (r.sides_used == 2) {
@@ -80,9 +85,15 @@ AngleResult repose_angle(const SurfaceProfile& profile, const FitWindow& window)
     r.problem = std::string("only the ") + (r.left.ok ? "left" : "right") + " side could be fitted: " +
                 (r.left.ok ? r.right.problem : r.left.problem);
   } else {
-    r.problem = profile.heap_particles == 0 ? "no spheres on the plate: there is no heap"
-                                            : "neither side could be fitted: " + r.left.problem;
+    r.problem = heap_particles == 0 ? "no spheres on the plate: there is no heap"
+                                    : "neither side could be fitted: " + r.left.problem;
   }
+  return r;
+}
+
+AngleResult repose_angle(const SurfaceProfile& profile, const FitWindow& window) {
+  AngleResult r = combine_sides(fit_side(profile.left, window), fit_side(profile.right, window), profile.heap_particles);
+  r.window = window;
   return r;
 }
 

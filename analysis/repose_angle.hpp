@@ -45,6 +45,10 @@ struct AngleResult {
 
 // Fits one side; height fractions are of that side's highest profile point.
 SideFit fit_side(const std::vector<ProfilePoint>& side, const FitWindow& window);
+// Fits the given points of one side (those a window or a tail criterion kept).
+SideFit fit_points(const std::vector<ProfilePoint>& points, bool side_empty);
+// The mean of the fitted sides, saying what is missing.
+AngleResult combine_sides(const SideFit& left, const SideFit& right, std::size_t heap_particles);
 AngleResult repose_angle(const SurfaceProfile& profile, const FitWindow& window);
 
 struct SensitivityEntry {

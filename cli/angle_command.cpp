@@ -5,6 +5,7 @@
 
 #include "analysis/alpha_surface.hpp"
 #include "analysis/repose_angle.hpp"
+#include "analysis/tail_criteria.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 #include "sim/io/json_writer.hpp"
@@ -18,6 +19,7 @@ struct AngleArguments {
   std::vector<double> window_fraction;  // lower upper
   std::vector<double> window_distance;  // lower upper, units of d
   double alpha_probe = 1.0;             // units of d
+  std::string method = method_name(kDefaultAngleMethod);
   std::string out;
 };
 
@@ -34,13 +36,33 @@ JsonObject side_json(const SideFit& s) {
       .add("points", s.points);
 }
 
-JsonObject angle_json(const AngleResult& r) {
+JsonObject angle_json(const AngleResult& r, const std::string& window) {
   JsonObject j;
   j.add("ok", r.ok).add("sides_used", r.sides_used);
   if (r.ok) j.add("angle_degrees", r.angle_degrees).add("angle_error_degrees", r.angle_error_degrees);
   else j.add_null("angle_degrees");
   if (!r.problem.empty()) j.add("problem", r.problem);
-  return j.add("window", r.window.describe()).add("left", side_json(r.left)).add("right", side_json(r.right));
+  return j.add("window", window).add("left", side_json(r.left)).add("right", side_json(r.right));
+}
+
+// One tail criterion on one profile: the default result, and the spread over its neighbours.
+JsonObject measured_json(const MeasuredAngle& m) {
+  JsonObject j = angle_json(m.result, describe(m.method, default_parameters(m.method)));
+  std::vector<JsonObject> variants;
+  for (const auto& [p, r] : m.variants) {
+    JsonObject v;
+    v.add("a", p.a).add("b", p.b);
+    if (r.ok) v.add("angle_degrees", r.angle_degrees);
+    else v.add_null("angle_degrees");
+    if (r.left.ok) v.add("left_degrees", r.left.angle_degrees);
+    if (r.right.ok) v.add("right_degrees", r.right.angle_degrees);
+    variants.push_back(v);
+  }
+  return j.add("method", method_name(m.method))
+      .add("sensitivity_range_degrees", m.sensitivity_range_degrees)
+      .add("sensitivity_range_left_degrees", m.sensitivity_range_left)
+      .add("sensitivity_range_right_degrees", m.sensitivity_range_right)
+      .add("sensitivity", variants);
 }
 
 FitWindow chosen_window(const AngleArguments& a, double diameter) {
@@ -87,43 +109,70 @@ void add_angle_commands(CLI::App& app) {
       ->expected(2);
   angle->add_option("--alpha-probe", args->alpha_probe,
                     "probe radius of the alpha-shape surface method, in diameters")->capture_default_str();
+  angle->add_option("--method", args->method,
+                    "tail criterion of the fit (height_fraction, apex_distance, foot_layer, slope_run; "
+                    "docs/ANALYSIS.md); --window-* choose a fixed window instead")
+      ->capture_default_str();
   angle->callback([args] {
     run_reporting_errors([&] {
+      const AngleMethod method = method_from_name(args->method);
       const Frame frame = args->source.load(false);
       const PlateGeometry plate = args->source.plate_geometry();
       const double d = typical_diameter(frame, plate);
       const SurfaceProfile profile = surface_profile(frame, plate, args->bin * d);
-      const FitWindow window = chosen_window(*args, d);
-      const AngleResult result = repose_angle(profile, window);
-      // The second method, side by side: every exposed surface sphere of a CGAL alpha shape.
+      // The second surface, side by side: every exposed surface sphere of a CGAL alpha shape.
       const SurfaceProfile exposed = alpha_shape_profile(frame, plate, args->alpha_probe * d);
-      const AngleResult alpha_result = repose_angle(exposed, window);
-      std::vector<JsonObject> sensitivity;
-      double lowest = 1e300, highest = -1e300;
-      for (const SensitivityEntry& e : window_sensitivity(profile)) {
-        if (e.result.ok) {
-          lowest = std::min(lowest, e.result.angle_degrees);
-          highest = std::max(highest, e.result.angle_degrees);
+      JsonObject bins_methods, alpha_methods;
+      for (AngleMethod m : all_angle_methods()) {
+        bins_methods.add(method_name(m), measured_json(measure_with_sensitivity(profile, m, d)));
+        alpha_methods.add(method_name(m), measured_json(measure_with_sensitivity(exposed, m, d)));
+      }
+      JsonObject result, alpha_result;
+      double sensitivity = 0.0;
+      std::vector<JsonObject> sensitivity_list;
+      if (!args->window_distance.empty() || !args->window_fraction.empty()) {
+        const FitWindow window = chosen_window(*args, d);
+        result = angle_json(repose_angle(profile, window), window.describe());
+        alpha_result = angle_json(repose_angle(exposed, window), window.describe());
+        double lowest = 1e300, highest = -1e300;
+        for (const SensitivityEntry& e : window_sensitivity(profile)) {
+          if (e.result.ok) lowest = std::min(lowest, e.result.angle_degrees), highest = std::max(highest, e.result.angle_degrees);
+          JsonObject s;
+          s.add("a", e.window.lower).add("b", e.window.upper);
+          if (e.result.ok) s.add("angle_degrees", e.result.angle_degrees);
+          else s.add_null("angle_degrees");
+          sensitivity_list.push_back(s);
         }
-        JsonObject s;
-        s.add("lower_fraction", e.window.lower).add("upper_fraction", e.window.upper);
-        if (e.result.ok) s.add("angle_degrees", e.result.angle_degrees);
-        else s.add_null("angle_degrees");
-        sensitivity.push_back(s);
+        if (lowest <= highest) sensitivity = highest - lowest;
+      } else {
+        const MeasuredAngle m = measure_with_sensitivity(profile, method, d);
+        result = measured_json(m);
+        alpha_result = measured_json(measure_with_sensitivity(exposed, method, d));
+        sensitivity = m.sensitivity_range_degrees;
+        for (const auto& [p, r] : m.variants) {
+          JsonObject s;
+          s.add("a", p.a).add("b", p.b);
+          if (r.ok) s.add("angle_degrees", r.angle_degrees);
+          else s.add_null("angle_degrees");
+          sensitivity_list.push_back(s);
+        }
       }
       JsonObject j;
       JsonObject plate_json;
       plate_json.add("x_min_m", plate.x_min).add("x_max_m", plate.x_max).add("top_m", plate.top);
+      JsonObject methods;
+      methods.add("bins", bins_methods).add("alpha_shape", alpha_methods);
       j.add("input", args->source.input()).add("time", frame.time).add("step", (long long)frame.step)
           .add("plate", plate_json)
           .add("diameter_m", d).add("bin_width_m", profile.bin_width)
           .add("heap_particles", profile.heap_particles).add("heap_height_m", profile.heap_height)
-          .add("method", "highest sphere top per bin")
-          .add("result", angle_json(result))
-          .add("alpha_shape_result", angle_json(alpha_result).add("exposed_spheres", exposed.left.size() + exposed.right.size())
-                                                          .add("probe_radius_m", args->alpha_probe * d))
-          .add("window_sensitivity", sensitivity);
-      if (lowest <= highest) j.add("sensitivity_range_degrees", highest - lowest);
+          .add("surface", "highest sphere top per bin")
+          .add("result", result)
+          .add("alpha_shape_result", alpha_result.add("exposed_spheres", exposed.left.size() + exposed.right.size())
+                                                 .add("probe_radius_m", args->alpha_probe * d))
+          .add("window_sensitivity", sensitivity_list)
+          .add("sensitivity_range_degrees", sensitivity)
+          .add("methods", methods);
       write_output(args->out, j.str() + "\n");
     });
   });
