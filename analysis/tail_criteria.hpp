@@ -19,7 +19,7 @@ enum class AngleMethod {
 
 // The default criterion: the one with the smallest seed-to-seed spread relative to the trends
 // of the study (data/study/angle_methods.csv, docs/STUDY.md), not the one nearest any paper.
-constexpr AngleMethod kDefaultAngleMethod = AngleMethod::height_fraction;
+constexpr AngleMethod kDefaultAngleMethod = AngleMethod::foot_layer;
 
 struct MethodParameters {
   double a = 0.0, b = 0.0;

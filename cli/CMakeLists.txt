@@ -1,6 +1,26 @@
-add_executable(sandpile main.cpp run_command.cpp angle_command.cpp frame_source.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp viz_commands.cpp figures_command.cpp)
+add_executable(sandpile main.cpp run_command.cpp angle_command.cpp frame_source.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp viz_commands.cpp figures_command.cpp sweep_command.cpp)
 target_link_libraries(sandpile PRIVATE sandpile_sim sandpile_analysis sandpile_viz CLI11::CLI11)
 # The executable lives at build/sandpile, where the README and scripts call it.
 set_target_properties(sandpile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The figure script is run from the source tree, where users find it to copy and edit.
 target_compile_definitions(sandpile PRIVATE SANDPILE_FIGURE_SCRIPT="${PROJECT_SOURCE_DIR}/viz/figures/make_figures.py")
+
+# The sweep machinery; Open MPI is optional (without it `sweep --mpi` says how to get it).
+find_package(MPI COMPONENTS CXX QUIET)
+find_package(nlohmann_json REQUIRED)
+add_library(sandpile_sweep STATIC sweep/sweep_file.cpp sweep/sweep_point.cpp sweep/results_table.cpp
+            sweep/sweep_progress.cpp sweep/local_farm.cpp sweep/mpi_farm.cpp)
+target_include_directories(sandpile_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sandpile_sweep PUBLIC sandpile_sim sandpile_analysis
+                      PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_compile_options(sandpile_sweep PRIVATE -Wall -Wextra)
+if(MPI_CXX_FOUND)
+  target_link_libraries(sandpile_sweep PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sandpile_sweep PRIVATE SANDPILE_HAVE_MPI)
+  message(STATUS "sandpile sweep --mpi: with Open MPI")
+  set(SANDPILE_HAVE_MPI 1 CACHE INTERNAL "sandpile sweep was built with MPI")
+else()
+  message(STATUS "sandpile sweep --mpi: MPI not found, built without it")
+  set(SANDPILE_HAVE_MPI 0 CACHE INTERNAL "sandpile sweep was built with MPI")
+endif()
+target_link_libraries(sandpile PRIVATE sandpile_sweep)

@@ -14,6 +14,7 @@ void add_arches_command(CLI::App& app);
 void add_network_command(CLI::App& app);
 void add_viz_commands(CLI::App& app);  // vtk, render
 void add_figures_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 // Runs a subcommand's work; errors become a message on stderr and a non-zero exit code.
 void run_reporting_errors(const std::function<void()>& work);

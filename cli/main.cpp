@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   sandpile::cli::add_network_command(app);
   sandpile::cli::add_viz_commands(app);
   sandpile::cli::add_figures_command(app);
+  sandpile::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -72,3 +72,10 @@ add_test(NAME vtk_of_liggghts_dumps
          COMMAND sandpile vtk ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
                  --liggghts-contacts pos,id,force_normal,force_tangential --out ${CMAKE_CURRENT_BINARY_DIR}/liggghts_vtk)
 set_tests_properties(vtk_of_liggghts_dumps PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "wrote 1 frames")
+
+# The sweep pipeline: a --quick sweep threaded and under mpirun -np 2 (same table), a typo
+# refused before anything runs, a resume after a kill (same table).
+add_test(NAME sweep_pipeline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_pipeline_check.sh $<TARGET_FILE:sandpile>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_pipeline ${SANDPILE_HAVE_MPI})
+set_tests_properties(sweep_pipeline PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)

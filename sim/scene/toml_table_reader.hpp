@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <toml++/toml.h>
 
 #include "sim/scene/scene_error.hpp"
@@ -111,6 +112,19 @@ class TableReader {
     used_.insert(key);
     if (!n->is_array_of_tables()) fail(key, "an array of tables ([[" + name_ + "." + key + "]])");
     return n->as_array();
+  }
+  // An array of numbers (sweep values); empty when the key is absent.
+  std::vector<double> numbers(const std::string& key, const std::string& expected) {
+    if (!has(key)) return {};
+    const toml::array* a = take(key, expected)->as_array();
+    if (!a || a->empty()) fail(key, expected);
+    std::vector<double> out;
+    for (const toml::node& e : *a) {
+      auto x = e.value<double>();
+      if (!x || !(e.is_floating_point() || e.is_integer()) || !std::isfinite(*x)) fail(key, expected, &e);
+      out.push_back(*x);
+    }
+    return out;
   }
   // Call when every key has been read: any left over is unknown.
   void finish() const {

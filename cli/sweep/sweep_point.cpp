@@ -1,0 +1,142 @@
+#include "cli/sweep/sweep_point.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "analysis/heap_forces.hpp"
+#include "analysis/run_file_reader.hpp"
+#include "analysis/scene_plate.hpp"
+#include "analysis/surface_profile.hpp"
+#include "analysis/tail_criteria.hpp"
+#include "sim/run_driver.hpp"
+
+namespace sandpile {
+namespace {
+
+using nlohmann::json;
+
+json side_json(const SideFit& s) {
+  if (!s.ok) return {{"ok", false}, {"problem", s.problem}};
+  return {{"ok", true}, {"angle_degrees", s.angle_degrees}, {"angle_error_degrees", s.angle_error_degrees},
+          {"points", s.points}};
+}
+
+json analyse(const Scene& scene, const std::filesystem::path& run_file) {
+  const Frame frame = read_run_frame(run_file, -1, true);
+  const PlateGeometry plate = *plate_of_scene(scene);
+  const double d = scene.fill->diameter;
+  const SurfaceProfile profile = surface_profile(frame, plate, d);
+  const MeasuredAngle m = measure_with_sensitivity(profile, kDefaultAngleMethod, d);
+  json j;
+  j["method"] = method_name(kDefaultAngleMethod);
+  j["heap_particles"] = profile.heap_particles;
+  j["heap_height_m"] = profile.heap_height;
+  j["angle_ok"] = m.result.ok;
+  if (m.result.ok) {
+    j["angle_degrees"] = m.result.angle_degrees;
+    j["angle_error_degrees"] = m.result.angle_error_degrees;
+  }
+  if (!m.result.problem.empty()) j["angle_problem"] = m.result.problem;
+  j["left"] = side_json(m.result.left);
+  j["right"] = side_json(m.result.right);
+  j["sensitivity_range_degrees"] = m.sensitivity_range_degrees;
+  j["sensitivity_range_left_degrees"] = m.sensitivity_range_left;
+  j["sensitivity_range_right_degrees"] = m.sensitivity_range_right;
+  // Every candidate criterion, so the method comparison can be made on any sweep's runs.
+  json methods = json::object();
+  for (AngleMethod a : all_angle_methods()) {
+    const MeasuredAngle c = measure_with_sensitivity(profile, a, d);
+    methods[method_name(a)] = {{"angle_degrees", c.result.ok ? json(c.result.angle_degrees) : json()},
+                               {"sensitivity_range_degrees", c.sensitivity_range_degrees}};
+  }
+  j["methods"] = methods;
+  const double g = scene.gravity.norm();
+  const HeapForces f = heap_forces(frame, plate, scene.material.density, g);
+  j["tangential_force_Ft"] = f.tangential_force;
+  j["rolling_torque_M_per_s2"] = f.rolling_torque;
+  j["rolling_torque_normalised"] = f.rolling_torque_normalised;
+  return j;
+}
+
+}  // namespace
+
+std::filesystem::path point_directory(const std::filesystem::path& out, std::size_t index) {
+  std::ostringstream name;
+  name << std::setw(4) << std::setfill('0') << index;
+  return out / "points" / name.str();
+}
+
+std::filesystem::path point_result(const std::filesystem::path& out, std::size_t index) {
+  return point_directory(out, index) / "result.json";
+}
+
+bool point_finished(const std::filesystem::path& out, const SweepPoint& point) {
+  std::ifstream in(point_result(out, point.index));
+  if (!in) return false;
+  try {
+    const json j = json::parse(in);
+    return j.value("status", "") == "ok" && j.value("overrides", "") == point.signature();
+  } catch (const json::exception&) {
+    return false;
+  }
+}
+
+void write_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path temporary = path.string() + ".partial";
+  {
+    std::ofstream out(temporary);
+    if (!out) throw std::runtime_error(temporary.string() + ": cannot write");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(temporary.string() + ": write failed");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+void run_point(const Sweep& sweep, const SweepPoint& point, const std::filesystem::path& out,
+               const PointOptions& options) {
+  const std::filesystem::path dir = point_directory(out, point.index);
+  std::filesystem::remove_all(dir);  // a half-finished attempt starts again
+  std::filesystem::create_directories(dir);
+  json j;
+  j["point"] = point.index;
+  j["sweep"] = sweep.name;
+  j["overrides"] = point.signature();
+  j["seed"] = point.seed;
+  j["base"] = point.base;
+  json varied = json::object();
+  for (std::size_t k = 0; k < sweep.variables.size(); ++k) varied[sweep.variables[k].name] = point.values[k];
+  j["varied"] = varied;
+  try {
+    const Scene scene = load_scene_with_overrides(sweep.scene, point.overrides);
+    std::ofstream log(dir / "log.txt");
+    const RunSummary s = run_scene(scene, RunOptions{dir, options.threads, 0.0}, log);
+    j["threads"] = options.threads;
+    j["wall_seconds"] = s.wall_seconds;
+    j["simulated_time_s"] = s.simulated_time;
+    j["spheres_on_plate"] = s.particles_on_plate;
+    j["initial_spheres"] = s.initial_particles;
+    j["at_rest"] = s.at_rest;
+    j["rest_time_s"] = s.rest_time ? json(*s.rest_time) : json();
+    double opening = 0.0;  // when the last removed wall (the gates) went
+    for (const Wall& w : scene.walls) {
+      if (std::isfinite(w.removed_at)) opening = std::max(opening, w.removed_at);
+    }
+    j["rest_after_opening_s"] = s.rest_time ? json(*s.rest_time - opening) : json();
+    j.update(analyse(scene, dir / "run.h5"));
+    if (!options.keep_run) std::filesystem::remove(dir / "run.h5");
+    j["status"] = "ok";
+    write_atomically(dir / "result.json", j.dump(1) + "\n");
+  } catch (const std::exception& e) {
+    j["status"] = "failed";
+    j["error"] = e.what();
+    write_atomically(dir / "result.json", j.dump(1) + "\n");
+    throw;
+  }
+}
+
+}  // namespace sandpile
