@@ -60,6 +60,8 @@ SideFit fit_points(const std::vector<ProfilePoint>& points, bool side_empty) {
   mean /= double(h.size());
   for (double v : h) total += (v - mean) * (v - mean);
   fit.ok = true;
+  fit.from = *std::min_element(s.begin(), s.end());
+  fit.to = *std::max_element(s.begin(), s.end());
   fit.slope = c1;
   fit.intercept = c0;
   fit.slope_error = std::sqrt(cov11);

@@ -29,6 +29,7 @@ struct SideFit {
   double slope_error = 0.0;   // standard error from the fit's covariance
   double intercept = 0.0;     // m
   double r_squared = 0.0;
+  double from = 0.0, to = 0.0;  // m from the edge: the first and last point fitted
   double angle_degrees = 0.0;
   double angle_error_degrees = 0.0;
 };

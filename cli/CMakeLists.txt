@@ -3,7 +3,8 @@ target_link_libraries(sandpile PRIVATE sandpile_sim sandpile_analysis sandpile_v
 # The executable lives at build/sandpile, where the README and scripts call it.
 set_target_properties(sandpile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The figure script is run from the source tree, where users find it to copy and edit.
-target_compile_definitions(sandpile PRIVATE SANDPILE_FIGURE_SCRIPT="${PROJECT_SOURCE_DIR}/viz/figures/make_figures.py")
+target_compile_definitions(sandpile PRIVATE SANDPILE_FIGURE_SCRIPT="${PROJECT_SOURCE_DIR}/viz/figures/make_figures.py"
+                           SANDPILE_MAKE_STUDY_DOC="${PROJECT_SOURCE_DIR}/scripts/make-study-doc")
 
 # The sweep machinery; Open MPI is optional (without it `sweep --mpi` says how to get it).
 find_package(MPI COMPONENTS CXX QUIET)

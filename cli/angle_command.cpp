@@ -33,6 +33,8 @@ JsonObject side_json(const SideFit& s) {
       .add("slope_error", s.slope_error)
       .add("intercept_m", s.intercept)
       .add("r_squared", s.r_squared)
+      .add("fitted_from_m", s.from)
+      .add("fitted_to_m", s.to)
       .add("points", s.points);
 }
 

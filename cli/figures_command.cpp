@@ -40,13 +40,24 @@ void add_figures_command(CLI::App& app) {
   struct Arguments {
     std::string run;
     std::string out = "figures";
+    bool study = false;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* figures = app.add_subcommand("figures", "regenerate every figure of a run (PNG and PDF)");
-  figures->add_option("run", args->run, "a run directory (with run.h5) or a run.h5")->required();
+  figures->add_option("run", args->run, "a run directory (with run.h5) or a run.h5");
   figures->add_option("--out", args->out, "output directory (created)")->capture_default_str();
+  figures->add_flag("--study", args->study,
+                    "the study instead: docs/STUDY.md and docs/figures/study_*.png from data/study/ "
+                    "(scripts/make-study-doc)");
   figures->callback([args] {
     run_reporting_errors([&] {
+      if (args->study) {
+        const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+        run(python_with_matplotlib() + " " + quoted(SANDPILE_MAKE_STUDY_DOC) + " --sandpile " + quoted(self),
+            "the study write-up");
+        return;
+      }
+      if (args->run.empty()) throw std::runtime_error("give a run directory (or run.h5), or --study");
       std::filesystem::path h5 = args->run;
       if (std::filesystem::is_directory(h5)) h5 /= "run.h5";
       if (!std::filesystem::exists(h5)) throw std::runtime_error(h5.string() + ": no such run file");

@@ -1,7 +1,10 @@
 // `sandpile sweep SWEEP.toml --out DIR`: every point of a sweep file run and analysed, in
 // parallel on this machine, over MPI ranks (--mpi) or one point per call (--point K, Slurm
 // arrays); resumable; one results table DIR/results.{csv,json}. See docs/STUDY.md.
+#include <chrono>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -57,6 +60,8 @@ void run_sweep(const SweepArguments& a) {
     if (!point_finished(out, p)) todo.push_back(p.index);
   }
   const std::size_t finished = sweep.points.size() - todo.size();
+  const auto started = std::chrono::system_clock::now();
+  const auto clock_start = std::chrono::steady_clock::now();
   std::size_t failed = 0;
   bool table_here = true;
   if (a.mpi) {
@@ -71,6 +76,18 @@ void run_sweep(const SweepArguments& a) {
     failed = run_points_locally(sweep, out, todo, options, progress);
   }
   if (!table_here) return;
+  // Each session's wall time, for the study's record of what a chunk cost (docs/STUDY.md).
+  {
+    const bool fresh = !std::filesystem::exists(out / "sessions.csv");
+    std::ofstream sessions(out / "sessions.csv", std::ios::app);
+    if (fresh) sessions << "started_utc,wall_seconds,points_run,points_failed,mode,jobs,threads\n";
+    const std::time_t t = std::chrono::system_clock::to_time_t(started);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    sessions << stamp << "," << std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count()
+             << "," << todo.size() << "," << failed << "," << (a.mpi ? "mpi" : "local") << ","
+             << (a.mpi ? 0 : options.jobs) << "," << options.threads << "\n";
+  }
   const TableCounts c = write_results_table(sweep, out);
   std::cout << "wrote " << (out / "results.csv").string() << " and results.json: " << c.finished << " finished, "
             << c.failed << " failed, " << c.pending << " pending\n";

@@ -71,7 +71,7 @@ std::size_t run_points_locally(const Sweep& sweep, const std::filesystem::path& 
   std::filesystem::create_directories(out / "points");
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, failed = 0;
-  progress.report();
+  bool changed = true;
   std::signal(SIGINT, stop_children);
   std::signal(SIGTERM, stop_children);
   while (next < todo.size() || !running.empty()) {
@@ -81,6 +81,9 @@ std::size_t run_points_locally(const Sweep& sweep, const std::filesystem::path& 
       progress.started();
     }
     remember_children(running);
+    if (changed) progress.report();
+    changed = false;
+    if (running.empty()) break;
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
     if (pid < 0) {
@@ -93,7 +96,9 @@ std::size_t run_points_locally(const Sweep& sweep, const std::filesystem::path& 
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (!ok) ++failed;
     progress.finished(ok);
+    changed = true;
   }
+  progress.report();
   return failed;
 }
 

@@ -49,6 +49,7 @@ std::size_t run_points_over_mpi(const Sweep& sweep, const std::filesystem::path&
         ok = false;
       }
       progress.finished(ok);
+      progress.report();
     }
     return progress.failed();
   }
@@ -62,7 +63,6 @@ std::size_t run_points_over_mpi(const Sweep& sweep, const std::filesystem::path&
       MPI_Status status;
       MPI_Recv(&report, 1, MPI_LONG, MPI_ANY_SOURCE, kAsk, MPI_COMM_WORLD, &status);
       if (report != 0) progress.finished(report == 1);
-      else if (first_report) progress.report(), first_report = false;
       long work = kStop;
       if (next < todo.size()) {
         work = long(todo[next++]);
@@ -71,6 +71,7 @@ std::size_t run_points_over_mpi(const Sweep& sweep, const std::filesystem::path&
         ++stopped;
       }
       MPI_Send(&work, 1, MPI_LONG, status.MPI_SOURCE, kWork, MPI_COMM_WORLD);
+      if (report != 0 || first_report) progress.report(), first_report = false;
     }
     return progress.failed();
   }

@@ -13,7 +13,6 @@ void SweepProgress::finished(bool ok) {
   if (running_ > 0) --running_;
   if (ok) ++done_, ++done_now_;
   else ++failed_;
-  report();
 }
 
 void SweepProgress::report() const {

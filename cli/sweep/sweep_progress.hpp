@@ -10,7 +10,7 @@ class SweepProgress {
  public:
   SweepProgress(std::size_t total, std::size_t already_finished, std::ostream& log);
   void started() { ++running_; }
-  void finished(bool ok);
+  void finished(bool ok);  // call report() once the freed slot is refilled
   void report() const;
   std::size_t failed() const { return failed_; }
 

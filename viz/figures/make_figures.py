@@ -7,6 +7,10 @@
 
 Inputs: angle.json, profile_bins.csv, profile_alpha.csv, heap_particles.csv, history.csv.
 Run with Debian's python3-matplotlib: /usr/bin/python3 make_figures.py DIR
+
+With --study DATA OUT: the study figures from sweep results tables DATA/<sweep>.csv and .json
+(data/study/): the angle against each swept variable with seed-to-seed error bars, thickness
+sweeps with their fitted law (DATA/<sweep>_fit.json), final F_t and M against d.
 """
 import csv
 import json
@@ -84,9 +88,96 @@ def histories(out):
     save(fig, out, "histories")
 
 
+def point_groups(table, variables):
+    """Rows of a sweep results table grouped by their varied values: (values, angles, rows)."""
+    groups = {}
+    for r in table:
+        if r["status"] != "ok" or not r["angle_mean_degrees"]:
+            continue
+        key = tuple(float(r[v]) for v in variables)
+        groups.setdefault(key, []).append(r)
+    return sorted(groups.items())
+
+
+def mean_and_spread(values):
+    m = sum(values) / len(values)
+    s = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1)) if len(values) > 1 else 0.0
+    return m, s
+
+
+def study_plot(table_path, fit_path, out):
+    """The angle against the sweep's last variable, one line per value of the first (if two),
+    error bars the seed-to-seed standard deviation; thickness sweeps with their fitted law."""
+    table = rows(table_path)
+    meta = json.loads(table_path.with_suffix(".json").read_text())
+    variables = [v["name"] for v in meta["variables"]]
+    if not variables or not table:
+        return
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    lines = {}
+    for key, group in point_groups(table, variables):
+        m, s = mean_and_spread([float(r["angle_mean_degrees"]) for r in group])
+        label = f"{variables[0]} = {key[0]:g}" if len(variables) == 2 else "sandpile"
+        lines.setdefault(label, []).append((key[-1], m, s))
+    for label, points in lines.items():
+        x, y, e = zip(*points)
+        ax.errorbar(x, y, yerr=e, marker="o", capsize=3, label=label)
+    if fit_path.exists():
+        f = json.loads(fit_path.read_text())
+        xs = sorted({p[0] for pts in lines.values() for p in pts})
+        if xs:
+            grid = [xs[0] + (xs[-1] - xs[0]) * k / 100 for k in range(101)]
+            ax.plot(grid, [f["theta_0"] * (1 + f["alpha"] * math.exp(-f["k"] * w)) for w in grid], "k--",
+                    label=f"θ₀(1+α e^(-kw)), k = {f['k']:.3f} ± {f['k_error']:.3f}")
+    ax.set_xlabel(variables[-1])
+    ax.set_ylabel("angle of repose (°)")
+    ax.set_title(meta["sweep"] + (" (quick)" if meta.get("quick") else ""), fontsize=9)
+    ax.legend(fontsize=7)
+    save(fig, out, "study_" + meta["sweep"])
+
+
+def study_forces(table_path, out):
+    """Final F_t and M against the last variable (Figs. 11-12 for the diameter sweep)."""
+    table = rows(table_path)
+    meta = json.loads(table_path.with_suffix(".json").read_text())
+    variables = [v["name"] for v in meta["variables"]]
+    if not variables:
+        return
+    fig, (a, b) = plt.subplots(2, 1, figsize=(5, 5), sharex=True)
+    for column, axis, name in (("final_Ft", a, "F_t"), ("final_M_per_s2", b, "M (1/s²)")):
+        lines = {}
+        for key, group in point_groups(table, variables):
+            m, s = mean_and_spread([float(r[column]) for r in group])
+            label = f"{variables[0]} = {key[0]:g}" if len(variables) == 2 else ""
+            lines.setdefault(label, []).append((key[-1], m, s))
+        for label, points in lines.items():
+            x, y, e = zip(*points)
+            axis.errorbar(x, y, yerr=e, marker="o", capsize=3, label=label or None)
+        axis.set_ylabel(name)
+    b.set_xlabel(variables[-1])
+    a.set_title(meta["sweep"] + ": final values", fontsize=9)
+    if len(variables) == 2:
+        a.legend(fontsize=7)
+    save(fig, out, "study_forces_" + meta["sweep"])
+
+
+def study(data, out):
+    """Every study figure from the committed results tables DATA/<sweep>.csv (+ .json)."""
+    out.mkdir(parents=True, exist_ok=True)
+    for table in sorted(data.glob("*.csv")):
+        if not table.with_suffix(".json").exists():
+            continue  # not a sweep results table (angle-method comparison, sessions)
+        study_plot(table, data / (table.stem + "_fit.json"), out)
+        if "diameter" in table.stem:
+            study_forces(table, out)
+
+
 if __name__ == "__main__":
+    if len(sys.argv) == 4 and sys.argv[1] == "--study":
+        study(Path(sys.argv[2]), Path(sys.argv[3]))
+        sys.exit(0)
     if len(sys.argv) != 2:
-        sys.exit("usage: make_figures.py DIR")
+        sys.exit("usage: make_figures.py DIR  |  make_figures.py --study DATA_DIR OUT_DIR")
     out = Path(sys.argv[1])
     heap_profile(out)
     histories(out)
