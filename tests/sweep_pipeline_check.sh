@@ -60,4 +60,10 @@ first=$(stat -c %Y "$work/resume/points/0000/result.json")
 grep -q "(1 finished before)" "$work/resume2.log"
 test "$(stat -c %Y "$work/resume/points/0000/result.json")" = "$first"
 diff <(comparable "$work/threaded/results.csv") <(comparable "$work/resume/results.csv")
+echo "== study figures from the table"
+mkdir -p "$work/study"
+cp "$work/threaded/results.csv" "$work/study/fig4_rolling_friction.csv"
+cp "$work/threaded/results.json" "$work/study/fig4_rolling_friction.json"
+/usr/bin/python3 "$source/viz/figures/make_figures.py" --study "$work/study" "$work/figures"
+test -s "$work/figures/study_fig4_rolling_friction.png"
 echo "sweep pipeline: all checks passed"
