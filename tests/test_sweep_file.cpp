@@ -1,0 +1,117 @@
+// Sweep files: points are the product of the variables times the seeds, followers move with
+// their variable, the base condition gets its own seed count, and a bad file or value is refused
+// before anything runs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "cli/sweep/sweep_file.hpp"
+#include "sim/scene/scene_error.hpp"
+
+using namespace sandpile;
+
+namespace {
+
+std::filesystem::path write_sweep(const std::string& name, const std::string& body) {
+  // The process id keeps two test runs on one machine apart.
+  const auto path = std::filesystem::temp_directory_path() / ("sandpile_sweep_" + std::to_string(getpid()) + "_" + name);
+  std::ofstream(path) << "scene = \"" << SANDPILE_SOURCE_DIR << "/data/scenes/zhou2001_base.toml\"\n" << body;
+  return path;
+}
+
+std::string value_of(const SweepPoint& p, const std::string& key) {
+  for (const SceneOverride& o : p.overrides) {
+    if (o.key == key) return o.value;
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SweepFile, ProductOfTwoVariablesTimesSeedsWithFollowers) {
+  const auto path = write_sweep("product.toml", R"(
+seeds = 3
+base_seeds = 5
+[[vary]]
+key = "contact.particle_particle.sliding_friction"
+values = [0.4, 0.6]
+[[vary.follow]]
+key = "contact.particle_wall.sliding_friction"
+factor = 1.5
+[[vary]]
+key = "contact.particle_particle.rolling_friction"
+values = [2.5e-5, 5e-5]
+[[vary.follow]]
+key = "contact.particle_wall.rolling_friction"
+factor = 2
+)");
+  const Sweep s = load_sweep(path, false);
+  // (0.4, 5e-5) is the base scene's own pair: 5 seeds; the other three pairs 3 each.
+  ASSERT_EQ(s.points.size(), 3u * 3u + 5u);
+  std::size_t base = 0;
+  for (const SweepPoint& p : s.points) base += p.base;
+  EXPECT_EQ(base, 5u);
+  const SweepPoint& last = s.points.back();
+  EXPECT_EQ(value_of(last, "contact.particle_particle.sliding_friction"), "0.6");
+  EXPECT_EQ(value_of(last, "contact.particle_wall.sliding_friction"), "0.9");  // 1.5 x 0.6, not 0.8999999999999999
+  EXPECT_EQ(value_of(last, "contact.particle_wall.rolling_friction"), "1e-04");
+  EXPECT_EQ(value_of(last, "run.seed"), "3");
+  validate_sweep(s);  // every point's scene reads
+}
+
+TEST(SweepFile, CountsFollowThicknessAsIntegers) {
+  const auto path = write_sweep("thickness.toml", R"(
+[[vary]]
+key = "container.thickness"
+values = [4, 8]
+[[vary.follow]]
+key = "particles.count"
+factor = 500
+)");
+  const Sweep s = load_sweep(path, false);
+  EXPECT_EQ(value_of(s.points.back(), "particles.count"), "4000");
+  EXPECT_EQ(s.points.size(), 5u + 3u);
+  validate_sweep(s);
+}
+
+TEST(SweepFile, TooFewSeedsAndUnknownKeysAreRefusedBeforeRunning) {
+  EXPECT_THROW(load_sweep(write_sweep("seeds.toml", "seeds = 2\n"), false), SceneError);
+  EXPECT_THROW(load_sweep(write_sweep("extra.toml", "seedz = 3\n"), false), SceneError);
+  const Sweep typo = load_sweep(write_sweep("typo.toml", R"(
+[[vary]]
+key = "contact.particle_particle.rolling_fricton"
+values = [1e-5]
+)"), false);
+  try {
+    validate_sweep(typo);
+    FAIL() << "a misspelt key was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean contact.particle_particle.rolling_friction"), std::string::npos)
+        << e.what();
+  }
+  const Sweep impossible = load_sweep(write_sweep("negative.toml", R"(
+[[vary]]
+key = "material.density"
+values = [2500, -1]
+)"), false);
+  EXPECT_THROW(validate_sweep(impossible), SceneError);
+}
+
+TEST(SweepFile, QuickProfileNeedsAQuickTable) {
+  EXPECT_THROW(load_sweep(write_sweep("noquick.toml", ""), true), SceneError);
+  const Sweep q = load_sweep(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/sweeps/fig4_rolling_friction.toml", true);
+  EXPECT_EQ(q.points.size(), 2u);  // one mu_s, two mu_r, one seed
+  EXPECT_NE(q.scene.string().find("zhou2001_ci.toml"), std::string::npos);
+}
+
+TEST(SweepFile, EveryStudySweepFileReads) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/sweeps")) {
+    for (bool quick : {false, true}) {
+      const Sweep s = load_sweep(entry.path(), quick);
+      EXPECT_FALSE(s.points.empty()) << entry.path();
+      validate_sweep(s);
+    }
+  }
+}
