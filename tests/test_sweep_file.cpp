@@ -97,6 +97,13 @@ key = "material.density"
 values = [2500, -1]
 )"), false);
   EXPECT_THROW(validate_sweep(impossible), SceneError);
+  // 20000 spheres of 1 d do not fit in the 40 d x 4 d x 39.5 d fill region (a solid fraction of 1.7).
+  const Sweep crowded = load_sweep(write_sweep("crowded.toml", R"(
+[[vary]]
+key = "particles.count"
+values = [20000]
+)"), false);
+  EXPECT_THROW(validate_sweep(crowded), SceneError);
 }
 
 TEST(SweepFile, QuickProfileNeedsAQuickTable) {

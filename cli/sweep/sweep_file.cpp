@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "sim/scene/scene_error.hpp"
+#include "sim/scene/random_fill.hpp"
 #include "sim/scene/scene_parser.hpp"
 #include "sim/scene/toml_table_reader.hpp"
 
@@ -187,6 +188,8 @@ void validate_sweep(const Sweep& sweep) {
       if (!s.fill || !s.heap_region) {
         throw SceneError(sweep.scene.string() + ": a sweep needs a scene with a [container] and a random fill");
       }
+      // The fill too (milliseconds): a count the container cannot hold is refused now, not mid-sweep.
+      initial_particles(s);
     } catch (const SceneError& e) {
       throw SceneError(sweep.file.string() + ": point " + std::to_string(p.index) + " (" + p.signature() +
                        "): " + e.what());
