@@ -81,3 +81,10 @@ add_test(NAME sweep_pipeline
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_pipeline_check.sh $<TARGET_FILE:sandpile>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_pipeline ${SANDPILE_HAVE_MPI})
 set_tests_properties(sweep_pipeline PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
+
+# --set with a misspelt key: refused with the closest key, before anything runs.
+add_test(NAME run_set_typo
+         COMMAND sandpile run ${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml
+                 --set contact.particle_wall.rolling_fricton=2e-4 --out ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(run_set_typo PROPERTIES LABELS integration
+                     PASS_REGULAR_EXPRESSION "did you mean contact.particle_wall.rolling_friction")
