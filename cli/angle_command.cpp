@@ -3,11 +3,13 @@
 #include <iostream>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/alpha_surface.hpp"
 #include "analysis/repose_angle.hpp"
+#include "analysis/tail_criteria.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
-#include <nlohmann/json.hpp>
 
 namespace sandpile::cli {
 namespace {
@@ -18,6 +20,7 @@ struct AngleArguments {
   std::vector<double> window_fraction;  // lower upper
   std::vector<double> window_distance;  // lower upper, units of d
   double alpha_probe = 1.0;             // units of d
+  std::string method = method_name(kDefaultAngleMethod);
   std::string out;
 };
 
@@ -32,10 +35,12 @@ Json side_json(const SideFit& s) {
               {"slope_error", s.slope_error},
               {"intercept_m", s.intercept},
               {"r_squared", s.r_squared},
+              {"fitted_from_m", s.from},
+              {"fitted_to_m", s.to},
               {"points", s.points}};
 }
 
-Json angle_json(const AngleResult& r) {
+Json angle_json(const AngleResult& r, const std::string& window) {
   Json j{{"ok", r.ok}, {"sides_used", r.sides_used}};
   if (r.ok) {
     j["angle_degrees"] = r.angle_degrees;
@@ -44,9 +49,28 @@ Json angle_json(const AngleResult& r) {
     j["angle_degrees"] = nullptr;
   }
   if (!r.problem.empty()) j["problem"] = r.problem;
-  j["window"] = r.window.describe();
+  j["window"] = window;
   j["left"] = side_json(r.left);
   j["right"] = side_json(r.right);
+  return j;
+}
+
+// One tail criterion on one profile: the default result, and the spread over its neighbours.
+Json measured_json(const MeasuredAngle& m) {
+  Json j = angle_json(m.result, describe(m.method, default_parameters(m.method)));
+  Json variants = Json::array();
+  for (const auto& [p, r] : m.variants) {
+    Json v{{"a", p.a}, {"b", p.b}};
+    v["angle_degrees"] = r.ok ? Json(r.angle_degrees) : Json(nullptr);
+    if (r.left.ok) v["left_degrees"] = r.left.angle_degrees;
+    if (r.right.ok) v["right_degrees"] = r.right.angle_degrees;
+    variants.push_back(v);
+  }
+  j["method"] = method_name(m.method);
+  j["sensitivity_range_degrees"] = m.sensitivity_range_degrees;
+  j["sensitivity_range_left_degrees"] = m.sensitivity_range_left;
+  j["sensitivity_range_right_degrees"] = m.sensitivity_range_right;
+  j["sensitivity"] = variants;
   return j;
 }
 
@@ -94,39 +118,59 @@ void add_angle_commands(CLI::App& app) {
       ->expected(2);
   angle->add_option("--alpha-probe", args->alpha_probe,
                     "probe radius of the alpha-shape surface method, in diameters")->capture_default_str();
+  angle->add_option("--method", args->method,
+                    "tail criterion of the fit (height_fraction, apex_distance, foot_layer, slope_run; "
+                    "docs/ANALYSIS.md); --window-* choose a fixed window instead")
+      ->capture_default_str();
   angle->callback([args] {
     run_reporting_errors([&] {
+      const AngleMethod method = method_from_name(args->method);
       const Frame frame = args->source.load(false);
       const PlateGeometry plate = args->source.plate_geometry();
       const double d = typical_diameter(frame, plate);
       const SurfaceProfile profile = surface_profile(frame, plate, args->bin * d);
-      const FitWindow window = chosen_window(*args, d);
-      const AngleResult result = repose_angle(profile, window);
-      // The second method, side by side: every exposed surface sphere of a CGAL alpha shape.
+      // The second surface, side by side: every exposed surface sphere of a CGAL alpha shape.
       const SurfaceProfile exposed = alpha_shape_profile(frame, plate, args->alpha_probe * d);
-      const AngleResult alpha_result = repose_angle(exposed, window);
-      Json sensitivity = Json::array();
-      double lowest = 1e300, highest = -1e300;
-      for (const SensitivityEntry& e : window_sensitivity(profile)) {
-        if (e.result.ok) {
-          lowest = std::min(lowest, e.result.angle_degrees);
-          highest = std::max(highest, e.result.angle_degrees);
-        }
-        sensitivity.push_back({{"lower_fraction", e.window.lower}, {"upper_fraction", e.window.upper},
-                               {"angle_degrees", e.result.ok ? Json(e.result.angle_degrees) : Json(nullptr)}});
+      Json bins_methods = Json::object(), alpha_methods = Json::object();
+      for (AngleMethod m : all_angle_methods()) {
+        bins_methods[method_name(m)] = measured_json(measure_with_sensitivity(profile, m, d));
+        alpha_methods[method_name(m)] = measured_json(measure_with_sensitivity(exposed, m, d));
       }
-      Json alpha_json = angle_json(alpha_result);
-      alpha_json["exposed_spheres"] = exposed.left.size() + exposed.right.size();
-      alpha_json["probe_radius_m"] = args->alpha_probe * d;
+      Json result, alpha_result;
+      double sensitivity = 0.0;
+      Json sensitivity_list = Json::array();
+      auto sensitivity_entry = [](double a, double b, const AngleResult& r) {
+        return Json{{"a", a}, {"b", b}, {"angle_degrees", r.ok ? Json(r.angle_degrees) : Json(nullptr)}};
+      };
+      if (!args->window_distance.empty() || !args->window_fraction.empty()) {
+        const FitWindow window = chosen_window(*args, d);
+        result = angle_json(repose_angle(profile, window), window.describe());
+        alpha_result = angle_json(repose_angle(exposed, window), window.describe());
+        double lowest = 1e300, highest = -1e300;
+        for (const SensitivityEntry& e : window_sensitivity(profile)) {
+          if (e.result.ok) lowest = std::min(lowest, e.result.angle_degrees), highest = std::max(highest, e.result.angle_degrees);
+          sensitivity_list.push_back(sensitivity_entry(e.window.lower, e.window.upper, e.result));
+        }
+        if (lowest <= highest) sensitivity = highest - lowest;
+      } else {
+        const MeasuredAngle m = measure_with_sensitivity(profile, method, d);
+        result = measured_json(m);
+        alpha_result = measured_json(measure_with_sensitivity(exposed, method, d));
+        sensitivity = m.sensitivity_range_degrees;
+        for (const auto& [p, r] : m.variants) sensitivity_list.push_back(sensitivity_entry(p.a, p.b, r));
+      }
+      alpha_result["exposed_spheres"] = exposed.left.size() + exposed.right.size();
+      alpha_result["probe_radius_m"] = args->alpha_probe * d;
       Json j{{"input", args->source.input()}, {"time", frame.time}, {"step", frame.step},
              {"plate", {{"x_min_m", plate.x_min}, {"x_max_m", plate.x_max}, {"top_m", plate.top}}},
              {"diameter_m", d}, {"bin_width_m", profile.bin_width},
              {"heap_particles", profile.heap_particles}, {"heap_height_m", profile.heap_height},
-             {"method", "highest sphere top per bin"},
-             {"result", angle_json(result)},
-             {"alpha_shape_result", alpha_json},
-             {"window_sensitivity", sensitivity}};
-      if (lowest <= highest) j["sensitivity_range_degrees"] = highest - lowest;
+             {"surface", "highest sphere top per bin"},
+             {"result", result},
+             {"alpha_shape_result", alpha_result},
+             {"window_sensitivity", sensitivity_list},
+             {"sensitivity_range_degrees", sensitivity},
+             {"methods", {{"bins", bins_methods}, {"alpha_shape", alpha_methods}}}};
       write_output(args->out, j.dump(2) + "\n");
     });
   });

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "sim/run_driver.hpp"
 #include "sim/scene/scene_error.hpp"
+#include "sim/scene/scene_overrides.hpp"
 #include "sim/scene/scene_parser.hpp"
 
 namespace sandpile::cli {
@@ -23,6 +24,8 @@ struct RunArguments {
   bool force = false;
   std::string resume;  // a run directory to continue
   std::optional<double> checkpoint_every;
+  std::vector<std::string> set;     // --set table.key=value
+  std::optional<std::int64_t> seed;  // --seed N: run.seed
 };
 
 // No --out: out/<scene name>, ours to create. A named directory may lack only its last level;
@@ -87,6 +90,8 @@ void add_run_command(CLI::App& app) {
                   "simulated seconds between checkpoints (default: the scene's checkpoint_interval, else its "
                   "output interval; 0: none)")
       ->check(CLI::NonNegativeNumber);
+  run->add_option("--set", args->set, "override a scene key: --set table.key=value (repeatable; docs/SCENE.md)");
+  run->add_option("--seed", args->seed, "seed of the random fill (same as --set run.seed=N)");
   run->callback([args] {
     run_reporting_errors([&] {
       RunOptions options;
@@ -104,7 +109,10 @@ void add_run_command(CLI::App& app) {
         return;
       }
       if (args->scene.empty()) throw std::runtime_error("run: give a SCENE file (or --resume DIR)");
-      Scene scene = load_scene(args->scene);
+      std::vector<SceneOverride> overrides;
+      if (args->seed) overrides.push_back({"run.seed", std::to_string(*args->seed)});
+      for (const std::string& s : args->set) overrides.push_back(parse_override(s));
+      Scene scene = load_scene_with_overrides(args->scene, overrides);
       load_imported_particles(scene);  // [particles] from = "file"
       prepare_output_directory(*args);
       options.out_dir = args->out;

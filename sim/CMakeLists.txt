@@ -23,6 +23,7 @@ add_library(sandpile_sim
   scene/discharge_box.cpp
   scene/random_fill.cpp
   scene/scene.cpp
+  scene/scene_overrides.cpp
   scene/scene_parser.cpp
   scene/scene_limits.cpp
   scene/initial_geometry.cpp

@@ -24,10 +24,15 @@ sandpile_test(test_tangential_history)
 sandpile_test(test_energy)
 sandpile_test(test_walls)
 sandpile_test(test_scene_parser)
+sandpile_test(test_scene_overrides)
+sandpile_test(test_sweep_file)
+target_link_libraries(test_sweep_file PRIVATE sandpile_sweep)
 sandpile_test(test_time_step)
 sandpile_test(test_determinism SERIAL)
 sandpile_test(test_snapshot)
 sandpile_test(test_repose_angle)
+sandpile_test(test_tail_criteria)
+target_link_libraries(test_tail_criteria PRIVATE sandpile_analysis)
 target_link_libraries(test_repose_angle PRIVATE sandpile_analysis)
 sandpile_test(test_readers)
 sandpile_test(test_heap_forces)
@@ -144,3 +149,17 @@ add_test(NAME export_of_run_file
                  -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_export
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/export_run_check.cmake)
 set_tests_properties(export_of_run_file PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run)
+
+# The sweep pipeline: a --quick sweep threaded and under mpirun -np 2 (same table), a typo
+# refused before anything runs, a resume after a kill (same table).
+add_test(NAME sweep_pipeline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_pipeline_check.sh $<TARGET_FILE:sandpile>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_pipeline ${SANDPILE_HAVE_MPI})
+set_tests_properties(sweep_pipeline PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
+
+# --set with a misspelt key: refused with the closest key, before anything runs.
+add_test(NAME run_set_typo
+         COMMAND sandpile run ${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml
+                 --set contact.particle_wall.rolling_fricton=2e-4 --out ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(run_set_typo PROPERTIES LABELS integration
+                     PASS_REGULAR_EXPRESSION "did you mean contact.particle_wall.rolling_friction")
