@@ -1,6 +1,7 @@
 #include "analysis/contact_dump_reader.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -45,7 +46,13 @@ std::vector<std::string> liggghts_contact_columns(const std::vector<std::string>
   std::set<std::string> asked;
   for (const std::string& k : keywords) {
     if (k.rfind("history=", 0) == 0) {
-      history["history"] = std::stoul(k.substr(8));
+      const std::string n = k.substr(8);
+      std::size_t count = 0;
+      const auto [end, error] = std::from_chars(n.data(), n.data() + n.size(), count);
+      if (n.empty() || error != std::errc() || end != n.data() + n.size() || count > 1000) {
+        throw std::invalid_argument("pair/gran/local keyword \"" + k + "\": expected history=N with N a count of columns");
+      }
+      history["history"] = count;
       asked.insert("history");
       continue;
     }
@@ -81,6 +88,7 @@ std::vector<ContactFrame> read_contact_dump(const std::filesystem::path& path,
   }
   // The columns are checked before the file is opened: a wrong flag is reported as such.
   std::ifstream in(path);
+  if (std::filesystem::is_directory(path)) throw std::runtime_error(path.string() + ": is a directory, not a contact dump");
   if (!in) throw std::runtime_error(path.string() + ": cannot open the contact dump");
   std::size_t number = 0;
   auto fail = [&](const std::string& problem) -> void {
@@ -95,30 +103,46 @@ std::vector<ContactFrame> read_contact_dump(const std::filesystem::path& path,
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
   };
+  // One integer alone on its line (a timestep, a count); std::stoll would take "12abc" or throw "stoll".
+  auto integer_line = [&](const std::string& what) {
+    const auto w = words_of(line);
+    long long v = 0;
+    const auto [end, error] = w.size() == 1 ? std::from_chars(w[0].data(), w[0].data() + w[0].size(), v)
+                                            : std::from_chars_result{nullptr, std::errc::invalid_argument};
+    if (error != std::errc() || end != w[0].data() + w[0].size() || v < 0) {
+      fail(what + ": expected a non-negative integer, got \"" + line + "\"");
+    }
+    return v;
+  };
   std::vector<ContactFrame> frames;
   while (std::getline(in, line)) {
     ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (words_of(line).empty()) continue;
     if (line.rfind("ITEM: TIMESTEP", 0) != 0) fail("expected \"ITEM: TIMESTEP\", got \"" + line + "\"");
     ContactFrame frame;
+    frame.file = path.string();
     next("the timestep");
-    frame.step = std::stoll(line);
+    frame.step = integer_line("timestep");
     next("ITEM: NUMBER OF ENTRIES");
     if (line.rfind("ITEM: NUMBER OF ENTRIES", 0) != 0) fail("expected \"ITEM: NUMBER OF ENTRIES\", got \"" + line + "\"");
     next("the number of entries");
-    const long long count = std::stoll(line);
+    const long long count = integer_line("number of entries");
     next("ITEM: BOX BOUNDS");
-    if (line.rfind("ITEM: BOX BOUNDS", 0) != 0) fail("expected \"ITEM: BOX BOUNDS\"");
+    if (line.rfind("ITEM: BOX BOUNDS", 0) != 0) fail("expected \"ITEM: BOX BOUNDS\", got \"" + line + "\"");
     for (int k = 0; k < 3; ++k) next("a box bounds line");
     next("ITEM: ENTRIES");
     if (line.rfind("ITEM: ENTRIES", 0) != 0) fail("expected \"ITEM: ENTRIES ...\", got \"" + line + "\"");
-    const std::size_t header_columns = words_of(line).size() - 2;
+    const std::size_t header_columns = words_of(line).size() - 2;  // "ITEM:" "ENTRIES" are always there
     if (header_columns != columns.size()) {
       fail("the header has " + std::to_string(header_columns) + " columns but " + std::to_string(columns.size()) +
            " column meanings were given");
     }
     for (long long e = 0; e < count; ++e) {
       next("entry " + std::to_string(e + 1) + " of " + std::to_string(count));
+      if (line.rfind("ITEM:", 0) == 0) {
+        fail("NUMBER OF ENTRIES says " + std::to_string(count) + " but only " + std::to_string(e) + " entry lines follow");
+      }
       const auto w = words_of(line);
       if (w.size() != columns.size()) fail("expected " + std::to_string(columns.size()) + " columns, got " + std::to_string(w.size()));
       auto value = [&](const std::string& name) {
@@ -126,13 +150,21 @@ std::vector<ContactFrame> read_contact_dump(const std::filesystem::path& path,
         const std::string& word = w[at.at(name)];
         const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), v);
         if (error != std::errc() || end != word.data() + word.size()) fail("column " + name + ": \"" + word + "\" is not a number");
+        if (!std::isfinite(v)) fail("column " + name + ": \"" + word + "\" is not a finite number");
         return v;
+      };
+      // Ids are written as floats by dump local ("17" or "17.0"); anything else is not an id.
+      auto id = [&](const std::string& name) {
+        const double v = value(name);
+        if (v != std::floor(v) || std::abs(v) > 9.0e15) fail("column " + name + ": \"" + w[at.at(name)] + "\" is not an integer id");
+        return std::int64_t(v);
       };
       auto vector = [&](const char* x, const char* y, const char* z) { return Vec3(value(x), value(y), value(z)); };
       FrameContact c;
       c.with_wall = walls;
-      c.a = std::int64_t(value("id1"));
-      c.b = std::int64_t(walls ? value("wall") : value("id2"));
+      c.a = id("id1");
+      c.b = walls ? id("wall") : id("id2");
+      if (!walls && c.a == c.b) fail("the contact joins atom " + std::to_string(c.a) + " to itself");
       if (split) {
         c.normal_force = vector("fnx", "fny", "fnz");
         c.tangential_force = vector("ftx", "fty", "ftz");
@@ -146,6 +178,7 @@ std::vector<ContactFrame> read_contact_dump(const std::filesystem::path& path,
       else if (walls && at.count("x2")) c.point = vector("x2", "y2", "z2");
       if (at.count("delta")) c.overlap = value("delta");
       frame.contacts.push_back(c);
+      frame.lines.push_back(number);
     }
     frames.push_back(std::move(frame));
   }
@@ -155,7 +188,17 @@ std::vector<ContactFrame> read_contact_dump(const std::filesystem::path& path,
 void attach_contacts(Frame& frame, const ContactFrame& contacts) {
   std::unordered_map<std::int64_t, std::size_t> row;
   for (std::size_t i = 0; i < frame.size(); ++i) row.emplace(frame.id[i], i);
-  for (FrameContact c : contacts.contacts) {
+  for (std::size_t k = 0; k < contacts.contacts.size(); ++k) {
+    FrameContact c = contacts.contacts[k];
+    // A contact whose sphere is not in the frame would be dropped by every analysis: say so instead.
+    for (const std::int64_t body : c.with_wall ? std::vector<std::int64_t>{c.a} : std::vector<std::int64_t>{c.a, c.b}) {
+      if (row.count(body)) continue;
+      const std::string where = contacts.file.empty() ? std::string("contact dump")
+                                : contacts.file + (k < contacts.lines.size() ? ":" + std::to_string(contacts.lines[k]) : "");
+      throw std::runtime_error(where + ": the contact names atom " + std::to_string(body) +
+                               ", which is not in the particle frame of timestep " + std::to_string(contacts.step) +
+                               (frame.source.empty() ? "" : " (" + frame.source + ")"));
+    }
     if (c.tangential_force.hasNaN()) {  // only the total force was dumped
       const auto a = row.find(c.a);
       Vec3 n = Vec3::Zero();

@@ -23,13 +23,16 @@ std::vector<std::string> liggghts_contact_columns(const std::vector<std::string>
 struct ContactFrame {
   std::int64_t step = 0;
   std::vector<FrameContact> contacts;
+  std::string file;                // where it was read, for messages (empty when built in code)
+  std::vector<std::size_t> lines;  // the line of each contact in that file
 };
 
 // Throws naming file and line for a malformed file or columns that do not fit its header.
 std::vector<ContactFrame> read_contact_dump(const std::filesystem::path& file,
                                             const std::vector<std::string>& columns, bool walls);
 
-// Adds the contacts to a particle frame of the same timestep. Where the dump had only the total
+// Adds the contacts to a particle frame of the same timestep; throws naming the contact's file and
+// line when it names a sphere the frame does not have. Where the dump had only the total
 // force, it is split along the line of centres (or towards the contact point for walls).
 void attach_contacts(Frame& frame, const ContactFrame& contacts);
 

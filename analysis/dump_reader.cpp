@@ -1,11 +1,13 @@
 #include "analysis/dump_reader.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace sandpile {
 namespace {
@@ -13,6 +15,8 @@ namespace {
 class LineReader {
  public:
   explicit LineReader(const std::filesystem::path& path) : path_(path), in_(path) {
+    // An ifstream "opens" a directory and reads nothing, which would pass for an empty dump.
+    if (std::filesystem::is_directory(path)) throw std::runtime_error(path.string() + ": is a directory, not a dump file");
     if (!in_) throw std::runtime_error(path.string() + ": cannot open the dump file");
   }
   bool next(std::string& line) {
@@ -29,6 +33,7 @@ class LineReader {
     }
     return line;
   }
+  std::size_t line() const { return number_; }
   [[noreturn]] void fail(const std::string& problem) const {
     throw std::runtime_error(path_.string() + ":" + std::to_string(number_) + ": " + problem);
   }
@@ -46,13 +51,23 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// from_chars reads "nan" and "inf" as numbers; a dump with them is broken, never data.
 double to_number(const std::string& word, const LineReader& reader, const std::string& column) {
   double value = 0.0;
   const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
   if (error != std::errc() || end != word.data() + word.size()) {
     reader.fail("column " + column + ": \"" + word + "\" is not a number");
   }
+  if (!std::isfinite(value)) reader.fail("column " + column + ": \"" + word + "\" is not a finite number");
   return value;
+}
+
+// Atom ids are integers: "1.5" or "1e30" is a damaged file, not an id to round.
+std::int64_t to_id(const std::string& word, const LineReader& reader) {
+  std::int64_t value = 0;
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (error == std::errc() && end == word.data() + word.size()) return value;
+  reader.fail("column id: \"" + word + "\" is not an integer atom id");
 }
 
 long long to_integer(const std::string& line, const LineReader& reader, const std::string& what) {
@@ -92,7 +107,9 @@ std::vector<Frame> read_dump_frames(const std::filesystem::path& path) {
     if (item.rfind("ITEM: ATOMS", 0) != 0) reader.fail("expected \"ITEM: ATOMS ...\", got \"" + item + "\"");
     const auto header = split(item);
     std::map<std::string, std::size_t> column;
-    for (std::size_t k = 2; k < header.size(); ++k) column[header[k]] = k - 2;
+    for (std::size_t k = 2; k < header.size(); ++k) {
+      if (!column.emplace(header[k], k - 2).second) reader.fail("the ATOMS header names column \"" + header[k] + "\" twice");
+    }
     for (const char* required : {"id", "x", "y", "z", "radius"}) {
       if (!column.count(required)) {
         reader.fail(std::string("the ATOMS header has no column \"") + required +
@@ -101,6 +118,7 @@ std::vector<Frame> read_dump_frames(const std::filesystem::path& path) {
     }
     const bool has_velocity = column.count("vx") && column.count("vy") && column.count("vz");
     const bool has_spin = column.count("omegax") && column.count("omegay") && column.count("omegaz");
+    std::unordered_map<std::int64_t, std::size_t> first_line_of;  // atom id -> line, for duplicates
     for (long long a = 0; a < count; ++a) {
       const std::string atom_line = reader.expect("atom " + std::to_string(a + 1) + " of " + std::to_string(count));
       if (atom_line.rfind("ITEM:", 0) == 0) {
@@ -111,7 +129,12 @@ std::vector<Frame> read_dump_frames(const std::filesystem::path& path) {
         reader.fail("expected " + std::to_string(header.size() - 2) + " columns, got " + std::to_string(words.size()));
       }
       auto value = [&](const std::string& name) { return to_number(words[column.at(name)], reader, name); };
-      frame.id.push_back((long long)value("id"));
+      const std::int64_t id = to_id(words[column.at("id")], reader);
+      if (const auto [at, fresh] = first_line_of.emplace(id, reader.line()); !fresh) {
+        reader.fail("atom id " + std::to_string(id) + " appears twice in the frame of timestep " +
+                    std::to_string(frame.step) + " (first on line " + std::to_string(at->second) + ")");
+      }
+      frame.id.push_back(id);
       frame.position.emplace_back(value("x"), value("y"), value("z"));
       frame.velocity.push_back(has_velocity ? Vec3(value("vx"), value("vy"), value("vz")) : Vec3::Zero());
       frame.angular_velocity.push_back(has_spin ? Vec3(value("omegax"), value("omegay"), value("omegaz")) : Vec3::Zero());

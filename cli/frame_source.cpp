@@ -1,6 +1,7 @@
 #include "cli/frame_source.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "analysis/contact_dump_reader.hpp"
@@ -58,6 +59,20 @@ void FrameSource::add_options(CLI::App& command) {
 bool FrameSource::is_run_file() const { return inputs.size() == 1 && is_h5(inputs.front()); }
 
 Frame FrameSource::load(bool with_contacts) const {
+  // CLI11 reads "nan" and "inf" as doubles; the closest frame to NaN would silently be frame 0.
+  if (time && !std::isfinite(*time)) {
+    throw std::runtime_error("--time: expected a finite time in s, got " + std::to_string(*time));
+  }
+  Frame chosen = load_unchecked(with_contacts);
+  // An empty frame would surface later as a zero bin width or diameter: name the real problem.
+  if (chosen.size() == 0) {
+    throw std::runtime_error((chosen.source.empty() ? input() : chosen.source) + ": the frame of step " +
+                             std::to_string(chosen.step) + " has no particles; nothing to analyse");
+  }
+  return chosen;
+}
+
+Frame FrameSource::load_unchecked(bool with_contacts) const {
   if (is_run_file()) {
     long index = -1;
     if (time) index = frame_index_at_time(input(), *time);
@@ -131,6 +146,13 @@ void FrameSource::attach_dumped_contacts(Frame& frame, const std::vector<Contact
 
 PlateGeometry FrameSource::plate_geometry() const {
   if (!plate.empty()) {
+    static const char* const kNames[] = {"x_min", "x_max", "top", "y_front", "y_rear"};
+    for (std::size_t k = 0; k < plate.size(); ++k) {
+      if (!std::isfinite(plate[k])) {
+        throw std::runtime_error(std::string("--plate: ") + kNames[k] + " is " + std::to_string(plate[k]) +
+                                 "; expected finite numbers x_min x_max top [y_front y_rear] in metres");
+      }
+    }
     PlateGeometry p;
     p.x_min = plate[0];
     p.x_max = plate[1];
@@ -138,6 +160,7 @@ PlateGeometry FrameSource::plate_geometry() const {
     p.y_min = plate.size() >= 4 ? plate[3] : -std::numeric_limits<double>::infinity();
     p.y_max = plate.size() >= 5 ? plate[4] : std::numeric_limits<double>::infinity();
     if (!(p.x_max > p.x_min)) throw std::runtime_error("--plate: x_max must exceed x_min");
+    if (plate.size() == 5 && !(p.y_max > p.y_min)) throw std::runtime_error("--plate: y_rear must exceed y_front");
     return p;
   }
   if (!scene.empty()) {
@@ -145,9 +168,12 @@ PlateGeometry FrameSource::plate_geometry() const {
     throw std::runtime_error(scene + ": the scene has no [container], so no plate");
   }
   if (is_run_file()) {
-    if (const auto stored = read_run_scene(input())) {
-      if (auto p = plate_of_scene(*stored)) return *p;
+    const auto stored = read_run_scene(input());
+    if (!stored) {
+      throw std::runtime_error(input() + ": the run file stores no scene (parameters/scene_toml), so no plate; "
+                               "give --plate x_min x_max top or --scene SCENE.toml");
     }
+    if (auto p = plate_of_scene(*stored)) return *p;
     throw std::runtime_error(input() + ": the run's scene has no plate; give --plate x_min x_max top");
   }
   throw std::runtime_error(input() + ": a dump carries no walls; give the plate with --plate x_min x_max top "

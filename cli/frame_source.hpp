@@ -25,6 +25,7 @@ struct FrameSource {
   void add_options(CLI::App& command);
   bool is_run_file() const;
   const std::string& input() const { return inputs.front(); }
+  // The chosen frame; refuses a non-finite --time and a frame without particles.
   Frame load(bool with_contacts = true) const;
   // Every frame in order (run file frames, or all dump files pooled by timestep), each file
   // read once; contacts attached as load() does.
@@ -33,6 +34,7 @@ struct FrameSource {
   PlateGeometry plate_geometry() const;
 
  private:
+  Frame load_unchecked(bool with_contacts) const;
   std::vector<Frame> pooled_dump_frames() const;
   std::vector<ContactFrame> read_contact_series(bool walls) const;
   void attach_dumped_contacts(Frame& frame, const std::vector<ContactFrame>& pairs,

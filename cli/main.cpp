@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
 
@@ -19,6 +20,18 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 reports a mistyped subcommand as "A subcommand is required": name the word it did not know.
+    if (argc > 1 && argv[1][0] != '-' && e.get_exit_code() != 0) {
+      const std::string word = argv[1];
+      std::string known;
+      for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        if (sub->get_name() == word) return app.exit(e);
+        known += (known.empty() ? "" : ", ") + sub->get_name();
+      }
+      std::cerr << "error: unknown subcommand \"" << word << "\"; the subcommands are " << known
+                << " (see sandpile --help)\n";
+      return 2;
+    }
     return app.exit(e);
   }
   return sandpile::cli::exit_code();

@@ -24,6 +24,10 @@ struct RunArguments {
 // a missing parent is a mistake worth telling (run_scene then checks it is writable).
 void prepare_output_directory(RunArguments& args) {
   std::filesystem::path out = args.out;
+  if (!args.out.empty() && std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
+    throw std::runtime_error(args.out + ": is a file, not a directory; --out names the directory that "
+                             "run.h5 and summary.json are written into");
+  }
   if (args.out.empty()) {
     out = std::filesystem::path("out") / std::filesystem::path(args.scene).stem();
     std::filesystem::create_directories(out);

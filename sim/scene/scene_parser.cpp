@@ -226,6 +226,11 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
 }
 
 Scene load_scene(const std::filesystem::path& path) {
+  // An ifstream opens a directory and reads nothing, which would be reported as "missing table [run]".
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw SceneError(path.string() + ": is a directory; expected a scene file (TOML, see docs/SCENE.md)");
+  }
   std::ifstream in(path);
   if (!in) throw SceneError(path.string() + ": cannot open the scene file");
   std::stringstream buffer;

@@ -3,6 +3,7 @@
 // keys, and errors worded "file:line: [table] key: expected ..., got ...". Included only by
 // scene_parser.cpp, the one file that sees toml++.
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -40,7 +41,7 @@ class TableReader {
 
   double number(const std::string& key, const std::string& expected = "a number") {
     const toml::node* n = take(key, expected);
-    if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
+    if (auto v = as_double(*n)) {
       if (!std::isfinite(*v)) fail(key, expected + " (finite)");
       return *v;
     }
@@ -84,8 +85,13 @@ class TableReader {
     Vec3 v;
     for (int k = 0; k < 3; ++k) {
       const toml::node& e = *a->get(k);
-      auto x = e.value<double>();
-      if (!x || !(e.is_floating_point() || e.is_integer()) || !std::isfinite(*x)) fail(key, expected);
+      const auto x = as_double(e);
+      // Name the element: "got an array of 3" would hide which of the three is wrong.
+      const std::string element = "element " + std::to_string(k + 1) + " of 3";
+      if (!x) {
+        fail(key, expected + "; " + element + " is not a number", &e);
+      }
+      if (!std::isfinite(*x)) fail(key, expected + "; " + element + " is not finite", &e);
       v[k] = *x;
     }
     return v;
@@ -130,12 +136,19 @@ class TableReader {
     used_.insert(key);
     return n;
   }
+  // toml++'s value<double>() is empty for an integer beyond 2^53, so integers are read as such.
+  static std::optional<double> as_double(const toml::node& n) {
+    if (n.is_integer()) return double(n.as_integer()->get());
+    if (n.is_floating_point()) return n.as_floating_point()->get();
+    return std::nullopt;
+  }
   static std::string describe(const toml::node& n) {
     std::ostringstream s;
     if (n.is_table()) s << "a table";
     else if (n.is_array()) s << "an array of " << n.as_array()->size();
     else if (n.is_string()) s << "\"" << *n.value<std::string>() << "\"";
-    else if (n.is_floating_point() || n.is_integer()) s << *n.value<double>();
+    else if (n.is_integer()) s << n.as_integer()->get();
+    else if (n.is_floating_point()) s << n.as_floating_point()->get();
     else n.visit([&](auto&& v) { s << v; });
     return s.str();
   }
