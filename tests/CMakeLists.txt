@@ -69,3 +69,14 @@ add_test(NAME vtk_of_liggghts_dumps
          COMMAND sandpile vtk ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
                  --liggghts-contacts pos,id,force_normal,force_tangential --out ${CMAKE_CURRENT_BINARY_DIR}/liggghts_vtk)
 set_tests_properties(vtk_of_liggghts_dumps PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "wrote 1 frames")
+
+# Each force term against its closed form, through the function the contact loop calls.
+sandpile_test(test_force_terms)
+
+# Broken inputs, one row each in bad_input/cases.tsv: each must be refused with a located message,
+# a non-zero exit, no signal and no hang. Debian's python3 (h5py damages run.h5 files).
+find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME bad_inputs_are_refused
+         COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_cases.py $<TARGET_FILE:sandpile>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+set_tests_properties(bad_inputs_are_refused PROPERTIES LABELS integration TIMEOUT 900)
