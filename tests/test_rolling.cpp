@@ -78,3 +78,46 @@ TEST(Rolling, RollingFrictionDeceleratesAtFiveSeventhsMuRGOverRAndStopsWithoutRe
   EXPECT_LT(std::abs(sim.particles().velocity[0].x()), 1e-4 * v0 + 1e-6);
   EXPECT_LT(sim.particles().angular_velocity[0].norm() * kRadius, 1e-4 * v0 + 1e-6);
 }
+
+// Rolling friction acts on both bodies of a particle-particle contact: each sphere's spin falls by
+// dt mu_r F_cn / I per step, F_cn from the overlap measured here. Three spheres in a row, so the
+// middle one is the first body of one contact and the second of the other, and carries two torques.
+TEST(Rolling, ParticleParticleRollingFrictionSlowsEveryBodyOfEveryContact) {
+  const double rolling = 5e-5, dt = 1e-6, overlap = 1e-4;
+  Scene scene = bare_scene();
+  scene.particle_particle = ContactCoefficients{0.0, rolling, 0.0};  // no sliding friction: spin changes only by rolling
+  const std::vector<ParticleSpec> row{
+      sphere(Vec3(0, 0, 0), kDiameter, Vec3::Zero(), Vec3(0, 0, 40.0)),
+      sphere(Vec3(kDiameter - overlap, 0, 0), kDiameter, Vec3::Zero(), Vec3(0, 30.0, 0)),
+      sphere(Vec3(2 * (kDiameter - overlap), 0, 0), kDiameter, Vec3::Zero(), Vec3(20.0, 0, 0))};
+  Simulation sim(scene, row, dt);
+  const double mass = sphere_mass(scene, kDiameter), inertia = 0.4 * mass * kRadius * kRadius;
+  const double effective = scene.material.youngs_modulus / (2.0 * (1.0 - std::pow(scene.material.poisson_ratio, 2)));
+  auto torque_between = [&](std::size_t a, std::size_t b) {  // mu_r F_cn of the pair at the current positions
+    const auto& x = sim.particles().position;
+    const double d = kDiameter - (x[row_of(sim, std::uint32_t(b))] - x[row_of(sim, std::uint32_t(a))]).norm();
+    return d > 0 ? rolling * 4.0 / 3.0 * effective * std::sqrt(0.5 * kRadius) * std::pow(d, 1.5) : 0.0;
+  };
+  auto torque_on = [&](std::size_t id) {
+    double t = 0.0;
+    if (id > 0) t += torque_between(id - 1, id);
+    if (id < 2) t += torque_between(id, id + 1);
+    return t;
+  };
+  std::vector<double> spin(3);
+  for (std::size_t id = 0; id < 3; ++id) spin[id] = sim.particles().angular_velocity[row_of(sim, id)].norm();
+  for (int step = 0; step < 20; ++step) {
+    std::vector<double> before(3);
+    for (std::size_t id = 0; id < 3; ++id) before[id] = torque_on(id);
+    sim.advance();
+    for (std::size_t id = 0; id < 3; ++id) {
+      // Velocity Verlet: half a step with the torque before the drift, half with the one after.
+      const double expected = spin[id] - 0.5 * dt * (before[id] + torque_on(id)) / inertia;
+      const double got = sim.particles().angular_velocity[row_of(sim, id)].norm();
+      ASSERT_NEAR(got, expected, 1e-9 * spin[id]) << "sphere " << id << " at step " << step;
+      spin[id] = got;
+    }
+  }
+  // The middle sphere has two contacts: it lost about twice as much spin as an end sphere.
+  EXPECT_NEAR((30.0 - spin[1]) / (40.0 - spin[0]), 2.0, 0.01);
+}
