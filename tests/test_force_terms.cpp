@@ -161,3 +161,21 @@ TEST(ForceTerms, RollingResistanceIsMuRTimesHertzForce) {
     }
   }
 }
+
+// V_t is V minus its normal part: an approaching or receding contact loads the tangential spring
+// and its damper exactly as a contact with the same tangential motion alone.
+TEST(ForceTerms, TangentialTermsSeeOnlyTheTangentialPartOfTheRelativeVelocity) {
+  const double mu = 0.4, overlap = 1e-4, dt = 1e-6;
+  const ContactParameters p = parameters(mu, 0.0, 0.4);
+  const Vec3 n = Vec3(0.3, 0.4, 1.0).normalized();
+  Vec3 tangential = Vec3(1.0, -1.0, 0.1).cross(n).normalized() * 2e-3;
+  Vec3 with_normal_history = Vec3::Zero(), tangential_only_history = Vec3::Zero();
+  for (int k = 0; k < 200; ++k) {
+    const ContactForces a =
+        ContactLaw<true, true, false>::evaluate(p, kinematics(overlap, tangential + 0.05 * n, n), dt, &with_normal_history);
+    const ContactForces b =
+        ContactLaw<true, true, false>::evaluate(p, kinematics(overlap, tangential, n), dt, &tangential_only_history);
+    ASSERT_NEAR((a.tangential_force - b.tangential_force).norm(), 0.0, 1e-12 * mu * hertz_force(overlap)) << k;
+    ASSERT_NEAR(with_normal_history.dot(n), 0.0, 1e-15);
+  }
+}
