@@ -46,6 +46,7 @@ add_test(NAME reference_scene_ci_size
          COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
                  -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference_ci
+                 -DBAND=${PROJECT_SOURCE_DIR}/data/reference_ci/band.csv
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_scene_check.cmake)
 set_tests_properties(reference_scene_ci_size PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE
                      FIXTURES_SETUP reference_ci_run)
