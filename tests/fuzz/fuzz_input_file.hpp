@@ -11,8 +11,10 @@
 namespace sandpile::fuzz {
 
 inline std::filesystem::path write_input(const std::uint8_t* data, std::size_t size) {
-  static const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("sandpile-fuzz-" + std::to_string(getpid()) + ".dump");
+  // In memory (/dev/shm) where there is one: the readers' file I/O dominates an execution.
+  static const std::filesystem::path dir =
+      std::filesystem::is_directory("/dev/shm") ? std::filesystem::path("/dev/shm") : std::filesystem::temp_directory_path();
+  static const std::filesystem::path path = dir / ("sandpile-fuzz-" + std::to_string(getpid()) + ".dump");
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
   return path;
 }
