@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include "sim/scene/discharge_box.hpp"
+#include "sim/scene/toml_ascii_guard.hpp"
 #include "sim/scene/toml_table_reader.hpp"
 #include "sim/scene/scene_error.hpp"
 
@@ -174,6 +175,11 @@ void read_output(TableReader t, Scene& scene) {
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
+  if (const auto line = non_ascii_outside_strings(text)) {
+    throw SceneError(source_name + ":" + std::to_string(*line) +
+                     ": not valid TOML: a non-ASCII character outside a string or comment "
+                     "(units and names go in comments or quotes)");
+  }
   toml::table root_table;
   try {
     root_table = toml::parse(text, source_name);

@@ -100,7 +100,7 @@ def make_input(spec, sandpile, case_dir, work):
         GENERATORS[name](sandpile_run(sandpile, work), path)
         return path
     file, _, edit = (part.strip() for part in spec.partition("!"))
-    with open(os.path.join(HERE, "inputs", file)) as f:
+    with open(os.path.join(HERE, "inputs", file), encoding="utf-8") as f:
         text = f.read()
     if edit.startswith("+"):
         text += unescape(edit[1:])
@@ -111,7 +111,7 @@ def make_input(spec, sandpile, case_dir, work):
             raise ValueError(f"the edit {edit!r} does not apply to {file}")
         text = text.replace(old, new, 1)
     path = os.path.join(case_dir, file)
-    with open(path, "w") as f:
+    with open(path, "w", encoding="utf-8") as f:
         f.write(text)
     return path
 
@@ -121,7 +121,7 @@ def main():
     pattern = re.compile(sys.argv[3] if len(sys.argv) > 3 else ".")
     os.makedirs(work, exist_ok=True)
     failures, tried = [], 0
-    with open(os.path.join(HERE, "cases.tsv")) as table:
+    with open(os.path.join(HERE, "cases.tsv"), encoding="utf-8") as table:
         for number, row in enumerate(table, 1):
             if not row.strip() or row.startswith("#"):
                 continue
