@@ -75,12 +75,15 @@ TEST(HeapForces, ReactionSideCountsWithOppositeSignInAsymmetricChains) {
     f.contacts.push_back({a, b, false, Vec3::Zero(), ft, Vec3::Zero(), Vec3::Zero(), rolling, 1e-6, Vec3::Zero()});
   };
   // 10 is first in (10,20) and second in (30,10); 20 second in (10,20), first in (20,30); 30 the rest.
-  const Vec3 f1(1e-3, 0, 0), f2(0, 2e-3, 0), f3(0, 0, 4e-3);
+  // Not orthogonal: for orthogonal forces |a - b| = |a + b| and a flipped sign would go unseen.
+  const Vec3 f1(1e-3, 0, 0), f2(1e-3, 2e-3, 0), f3(2e-3, -1e-3, 4e-3);
   pair(10, 20, f1, 1e-6);
   pair(20, 30, f2, 2e-6);
   pair(30, 10, f3, 4e-6);
   // The tangential force on each sphere: + where it is first (a), - where it is second (b).
   const double on10 = (f1 - f3).norm(), on20 = (f2 - f1).norm(), on30 = (f3 - f2).norm();
+  ASSERT_GT(std::abs((f1 + f3).norm() - on10), 0.1 * on10) << "the case must tell the signs apart";
+  ASSERT_GT(std::abs((f2 + f1).norm() - on20), 0.1 * on20);
   const double density = 2500, g = 9.81;
   const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r, inertia = 0.4 * m * r * r;
   const HeapForces h = heap_forces(f, plate, density, g);
