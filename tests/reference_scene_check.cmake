@@ -1,6 +1,7 @@
 # Runs the CI-size reference scene through the CLI and checks its summary: the run stopped because
 # it came to rest, and its plate count and angle of repose lie in the band that several seeds of the
 # same scene gave (data/reference_ci/band.csv, written by scripts/derive-ci-band).
+cmake_policy(VERSION 3.20)  # script mode starts with old policies: quoted arguments, IN_LIST
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${SANDPILE} run ${SCENE} --out ${OUT} --threads 2 --progress 0
@@ -49,7 +50,9 @@ foreach(row ${band_rows})
   message("${quantity} = ${value} within [${low}, ${high}]")
   list(APPEND checked ${quantity})
 endforeach()
-if(NOT "on_plate" IN_LIST checked OR NOT "angle_degrees" IN_LIST checked)
+list(FIND checked on_plate has_count)
+list(FIND checked angle_degrees has_angle)
+if(has_count LESS 0 OR has_angle LESS 0)
   message(FATAL_ERROR "${BAND} must give the band of on_plate and angle_degrees")
 endif()
 message("heap of ${on_plate} spheres at rest")
