@@ -17,6 +17,7 @@ struct LineSource::Impl {
 LineSource::LineSource(const std::filesystem::path& path, const std::string& what) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
   // gzopen would open a directory without complaint; only regular files are read.
+  if (std::filesystem::is_directory(path)) throw std::runtime_error(path.string() + ": is a directory, not a " + what);
   if (std::filesystem::is_regular_file(path)) impl_->file = gzopen(path.c_str(), "rb");
   if (!impl_->file) throw std::runtime_error(path.string() + ": cannot open the " + what);
   gzbuffer(impl_->file, 1 << 17);

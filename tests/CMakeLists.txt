@@ -54,6 +54,7 @@ add_test(NAME reference_scene_ci_size
          COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
                  -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference_ci
+                 -DBAND=${PROJECT_SOURCE_DIR}/data/reference_ci/band.csv
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_scene_check.cmake)
 set_tests_properties(reference_scene_ci_size PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE
                      FIXTURES_SETUP reference_ci_run)
@@ -163,3 +164,14 @@ add_test(NAME run_set_typo
                  --set contact.particle_wall.rolling_fricton=2e-4 --out ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(run_set_typo PROPERTIES LABELS integration
                      PASS_REGULAR_EXPRESSION "did you mean contact.particle_wall.rolling_friction")
+
+# Each force term against its closed form, through the function the contact loop calls.
+sandpile_test(test_force_terms)
+
+# Broken inputs, one row each in bad_input/cases.tsv: each must be refused with a located message,
+# a non-zero exit, no signal and no hang. Debian's python3 (h5py damages run.h5 files).
+find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME bad_inputs_are_refused
+         COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_cases.py $<TARGET_FILE:sandpile>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+set_tests_properties(bad_inputs_are_refused PROPERTIES LABELS integration TIMEOUT 900)

@@ -1,5 +1,7 @@
-# Runs the CI-size reference scene through the CLI and checks its summary: a heap formed on the
-# plate and the run stopped because it came to rest.
+# Runs the CI-size reference scene through the CLI and checks its summary: the run stopped because
+# it came to rest, and its plate count and angle of repose lie in the band that several seeds of the
+# same scene gave (data/reference_ci/band.csv, written by scripts/derive-ci-band).
+cmake_policy(VERSION 3.20)  # script mode starts with old policies: quoted arguments, IN_LIST
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${SANDPILE} run ${SCENE} --out ${OUT} --threads 2 --progress 0
@@ -15,12 +17,42 @@ string(JSON initial GET "${summary}" initial_particles)
 if(NOT at_rest)
   message(FATAL_ERROR "the heap did not come to rest before the end time")
 endif()
-# A heap on a 16 d plate, 2 d thick, at 20-35 degrees holds roughly 40-150 spheres; a plate
-# that kept everything (outlets never opened) or nothing (spheres fell through) fails.
-if(on_plate LESS 30 OR on_plate GREATER 250)
-  message(FATAL_ERROR "implausible heap: ${on_plate} of ${initial} spheres on the plate")
-endif()
 if(NOT EXISTS ${OUT}/run.h5)
   message(FATAL_ERROR "no run.h5")
+endif()
+execute_process(COMMAND ${SANDPILE} angle ${OUT}/run.h5 RESULT_VARIABLE result OUTPUT_VARIABLE angle_json ERROR_VARIABLE errors)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "sandpile angle failed (${result}): ${errors}")
+endif()
+string(JSON angle GET "${angle_json}" result angle_degrees)
+if(NOT angle MATCHES "^[0-9.eE+-]+$")  # null when no slope could be fitted; LESS would be false
+  message(FATAL_ERROR "no angle of repose: ${angle_json}")
+endif()
+file(STRINGS ${BAND} band_rows)
+foreach(row ${band_rows})
+  string(REPLACE "," ";" fields "${row}")
+  list(GET fields 0 quantity)
+  if(quantity STREQUAL "quantity")
+    continue()
+  endif()
+  list(GET fields 4 low)
+  list(GET fields 5 high)
+  if(quantity STREQUAL "on_plate")
+    set(value ${on_plate})
+  elseif(quantity STREQUAL "angle_degrees")
+    set(value ${angle})
+  else()
+    message(FATAL_ERROR "${BAND}: unknown quantity ${quantity}")
+  endif()
+  if(NOT (value GREATER_EQUAL low AND value LESS_EQUAL high))
+    message(FATAL_ERROR "${quantity} = ${value} lies outside the band [${low}, ${high}] of the seeds in ${BAND}")
+  endif()
+  message("${quantity} = ${value} within [${low}, ${high}]")
+  list(APPEND checked ${quantity})
+endforeach()
+list(FIND checked on_plate has_count)
+list(FIND checked angle_degrees has_angle)
+if(has_count LESS 0 OR has_angle LESS 0)
+  message(FATAL_ERROR "${BAND} must give the band of on_plate and angle_degrees")
 endif()
 message("heap of ${on_plate} spheres at rest")

@@ -10,6 +10,7 @@
 #include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/discharge_box.hpp"
 #include "sim/scene/scene_limits.hpp"
+#include "sim/scene/toml_ascii_guard.hpp"
 #include "sim/scene/toml_table_reader.hpp"
 #include "sim/scene/scene_error.hpp"
 
@@ -240,6 +241,11 @@ void read_guard(TableReader t, Scene& scene) {
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
+  if (const auto line = non_ascii_outside_strings(text)) {
+    throw SceneError(source_name + ":" + std::to_string(*line) +
+                     ": not valid TOML: a non-ASCII character outside a string or comment "
+                     "(units and names go in comments or quotes)");
+  }
   toml::table root_table;
   try {
     root_table = toml::parse(text, source_name);
@@ -302,6 +308,11 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
 }
 
 Scene load_scene(const std::filesystem::path& path) {
+  // An ifstream opens a directory and reads nothing, which would be reported as "missing table [run]".
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw SceneError(path.string() + ": is a directory; expected a scene file (TOML, see docs/SCENE.md)");
+  }
   std::ifstream in(path);
   if (!in) throw SceneError(path.string() + ": cannot open the scene file");
   std::stringstream buffer;
