@@ -32,8 +32,8 @@ RandomPairs random_pairs(int count, std::uint32_t seed) {
     if (k % 29 == 0) distance = 0.0;                // coincident centres
     const Vec3 xi(unit(rng), unit(rng), unit(rng));
     const Vec3 xj = xi + distance * direction;
-    auto velocity = [&] { return Vec3(unit(rng), unit(rng), unit(rng)) * (k % 5 == 0 ? 5.0 : 0.5); };
-    auto spin = [&] { return Vec3(unit(rng), unit(rng), unit(rng)) * 100.0; };
+    auto velocity = [&]() -> Vec3 { return Vec3(unit(rng), unit(rng), unit(rng)) * (k % 5 == 0 ? 5.0 : 0.5); };
+    auto spin = [&]() -> Vec3 { return Vec3(unit(rng), unit(rng), unit(rng)) * 100.0; };
     out.particles.add(2 * k, xi, velocity(), spin(), ri, 2500.0);
     out.particles.add(2 * k + 1, xj, velocity(), spin(), rj, 2500.0);
     // History: none, small (sticking), or beyond d_tmax (sliding), partly along the normal.
