@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "sim/scene/scene_error.hpp"
+#include "sim/scene/hashed_cells.hpp"
 
 namespace sandpile {
 namespace {
@@ -38,14 +39,8 @@ class SphereGrid {
   }
 
  private:
-  std::array<std::int64_t, 3> cell_of(const Vec3& x) const {
-    return {std::int64_t(std::floor(x.x() / cell_)), std::int64_t(std::floor(x.y() / cell_)),
-            std::int64_t(std::floor(x.z() / cell_))};
-  }
-  static std::uint64_t key(const std::array<std::int64_t, 3>& c) {
-    return (std::uint64_t(c[0] & 0x1FFFFF) << 42) | (std::uint64_t(c[1] & 0x1FFFFF) << 21) |
-           std::uint64_t(c[2] & 0x1FFFFF);
-  }
+  std::array<std::int64_t, 3> cell_of(const Vec3& x) const { return hashed_cells::cell_of(x, cell_); }
+  static std::uint64_t key(const std::array<std::int64_t, 3>& c) { return hashed_cells::key(c); }
   double cell_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
 };
