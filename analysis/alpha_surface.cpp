@@ -47,8 +47,9 @@ SurfaceProfile alpha_shape_profile(const Frame& frame, const PlateGeometry& plat
   // The front and rear walls are solid: mirror images of the spheres behind them make the faces
   // against the walls interior, so only the free surface is left exposed.
   const std::size_t real = centres.size();
+  centres.reserve(3 * real);
   for (std::size_t k = 0; k < real; ++k) {
-    const Point& p = centres[k].first;
+    const Point p = centres[k].first;  // a copy: emplace_back may move the vector (found by ASan)
     if (std::isfinite(plate.y_min)) centres.emplace_back(Point(p.x(), 2 * plate.y_min - p.y(), p.z()), kMirror);
     if (std::isfinite(plate.y_max)) centres.emplace_back(Point(p.x(), 2 * plate.y_max - p.y(), p.z()), kMirror);
   }

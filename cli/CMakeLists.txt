@@ -1,15 +1,17 @@
-add_executable(sandpile main.cpp run_command.cpp angle_command.cpp frame_source.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp sweep_command.cpp)
+add_executable(sandpile main.cpp run_command.cpp angle_command.cpp frame_source.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp sweep_command.cpp study_command.cpp
+               study/accuracy_probes.cpp)
 target_link_libraries(sandpile PRIVATE sandpile_sim sandpile_analysis sandpile_viz CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The executable lives at build/sandpile, where the README and scripts call it.
 set_target_properties(sandpile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The figure script is run from the source tree, where users find it to copy and edit.
 target_compile_definitions(sandpile PRIVATE SANDPILE_FIGURE_SCRIPT="${PROJECT_SOURCE_DIR}/viz/figures/make_figures.py"
-                           SANDPILE_MAKE_STUDY_DOC="${PROJECT_SOURCE_DIR}/scripts/make-study-doc")
+                           SANDPILE_MAKE_STUDY_DOC="${PROJECT_SOURCE_DIR}/scripts/make-study-doc"
+                           SANDPILE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # The sweep machinery; Open MPI is optional (without it `sweep --mpi` says how to get it).
 find_package(MPI COMPONENTS CXX QUIET)
 add_library(sandpile_sweep STATIC sweep/sweep_file.cpp sweep/sweep_point.cpp sweep/results_table.cpp
-            sweep/sweep_progress.cpp sweep/local_farm.cpp sweep/mpi_farm.cpp)
+            sweep/sweep_progress.cpp sweep/local_farm.cpp sweep/mpi_farm.cpp sweep/sweep_session.cpp)
 target_include_directories(sandpile_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_sweep PUBLIC sandpile_sim sandpile_analysis
                       PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@
 #include "cli/sweep/results_table.hpp"
 #include "cli/sweep/sweep_file.hpp"
 #include "cli/sweep/sweep_point.hpp"
+#include "cli/sweep/sweep_session.hpp"
 
 namespace sandpile::cli {
 namespace {
@@ -27,6 +28,16 @@ struct SweepArguments {
   int threads = 1;
   int jobs = 0;  // 0: the cores of this machine divided by threads
 };
+
+void report_table(const std::filesystem::path& out, std::size_t failed, const TableCounts& c) {
+  std::cout << "wrote " << (out / "results.csv").string() << " and results.json: " << c.finished << " finished, "
+            << c.failed << " failed, " << c.pending << " pending\n";
+  if (failed > 0 || c.failed > 0) {
+    std::cerr << "error: " << c.failed << " point(s) failed; see " << (out / "points").string()
+              << "/NNNN/result.json and NNNN.log; rerun the same command to retry them\n";
+    set_exit_code(1);
+  }
+}
 
 void run_sweep(const SweepArguments& a) {
   const Sweep sweep = load_sweep(a.file, a.quick);
@@ -55,47 +66,21 @@ void run_sweep(const SweepArguments& a) {
     if (!a.no_table) write_results_table(sweep, out);
     return;
   }
-  std::vector<std::size_t> todo;
-  for (const SweepPoint& p : sweep.points) {
-    if (!point_finished(out, p)) todo.push_back(p.index);
+  if (!a.mpi) {
+    const SweepSessionOutcome o = run_sweep_session(sweep, out, options, std::cout);
+    report_table(out, o.points_failed, o.table);
+    return;
   }
-  const std::size_t finished = sweep.points.size() - todo.size();
+  const std::vector<std::size_t> todo = unfinished_points(sweep, out);
   const auto started = std::chrono::system_clock::now();
   const auto clock_start = std::chrono::steady_clock::now();
-  std::size_t failed = 0;
-  bool table_here = true;
-  if (a.mpi) {
-    const int rank = mpi_start();
-    failed = run_points_over_mpi(sweep, out, todo, options, finished);
-    table_here = rank == 0;
-    mpi_stop();
-  } else {
-    std::cout << sweep.name << ": " << sweep.points.size() << " points (" << finished << " finished before), "
-              << options.jobs << " at a time with " << options.threads << " thread(s) each\n";
-    SweepProgress progress(sweep.points.size(), finished, std::cout);
-    failed = run_points_locally(sweep, out, todo, options, progress);
-  }
-  if (!table_here) return;
-  // Each session's wall time, for the study's record of what a chunk cost (docs/STUDY.md).
-  {
-    const bool fresh = !std::filesystem::exists(out / "sessions.csv");
-    std::ofstream sessions(out / "sessions.csv", std::ios::app);
-    if (fresh) sessions << "started_utc,wall_seconds,points_run,points_failed,mode,jobs,threads\n";
-    const std::time_t t = std::chrono::system_clock::to_time_t(started);
-    char stamp[32];
-    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    sessions << stamp << "," << std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count()
-             << "," << todo.size() << "," << failed << "," << (a.mpi ? "mpi" : "local") << ","
-             << (a.mpi ? 0 : options.jobs) << "," << options.threads << "\n";
-  }
-  const TableCounts c = write_results_table(sweep, out);
-  std::cout << "wrote " << (out / "results.csv").string() << " and results.json: " << c.finished << " finished, "
-            << c.failed << " failed, " << c.pending << " pending\n";
-  if (failed > 0 || c.failed > 0) {
-    std::cerr << "error: " << c.failed << " point(s) failed; see " << (out / "points").string()
-              << "/NNNN/result.json and NNNN.log; rerun the same command to retry them\n";
-    set_exit_code(1);
-  }
+  const int rank = mpi_start();
+  const std::size_t failed = run_points_over_mpi(sweep, out, todo, options, sweep.points.size() - todo.size());
+  mpi_stop();
+  if (rank != 0) return;  // rank 0 writes the record and the table
+  record_session(out, started, std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count(),
+                 todo.size(), failed, "mpi", 0, options.threads);
+  report_table(out, failed, write_results_table(sweep, out));
 }
 
 }  // namespace

@@ -158,6 +158,12 @@ add_test(NAME sweep_pipeline
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_pipeline ${SANDPILE_HAVE_MPI})
 set_tests_properties(sweep_pipeline PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
 
+# The accuracy study's CI form (docs/ACCURACY.md): probes converge with dt, heap runs finish, resumable.
+add_test(NAME accuracy_study_quick
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_quick_check.sh $<TARGET_FILE:sandpile>
+                 ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)
+set_tests_properties(accuracy_study_quick PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
+
 # --set with a misspelt key: refused with the closest key, before anything runs.
 add_test(NAME run_set_typo
          COMMAND sandpile run ${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml

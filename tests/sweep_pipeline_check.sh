@@ -15,7 +15,7 @@ comparable() {
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 for r in rows:
-    print(",".join(f"{k}={v}" for k, v in r.items() if k not in ("wall_seconds", "threads")))
+    print(",".join(f"{k}={v}" for k, v in r.items() if k not in ("wall_seconds", "threads", "particle_steps_per_second")))
 PY
 }
 

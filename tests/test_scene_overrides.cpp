@@ -72,6 +72,17 @@ TEST(SceneOverrides, MissingKeysAndTablesAreAdded) {
   EXPECT_EQ(*s.sink_below_height, 0.05);
 }
 
+// The base scene has no [contact] header, only [contact.particle_particle] and [contact.particle_wall]:
+// a key of [contact] itself must land in [contact], not in the sub-table toml++ places it at.
+TEST(SceneOverrides, KeysOfATableMadeOnlyBySubTablesLandInThatTable) {
+  ASSERT_EQ(base_text().find("[contact]"), std::string::npos) << "the case needs a scene without [contact]";
+  const Scene s = load_scene_with_overrides(kBase, {{"contact.tangential_model", "linear"}});
+  EXPECT_TRUE(s.particle_particle.linear_tangential);
+  EXPECT_TRUE(s.particle_wall.linear_tangential);
+  const Scene plain = load_scene_with_overrides(kBase, {{"contact.tangential_model", "mindlin"}});
+  EXPECT_FALSE(plain.particle_particle.linear_tangential);
+}
+
 TEST(SceneOverrides, BareWordsAreStrings) {
   const Scene s = load_scene_with_overrides(kBase, {{"run.time_step", "auto"}});
   EXPECT_FALSE(s.time_step.has_value());

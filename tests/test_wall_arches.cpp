@@ -60,3 +60,54 @@ TEST(WallArches, SharesMatchStaticsOfAColumnLeaningOnTheFrontWall) {
   ASSERT_EQ(a.mean_normal_force_by_thickness.size(), 4u);
   EXPECT_NEAR(a.mean_normal_force_by_thickness[0], std::sqrt(1.04) * weight, 1e-12);  // the pair at y = 6 mm
 }
+
+// Strong chains on a constructed network, where the body that touches the front wall is the
+// second body of its pair contact and weak wall contacts sit on the other cluster. Normal forces
+// (N): pairs 10-11: 5, 12-11: 5, 13-14: 4, 10-13: 1; walls 14-front: 6, 11-front: 0.5,
+// 12-plate: 0.5. The mean is 22/7, so the strong contacts are 5, 5, 4 and 6 (sum 20), giving the
+// clusters {10, 11, 12} (force 10, no strong front contact) and {13, 14} (force 4 + 6, on the front).
+TEST(WallArches, StrongChainsClusterThroughEitherBodyAndOnlyStrongWallContactsCount) {
+  const double r = 0.005;
+  std::vector<Wall> walls{Wall::rectangle("plate", Vec3(-0.15, 0, 0.2), Vec3(0.3, 0, 0), Vec3(0, 0.04, 0)),
+                          Wall::plane("front", Vec3::Zero(), Vec3::UnitY())};
+  PlateGeometry plate;
+  plate.x_min = -0.15;
+  plate.x_max = 0.15;
+  plate.top = 0.2;
+  plate.y_min = 0.0;
+  plate.y_max = 0.04;
+  Frame f;
+  auto add = [&](std::int64_t id, double x, double z) {
+    f.id.push_back(id);
+    f.position.push_back(Vec3(x, r, z));
+    f.velocity.push_back(Vec3::Zero());
+    f.angular_velocity.push_back(Vec3::Zero());
+    f.radius.push_back(r);
+  };
+  for (std::int64_t id = 10; id <= 14; ++id) add(id, 0.01 * double(id - 10), 0.2 + r);
+  add(15, 0.3, 0.1);  // below and beside the plate: not a heap sphere, its contact is ignored
+  auto pair = [&](std::int64_t a, std::int64_t b, double normal) {
+    f.contacts.push_back({a, b, false, Vec3(normal, 0, 0), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0, 1e-6,
+                          Vec3(0, r, 0.2 + r)});
+  };
+  auto wall = [&](std::int64_t a, std::int64_t w, double normal) {
+    f.contacts.push_back({a, w, true, Vec3(0, normal, 0), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0, 1e-6,
+                          Vec3(0, 0, 0.2 + r)});
+  };
+  pair(10, 11, 5.0);
+  pair(12, 11, 5.0);
+  pair(13, 14, 4.0);
+  pair(10, 13, 1.0);
+  pair(15, 10, 50.0);
+  wall(14, 1, 6.0);
+  wall(11, 1, 0.5);
+  wall(12, 0, 0.5);
+
+  const ArchAnalysis a = analyse_arches(f, plate, wall_roles(walls), 2500, Vec3(0, 0, -9.81), 4);
+  EXPECT_EQ(a.heap_particles, 5u);
+  EXPECT_EQ(a.strong_contacts, 4u);
+  EXPECT_NEAR(a.strong_force_share, 20.0 / 22.0, 1e-12);
+  EXPECT_EQ(a.clusters, 2u);
+  EXPECT_EQ(a.clusters_on_front_rear, 1u);
+  EXPECT_NEAR(a.front_rear_cluster_force_share, 10.0 / 20.0, 1e-12);
+}

@@ -57,6 +57,7 @@ TableCounts write_results_table(const Sweep& sweep, const std::filesystem::path&
       {"at_rest", "at_rest"}, {"rest_time_s", "rest_time_s"}, {"rest_after_opening_s", "rest_after_opening_s"},
       {"final_Ft", "tangential_force_Ft"}, {"final_M_per_s2", "rolling_torque_M_per_s2"},
       {"final_M_normalised", "rolling_torque_normalised"}, {"wall_seconds", "wall_seconds"},
+      {"steps", "steps"}, {"time_step_s", "time_step_s"}, {"particle_steps_per_second", "particle_steps_per_second"},
       {"threads", "threads"}, {"problem", "angle_problem"}, {"error", "error"}};
   for (AngleMethod m : all_angle_methods()) {
     columns.push_back({"angle_" + method_name(m) + "_degrees", "methods/" + method_name(m) + "/angle_degrees"});
@@ -90,8 +91,10 @@ TableCounts write_results_table(const Sweep& sweep, const std::filesystem::path&
     csv << p.index;
     json row = {{"point", p.index}};
     for (std::size_t k = 0; k < sweep.variables.size(); ++k) {
-      csv << "," << cell(json(p.values[k]));
-      row[sweep.variables[k].name] = p.values[k];
+      const SweepVariable& v = sweep.variables[k];
+      const json value = v.words.empty() ? json(p.values[k]) : json(v.text(p.values[k]));
+      csv << "," << cell(value);
+      row[v.name] = value;
     }
     for (const auto& [name, path] : columns) {
       const json v = at(j, path);
@@ -102,7 +105,9 @@ TableCounts write_results_table(const Sweep& sweep, const std::filesystem::path&
     rows.push_back(row);
   }
   json variables = json::array();
-  for (const SweepVariable& v : sweep.variables) variables.push_back({{"name", v.name}, {"key", v.key}, {"values", v.values}});
+  for (const SweepVariable& v : sweep.variables) {
+    variables.push_back({{"name", v.name}, {"key", v.key}, {"values", v.words.empty() ? json(v.values) : json(v.words)}});
+  }
   const json table = {{"sweep", sweep.name}, {"description", sweep.description}, {"file", sweep.file.string()},
                       {"scene", sweep.scene.string()}, {"quick", sweep.quick}, {"variables", variables},
                       {"angle_method", method_name(kDefaultAngleMethod)}, {"rows", rows}};

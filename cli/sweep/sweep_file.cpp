@@ -34,17 +34,32 @@ toml::table parse(const std::string& text, const std::string& name) {
   }
 }
 
-// The base scene's value of a dotted key (as a number), when it has one.
-std::optional<double> scene_value(const toml::table& scene, const std::string& key) {
-  const toml::node_view<const toml::node> n = scene.at_path(key);
-  if (!n) return std::nullopt;
-  return n.value<double>();
+// True when the base scene itself gives the key this value (a number, or a word such as a model
+// name). A key the scene leaves at its default is not at the base: the default is not written.
+bool at_base_value(const toml::table& scene, const SceneOverride& o) {
+  const toml::node_view<const toml::node> n = scene.at_path(o.key);
+  if (!n) return false;
+  if (n.is_string()) return *n.value<std::string>() == o.value;
+  const std::optional<double> at_base = n.value<double>();
+  char* end = nullptr;
+  const double value = std::strtod(o.value.c_str(), &end);
+  return end != o.value.c_str() && at_base && std::abs(*at_base - value) <= 1e-12 * std::max(1.0, std::abs(value));
 }
 
 SweepVariable read_variable(TableReader t, bool quick) {
   SweepVariable v;
   v.key = t.string("key", "a scene key, e.g. \"contact.particle_particle.rolling_friction\"");
   v.name = t.has("name") ? t.string("name", "a column name") : v.key;
+  if (t.is_array_of_strings("values")) {
+    const std::string expected = "a non-empty array of numbers, or of words (a model name)";
+    v.words = t.strings("values", expected);
+    const std::vector<std::string> quick_words = t.strings("quick_values", "a non-empty array of words");
+    if (quick && !quick_words.empty()) v.words = quick_words;
+    for (std::size_t k = 0; k < v.words.size(); ++k) v.values.push_back(double(k));
+    if (t.has("follow")) t.fail("follow", "nothing: a variable of words has no followers");
+    t.finish();
+    return v;
+  }
   v.values = t.numbers("values", "a non-empty array of numbers");
   if (v.values.empty()) t.fail("values", "missing: a non-empty array of numbers");
   const std::vector<double> quick_values = t.numbers("quick_values", "a non-empty array of numbers");
@@ -79,6 +94,10 @@ std::string override_value(double v) {
   return std::string(buffer, r.ptr);
 }
 
+std::string SweepVariable::text(double value) const {
+  return words.empty() ? override_value(value) : words.at(std::size_t(value));
+}
+
 std::string SweepPoint::signature() const {
   std::string s;
   for (const SceneOverride& o : overrides) s += (s.empty() ? "" : " ") + o.key + "=" + o.value;
@@ -91,7 +110,7 @@ Sweep load_sweep(const std::filesystem::path& file, bool quick) {
   sweep.quick = quick;
   const std::string text = read_text(file, "sweep file");
   const toml::table root_table = parse(text, file.string());
-  TableReader root(root_table, "top level", file.string());
+  TableReader root(root_table, TableReader::kTopLevel, file.string());
   sweep.name = root.has("name") ? root.string("name", "a string") : file.stem().string();
   sweep.description = root.has("description") ? root.string("description", "a string") : "";
   sweep.scene = file.parent_path() / root.string("scene", "the base scene file, relative to the sweep file");
@@ -155,18 +174,13 @@ Sweep load_sweep(const std::filesystem::path& file, bool quick) {
     std::vector<SceneOverride> varied;
     for (std::size_t k = 0; k < values.size(); ++k) {
       const SweepVariable& v = sweep.variables[k];
-      varied.push_back({v.key, override_value(values[k])});
+      varied.push_back({v.key, v.text(values[k])});
       for (const SweepFollower& f : v.followers) varied.push_back({f.key, override_value(f.factor * values[k])});
     }
     // Base: every key the sweep sets (fixed or varied) at the base scene's own value.
     std::vector<SceneOverride> all = sweep.fixed;
     all.insert(all.end(), varied.begin(), varied.end());
-    for (const SceneOverride& o : all) {
-      const auto at_base = scene_value(scene, o.key);
-      char* end = nullptr;
-      const double value = std::strtod(o.value.c_str(), &end);
-      if (end == o.value.c_str() || !at_base || std::abs(*at_base - value) > 1e-12 * std::max(1.0, std::abs(value))) point.base = false;
-    }
+    for (const SceneOverride& o : all) point.base = point.base && at_base_value(scene, o);
     const int seeds = point.base ? sweep.base_seeds : sweep.seeds;
     for (int s = 1; s <= seeds; ++s) {
       SweepPoint p = point;

@@ -20,7 +20,13 @@ struct SweepVariable {
   std::string name;  // a column of the results table
   std::string key;
   std::vector<double> values;
+  // A variable whose values are words (a model name such as "linear"): `words` holds them, and
+  // `values` their positions 0, 1, ... A word variable has no followers.
+  std::vector<std::string> words;
   std::vector<SweepFollower> followers;
+
+  // The scene override's text for one of `values`.
+  std::string text(double value) const;
 };
 
 struct SweepPoint {

@@ -109,7 +109,10 @@ void run_point(const Sweep& sweep, const SweepPoint& point, const std::filesyste
   j["seed"] = point.seed;
   j["base"] = point.base;
   json varied = json::object();
-  for (std::size_t k = 0; k < sweep.variables.size(); ++k) varied[sweep.variables[k].name] = point.values[k];
+  for (std::size_t k = 0; k < sweep.variables.size(); ++k) {
+    const SweepVariable& v = sweep.variables[k];
+    varied[v.name] = v.words.empty() ? json(point.values[k]) : json(v.text(point.values[k]));
+  }
   j["varied"] = varied;
   try {
     const Scene scene = load_scene_with_overrides(sweep.scene, point.overrides);
@@ -117,6 +120,9 @@ void run_point(const Sweep& sweep, const SweepPoint& point, const std::filesyste
     const RunSummary s = run_scene(scene, RunOptions{dir, options.threads, 0.0}, log);
     j["threads"] = options.threads;
     j["wall_seconds"] = s.wall_seconds;
+    j["steps"] = s.steps;
+    j["time_step_s"] = s.time_step;
+    j["particle_steps_per_second"] = s.particle_steps_per_second;
     j["simulated_time_s"] = s.simulated_time;
     j["spheres_on_plate"] = s.particles_on_plate;
     j["initial_spheres"] = s.initial_particles;

@@ -108,6 +108,21 @@ std::size_t start_of_next_line(const std::string& text, toml::source_index line)
   return offset_of(text, toml::source_position{line + 1, 1});
 }
 
+// True when line `line` (1-based) of `text` is the header [table] itself (spaces and a comment allowed).
+bool is_header_of(const std::string& text, toml::source_index line, const std::string& table) {
+  std::size_t begin = 0;
+  for (toml::source_index k = 1; k < line && begin != std::string::npos; ++k) {
+    begin = text.find('\n', begin);
+    if (begin != std::string::npos) ++begin;
+  }
+  if (begin == std::string::npos) return false;
+  std::string header = text.substr(begin, text.find('\n', begin) - begin);
+  header = header.substr(0, header.find('#'));
+  header.erase(std::remove_if(header.begin(), header.end(), [](char c) { return c == ' ' || c == '\t' || c == '\r'; }),
+               header.end());
+  return header == "[" + table + "]";
+}
+
 std::string apply_one(const std::string& text, const std::string& source_name, const SceneOverride& o) {
   const std::vector<std::string> parts = split_path(o.key);
   const std::string pattern = pattern_of(parts);
@@ -161,6 +176,14 @@ std::string apply_one(const std::string& text, const std::string& source_name, c
   if (header == 0) {
     throw SceneError("--set " + o.key + ": " + source_name + " defines [" + walked +
                      "] implicitly; give it a [" + walked + "] header to add keys to");
+  }
+  if (!is_header_of(text, header, walked)) {
+    // [contact] made only by [contact.particle_particle]: toml++ places it at that sub-table's
+    // header, so a key added there would land in the sub-table. TOML lets the table be defined
+    // after its sub-tables, so it gets its own header at the end.
+    std::string out = text;
+    if (!out.empty() && out.back() != '\n') out += "\n";
+    return out + "\n[" + walked + "]\n" + parts.back() + " = " + value + "\n";
   }
   const std::size_t at = start_of_next_line(text, header);
   std::string line = parts.back() + " = " + value + "\n";

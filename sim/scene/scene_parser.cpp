@@ -20,7 +20,7 @@ namespace {
 TableReader required_table(TableReader& root, const std::string& key) {
   const toml::table* t = root.subtable(key);
   if (!t) root.fail("", "missing table [" + key + "]");
-  const std::string name = root.name() == "top level" ? key : root.name() + "." + key;
+  const std::string name = root.name() == TableReader::kTopLevel ? key : root.name() + "." + key;
   return TableReader(*t, name, root.file());
 }
 
@@ -257,7 +257,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
   Scene scene;
   scene.source_path = source_name;
   scene.source_text = text;
-  TableReader root(root_table, "top level", scene.source_path);
+  TableReader root(root_table, TableReader::kTopLevel, scene.source_path);
 
   read_run(required_table(root, "run"), scene);
   read_material(required_table(root, "material"), scene);

@@ -19,8 +19,11 @@ namespace sandpile {
 // and words every error as "file:line: [table] key: expected ..., got ...".
 class TableReader {
  public:
-  TableReader(const toml::table& table, std::string name, const std::string& file)
-      : table_(table), name_(std::move(name)), file_(file) {}
+  // The name of a file's root table, as errors print it ("[top level] seeds: ...").
+  static constexpr const char* kTopLevel = "top level";
+
+  TableReader(const toml::table& table, std::string name, std::string file)
+      : table_(table), name_(std::move(name)), file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& expected,
                          const toml::node* node = nullptr) const {
@@ -116,7 +119,9 @@ class TableReader {
     const toml::node* n = table_.get(key);
     if (!n) return nullptr;
     used_.insert(key);
-    if (!n->is_array_of_tables()) fail(key, "an array of tables ([[" + name_ + "." + key + "]])");
+    // The file's own top level has no table name to prefix: [[vary]], not [[top level.vary]].
+    const std::string header = name_ == kTopLevel ? key : name_ + "." + key;
+    if (!n->is_array_of_tables()) fail(key, "an array of tables ([[" + header + "]])");
     return n->as_array();
   }
   // An array of numbers (sweep values); empty when the key is absent.
@@ -131,6 +136,23 @@ class TableReader {
       out.push_back(*x);
     }
     return out;
+  }
+  // An array of strings; empty when the key is absent.
+  std::vector<std::string> strings(const std::string& key, const std::string& expected) {
+    if (!has(key)) return {};
+    const toml::array* a = take(key, expected)->as_array();
+    if (!a || a->empty()) fail(key, expected);
+    std::vector<std::string> out;
+    for (const toml::node& e : *a) {
+      if (!e.is_string()) fail(key, expected, &e);
+      out.push_back(*e.value<std::string>());
+    }
+    return out;
+  }
+  // True when the key holds an array whose first element is a string.
+  bool is_array_of_strings(const std::string& key) const {
+    const toml::node* n = table_.get(key);
+    return n && n->is_array() && !n->as_array()->empty() && n->as_array()->front().is_string();
   }
   // Call when every key has been read: any left over is unknown.
   void finish() const {
@@ -169,7 +191,8 @@ class TableReader {
 
   const toml::table& table_;
   std::string name_;
-  const std::string& file_;
+  // Held by value: callers pass temporaries such as path.string(), which a reference would outlive.
+  std::string file_;
   std::set<std::string> used_;
 };
 

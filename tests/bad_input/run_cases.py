@@ -7,7 +7,9 @@ Usage: run_cases.py SANDPILE WORK_DIR [NAME_REGEX]. Rows are tab-separated:
 input is "-" (none), FILE (from inputs/), FILE ! OLD => NEW (FILE with the literal OLD replaced
 once by NEW; \\n and \\t allowed), FILE ! +TEXT (TEXT appended), or @GENERATOR (a run.h5 made and
 damaged here, see GENERATORS). {input} in the command and the fragment is the input's path,
-{work} the case's own directory, {atoms} a valid copy of inputs/atoms.dump there.
+{work} the case's own directory, {atoms} a valid copy of inputs/atoms.dump there; base_scene.toml
+there is a copy of inputs/container.toml, the base scene of inputs/sweep.toml, and plain_scene.toml
+one of inputs/scene.toml.
 """
 import os
 import re
@@ -141,6 +143,10 @@ def main():
             except Exception as e:  # a row that cannot be built is a broken row, not a passing one
                 failures.append(f"{name}: cannot make the input: {e}")
                 continue
+            # The valid base scene a sweep file names (inputs/sweep.toml: scene = "base_scene.toml").
+            # plain_scene.toml, a valid scene without a container, is what a sweep cannot use.
+            shutil.copy(os.path.join(HERE, "inputs", "container.toml"), os.path.join(case_dir, "base_scene.toml"))
+            shutil.copy(os.path.join(HERE, "inputs", "scene.toml"), os.path.join(case_dir, "plain_scene.toml"))
             atoms = os.path.join(case_dir, "valid_atoms.dump")  # the valid dump, beside a broken contact file
             shutil.copy(os.path.join(HERE, "inputs", "atoms.dump"), atoms)
             fill = lambda s: s.replace("{input}", path).replace("{work}", case_dir).replace("{atoms}", atoms)
