@@ -86,8 +86,8 @@ std::vector<ProbeRow> run_probes(const StudyArguments& a, const std::filesystem:
     std::cout << std::left << std::setw(22) << knob << std::setw(10) << number(value) << std::right
               << " dt " << std::scientific << std::setprecision(2) << dt << "  overlap " << r.impact.max_overlap_error
               << "  restitution " << r.impact.restitution_error << "  drift " << r.drift.relative_drift
-              << std::defaultfloat << "  (" << std::fixed << std::setprecision(1) << r.drift.wall_seconds << " s)\n"
-              << std::defaultfloat;
+              << std::defaultfloat << "  (" << std::fixed << std::setprecision(1) << r.drift.wall_seconds << " s)"
+              << std::defaultfloat << std::endl;  // flushed: each probe takes seconds to a minute
     rows.push_back(r);
   };
   std::cout << "probes on " << scene_file.string() << " (" << particles.size() << " spheres, pack span " << span

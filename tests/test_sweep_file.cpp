@@ -76,6 +76,38 @@ factor = 500
   validate_sweep(s);
 }
 
+// A model name as the variable: each word becomes the override's text (a TOML string when the
+// scene is read), the points keep the words' order, and words take no followers.
+TEST(SweepFile, WordValuesBecomeStringOverrides) {
+  const auto path = write_sweep("words.toml", R"(
+[[vary]]
+name = "model"
+key = "contact.tangential_model"
+values = ["mindlin", "linear"]
+)");
+  const Sweep s = load_sweep(path, false);
+  ASSERT_EQ(s.points.size(), 2u * 3u);  // the base scene names no model, so neither word is its base
+  EXPECT_EQ(value_of(s.points.front(), "contact.tangential_model"), "mindlin");
+  EXPECT_EQ(value_of(s.points.back(), "contact.tangential_model"), "linear");
+  EXPECT_EQ(s.variables[0].text(s.points.back().values[0]), "linear");
+  validate_sweep(s);
+  const auto followed = write_sweep("words_follow.toml", R"(
+[[vary]]
+key = "contact.tangential_model"
+values = ["mindlin", "linear"]
+[[vary.follow]]
+key = "run.seed"
+factor = 2
+)");
+  EXPECT_THROW(load_sweep(followed, false), SceneError);
+  const auto bad_word = write_sweep("words_bad.toml", R"(
+[[vary]]
+key = "contact.tangential_model"
+values = ["mindlin", "cubic"]
+)");
+  EXPECT_THROW(validate_sweep(load_sweep(bad_word, false)), SceneError);
+}
+
 TEST(SweepFile, TooFewSeedsAndUnknownKeysAreRefusedBeforeRunning) {
   EXPECT_THROW(load_sweep(write_sweep("seeds.toml", "seeds = 2\n"), false), SceneError);
   EXPECT_THROW(load_sweep(write_sweep("extra.toml", "seedz = 3\n"), false), SceneError);
