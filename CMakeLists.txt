@@ -57,5 +57,9 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
-find_package(benchmark QUIET)
-add_subdirectory(bench)
+# The whole-scene benchmarks; the sanitizer job leaves them out (they run no test).
+option(SANDPILE_BENCHMARKS "build the benchmarks in bench/" ON)
+if(SANDPILE_BENCHMARKS)
+  find_package(benchmark QUIET)
+  add_subdirectory(bench)
+endif()

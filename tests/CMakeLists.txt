@@ -158,11 +158,20 @@ add_test(NAME sweep_pipeline
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_pipeline ${SANDPILE_HAVE_MPI})
 set_tests_properties(sweep_pipeline PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
 
+# The local farm and the results table on two tiny points (seconds, also under the sanitizers).
+add_test(NAME sweep_farm_small
+         COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/farm_small && $<TARGET_FILE:sandpile> sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweeps/farm_small.toml --quick --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/farm_small > ${CMAKE_CURRENT_BINARY_DIR}/farm_small.log && test $(grep -c ',ok,' ${CMAKE_CURRENT_BINARY_DIR}/farm_small/results.csv) -eq 2")
+set_tests_properties(sweep_farm_small PROPERTIES LABELS integration TIMEOUT 600)
+
 # The accuracy study's CI form (docs/ACCURACY.md): probes converge with dt, heap runs finish, resumable.
 add_test(NAME accuracy_study_quick
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_quick_check.sh $<TARGET_FILE:sandpile>
                  ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)
 set_tests_properties(accuracy_study_quick PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
+# Its probes alone (seconds): the form the sanitizer job runs, which skips the heap runs above.
+add_test(NAME accuracy_probes_quick
+         COMMAND bash -c "$<TARGET_FILE:sandpile> study accuracy --quick --probes-only --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_probes > ${CMAKE_CURRENT_BINARY_DIR}/accuracy_probes.log && grep -q 'every probe error falls as dt falls' ${CMAKE_CURRENT_BINARY_DIR}/accuracy_probes.log")
+set_tests_properties(accuracy_probes_quick PROPERTIES LABELS integration TIMEOUT 600)
 
 # --set with a misspelt key: refused with the closest key, before anything runs.
 add_test(NAME run_set_typo
