@@ -25,8 +25,8 @@ struct RunSummary {
   bool at_rest = false;
   std::optional<double> rest_time;  // when the watched particles became (and stayed) slow
   double final_kinetic_energy = 0.0;
-  std::optional<std::uint64_t> resumed_from_step;
-  int interrupted_by_signal = 0;  // SIGINT/SIGTERM stopped the run at a checkpoint (no summary.json then)  // set when the run was continued from a checkpoint
+  std::optional<std::uint64_t> resumed_from_step;  // set when the run was continued from a checkpoint
+  int interrupted_by_signal = 0;  // SIGINT/SIGTERM stopped the run at a checkpoint (no summary.json then)
 };
 
 void write_summary_json(const RunSummary& summary, const std::filesystem::path& path);
