@@ -9,6 +9,21 @@
 
 using namespace sandpile;
 
+namespace {
+
+// The plate of both cases: 0.3 m wide at height 0.2 m, between the front (y = 0) and rear (y = 0.04) walls.
+PlateGeometry plate_between_front_and_rear() {
+  PlateGeometry plate;
+  plate.x_min = -0.15;
+  plate.x_max = 0.15;
+  plate.top = 0.2;
+  plate.y_min = 0.0;
+  plate.y_max = 0.04;
+  return plate;
+}
+
+}  // namespace
+
 TEST(WallArches, SharesMatchStaticsOfAColumnLeaningOnTheFrontWall) {
   const double density = 2500, g = 9.81, r = 0.005;
   const double weight = density * 4.0 / 3.0 * std::numbers::pi * r * r * r * g;
@@ -21,12 +36,7 @@ TEST(WallArches, SharesMatchStaticsOfAColumnLeaningOnTheFrontWall) {
   ASSERT_EQ(roles[1], WallRole::front_rear);
   ASSERT_EQ(roles[2], WallRole::side);
 
-  PlateGeometry plate;
-  plate.x_min = -0.15;
-  plate.x_max = 0.15;
-  plate.top = 0.2;
-  plate.y_min = 0.0;
-  plate.y_max = 0.04;
+  const PlateGeometry plate = plate_between_front_and_rear();
   Frame f;
   auto add = [&](std::int64_t id, const Vec3& x) {
     f.id.push_back(id);
@@ -70,12 +80,7 @@ TEST(WallArches, StrongChainsClusterThroughEitherBodyAndOnlyStrongWallContactsCo
   const double r = 0.005;
   std::vector<Wall> walls{Wall::rectangle("plate", Vec3(-0.15, 0, 0.2), Vec3(0.3, 0, 0), Vec3(0, 0.04, 0)),
                           Wall::plane("front", Vec3::Zero(), Vec3::UnitY())};
-  PlateGeometry plate;
-  plate.x_min = -0.15;
-  plate.x_max = 0.15;
-  plate.top = 0.2;
-  plate.y_min = 0.0;
-  plate.y_max = 0.04;
+  const PlateGeometry plate = plate_between_front_and_rear();
   Frame f;
   auto add = [&](std::int64_t id, double x, double z) {
     f.id.push_back(id);
