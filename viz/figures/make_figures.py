@@ -130,6 +130,7 @@ def study_plot(table_path, fit_path, out):
             ax.plot(grid, [f["theta_0"] * (1 + f["alpha"] * math.exp(-f["k"] * w)) for w in grid], "k--",
                     label=f"θ₀(1+α e^(-kw)), k = {f['k']:.3f} ± {f['k_error']:.3f}")
     ax.set_xlabel(variables[-1])
+    ax.ticklabel_format(axis="x", style="sci", scilimits=(-3, 4))  # 1e-4 m as "1 x 1e-4", not 0.000100
     ax.set_ylabel("angle of repose (°)")
     ax.set_title(meta["sweep"] + (" (quick)" if meta.get("quick") else ""), fontsize=9)
     ax.legend(fontsize=7)
@@ -155,6 +156,7 @@ def study_forces(table_path, out):
             axis.errorbar(x, y, yerr=e, marker="o", capsize=3, label=label or None)
         axis.set_ylabel(name)
     b.set_xlabel(variables[-1])
+    b.ticklabel_format(axis="x", style="sci", scilimits=(-3, 4))
     a.set_title(meta["sweep"] + ": final values", fontsize=9)
     if len(variables) == 2:
         a.legend(fontsize=7)
