@@ -108,6 +108,13 @@ std::size_t start_of_next_line(const std::string& text, toml::source_index line)
   return offset_of(text, toml::source_position{line + 1, 1});
 }
 
+// The file with "[table]\nkey = value" added at its end.
+std::string with_table_appended(std::string text, const std::string& table, const std::string& key,
+                                const std::string& value) {
+  if (!text.empty() && text.back() != '\n') text += "\n";
+  return text + "\n[" + table + "]\n" + key + " = " + value + "\n";
+}
+
 // True when line `line` (1-based) of `text` is the header [table] itself (spaces and a comment allowed).
 bool is_header_of(const std::string& text, toml::source_index line, const std::string& table) {
   std::size_t begin = 0;
@@ -154,9 +161,7 @@ std::string apply_one(const std::string& text, const std::string& source_name, c
         throw SceneError("--set " + o.key + ": " + source_name + " has no [" + walked + "] to set it in");
       }
       // A table the file leaves out (an optional one such as [stop]): added at the end.
-      std::string out = text;
-      if (!out.empty() && out.back() != '\n') out += "\n";
-      return out + "\n[" + walked + "]\n" + parts.back() + " = " + value + "\n";
+      return with_table_appended(text, walked, parts.back(), value);
     }
     node = next;
   }
@@ -181,9 +186,7 @@ std::string apply_one(const std::string& text, const std::string& source_name, c
     // [contact] made only by [contact.particle_particle]: toml++ places it at that sub-table's
     // header, so a key added there would land in the sub-table. TOML lets the table be defined
     // after its sub-tables, so it gets its own header at the end.
-    std::string out = text;
-    if (!out.empty() && out.back() != '\n') out += "\n";
-    return out + "\n[" + walked + "]\n" + parts.back() + " = " + value + "\n";
+    return with_table_appended(text, walked, parts.back(), value);
   }
   const std::size_t at = start_of_next_line(text, header);
   std::string line = parts.back() + " = " + value + "\n";
