@@ -24,16 +24,6 @@ std::string read_text(const std::filesystem::path& path, const std::string& what
   return s.str();
 }
 
-toml::table parse(const std::string& text, const std::string& name) {
-  try {
-    return toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << name << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
-    throw SceneError(s.str());
-  }
-}
-
 // True when the base scene itself gives the key this value (a number, or a word such as a model
 // name). A key the scene leaves at its default is not at the base: the default is not written.
 bool at_base_value(const toml::table& scene, const SceneOverride& o) {
@@ -109,7 +99,7 @@ Sweep load_sweep(const std::filesystem::path& file, bool quick) {
   sweep.file = file;
   sweep.quick = quick;
   const std::string text = read_text(file, "sweep file");
-  const toml::table root_table = parse(text, file.string());
+  const toml::table root_table = parse_toml(text, file.string());
   TableReader root(root_table, TableReader::kTopLevel, file.string());
   sweep.name = root.has("name") ? root.string("name", "a string") : file.stem().string();
   sweep.description = root.has("description") ? root.string("description", "a string") : "";
@@ -154,7 +144,7 @@ Sweep load_sweep(const std::filesystem::path& file, bool quick) {
   }
   root.finish();
 
-  const toml::table scene = parse(read_text(sweep.scene, "base scene of " + file.string()), sweep.scene.string());
+  const toml::table scene = parse_toml(read_text(sweep.scene, "base scene of " + file.string()), sweep.scene.string());
   // The product of the variables (the first one outermost), then the seeds.
   std::vector<std::vector<double>> combinations{{}};
   for (const SweepVariable& v : sweep.variables) {

@@ -8,6 +8,7 @@
 
 #include "sim/scene/scene_error.hpp"
 #include "sim/scene/scene_parser.hpp"
+#include "sim/scene/toml_table_reader.hpp"
 
 namespace sandpile {
 namespace {
@@ -65,16 +66,6 @@ std::string did_you_mean(const std::string& pattern) {
     out += (k ? " or " : "") + scored[k].second;
   }
   return out + "?";
-}
-
-toml::table parse_toml(const std::string& text, const std::string& source_name) {
-  try {
-    return toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << source_name << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
-    throw SceneError(s.str());
-  }
 }
 
 // The value text to write: the user's text when it is a TOML value, a quoted string for a bare

@@ -246,14 +246,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
                      ": not valid TOML: a non-ASCII character outside a string or comment "
                      "(units and names go in comments or quotes)");
   }
-  toml::table root_table;
-  try {
-    root_table = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << source_name << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
-    throw SceneError(s.str());
-  }
+  const toml::table root_table = parse_toml(text, source_name);
   Scene scene;
   scene.source_path = source_name;
   scene.source_text = text;

@@ -1,7 +1,7 @@
 #pragma once
 // Reading one TOML table of a scene file with the checks every key needs: types, ranges, unknown
-// keys, and errors worded "file:line: [table] key: expected ..., got ...". Included only by
-// scene_parser.cpp, the one file that sees toml++.
+// keys, and errors worded "file:line: [table] key: expected ..., got ...". Included by the readers
+// of TOML files (scenes, --set overrides, sweep files), the only files that see toml++.
 #include <cmath>
 #include <optional>
 #include <set>
@@ -14,6 +14,17 @@
 #include "sim/physics/vector.hpp"
 
 namespace sandpile {
+
+// Parses TOML text; a syntax error becomes a SceneError worded "NAME:LINE: not valid TOML: ...".
+inline toml::table parse_toml(const std::string& text, const std::string& source_name) {
+  try {
+    return toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << source_name << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
+    throw SceneError(s.str());
+  }
+}
 
 // One TOML table being read: remembers which keys were used so unknown ones are reported,
 // and words every error as "file:line: [table] key: expected ..., got ...".
