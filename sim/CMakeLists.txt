@@ -18,6 +18,7 @@ add_library(sandpile_sim
   physics/integrator.cpp
   physics/neighbor_search.cpp
   physics/particles.cpp
+  physics/rolling_springs.cpp
   physics/time_step.cpp
   physics/wall.cpp
   scene/discharge_box.cpp

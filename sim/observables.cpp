@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/physics/contact/epsd_rolling.hpp"
 #include "sim/physics/contact/hertz_normal.hpp"
 #include "sim/physics/contact/linear_tangential.hpp"
 #include "sim/physics/contact/mindlin_tangential.hpp"
@@ -12,7 +13,7 @@ namespace sandpile {
 
 namespace {
 
-// Hertz normal springs plus Mindlin tangential springs of the touching contacts.
+// Hertz normal springs plus the tangential (and EPSD rolling) springs of the touching contacts.
 double stored_energy(const ContactList& contacts, const ParticleArrays& p,
                      const ContactParameters& params, bool pairs, bool linear_tangential) {
   double energy = 0.0;
@@ -22,6 +23,12 @@ double stored_energy(const ContactList& contacts, const ParticleArrays& p,
     const double ri = p.radius[contacts.particle[c]];
     const double reduced_radius = pairs ? ri * p.radius[contacts.other[c]] / (ri + p.radius[contacts.other[c]]) : ri;
     energy += hertz::stored_energy(params.effective_modulus, reduced_radius, overlap);
+    if (!contacts.rolling_spring.empty()) {
+      const double secant = hertz::normal_force(params.effective_modulus, reduced_radius, overlap) / overlap;
+      energy += epsd_rolling::stored_energy(
+          epsd_rolling::stiffness({params.rolling_friction_length, params.rolling_damping_ratio}, secant),
+          contacts.rolling_spring[c].norm());
+    }
     if (contacts.tangential_displacement.empty()) continue;
     if (linear_tangential) {
       energy += linear_tangential::stored_energy(

@@ -31,7 +31,7 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
       walls_(scene.walls),
       time_step_(time_step),
       skin_(scene.neighbor_skin),
-      rolling_friction_(effects_.particle_particle.rolling || effects_.particle_wall.rolling) {
+      rolling_friction_(effects_.particle_particle.constant_rolling() || effects_.particle_wall.constant_rolling()) {
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const ParticleSpec& s = particles[k];
     particles_.add(std::uint32_t(k), s.position, s.velocity, s.angular_velocity, 0.5 * s.diameter,
@@ -98,13 +98,13 @@ void Simulation::rebuild() {
   const CellIndex cells = sort_by_cell(particles_, 2.0 * largest_radius + skin_, keep);
 
   find_pair_candidates(particles_, cells, skin_, pairs_);
-  pairs_.prepare(effects_.particle_particle.tangential);
+  pairs_.prepare(effects_.particle_particle.tangential, effects_.particle_particle.epsd_rolling);
   pairs_.index_by_particle(particles_.size());
   pairs_.index_by_other(particles_.size());
   pair_history.restore_pairs(pairs_, particles_);
 
   find_wall_candidates(particles_, walls_, time_, skin_, wall_contacts_);
-  wall_contacts_.prepare(effects_.particle_wall.tangential);
+  wall_contacts_.prepare(effects_.particle_wall.tangential, effects_.particle_wall.epsd_rolling);
   wall_contacts_.index_by_particle(particles_.size());
   wall_history.restore_walls(wall_contacts_, particles_);
 

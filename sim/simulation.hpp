@@ -74,7 +74,7 @@ class Simulation {
   double time_step_, time_ = 0.0, skin_;
   std::uint64_t step_ = 0, rebuilds_ = 0;
   std::size_t initial_count_ = 0, active_walls_ = 0;
-  bool rolling_friction_;  // either pairing has it: the kicks then stop spins
+  bool rolling_friction_;  // either pairing has the constant torque: the kicks then stop spins
   bool rebuild_requested_ = true;
 };
 

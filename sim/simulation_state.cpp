@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "sim/simulation.hpp"
 
@@ -39,6 +40,17 @@ void Simulation::import_state(const SimulationState& s) {
       if (list->particle[c] >= n) refuse("a contact names a particle row that does not exist");
     }
     if (list->by_particle.size() != n + 1) refuse("a contact index does not match the particles");
+  }
+  // The kernels index these histories by contact: they must exist exactly where the scene's laws keep them.
+  const std::pair<const ContactList*, const ContactEffects*> lists[] = {{&s.pairs, &effects_.particle_particle},
+                                                                       {&s.wall_contacts, &effects_.particle_wall}};
+  for (const auto& [list, effects] : lists) {
+    if (list->tangential_displacement.size() != (effects->tangential ? list->size() : 0)) {
+      refuse("its tangential histories do not match the scene's sliding friction");
+    }
+    if (list->rolling_spring.size() != (effects->epsd_rolling ? list->size() : 0)) {
+      refuse("its rolling springs do not match the scene's rolling model");
+    }
   }
   for (std::size_t c = 0; c < s.pairs.size(); ++c) {
     if (s.pairs.other[c] >= n) refuse("a pair contact names a particle row that does not exist");

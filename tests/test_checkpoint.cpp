@@ -2,6 +2,7 @@
 // rebuild and the gates opening); damaged or foreign checkpoints are refused, never used.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -19,13 +20,14 @@ namespace {
 
 // The CI scene with its gates opening after 60 steps' worth of time, so a continued run crosses
 // a wall removal (and the rebuild it forces).
-Scene scene_with_early_gates() {
+Scene scene_with_early_gates(const std::string& contact_table = "", const std::string& gates_time = "0.01") {
   std::ifstream in(std::string(SANDPILE_SOURCE_DIR) + "/data/scenes/zhou2001_ci.toml");
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
   const std::string gates = "gates_open_at = 0.6";
-  s.replace(s.find(gates), gates.size(), "gates_open_at = 0.01");
+  s.replace(s.find(gates), gates.size(), "gates_open_at = " + gates_time);
+  if (!contact_table.empty()) s.replace(s.find("[contact.particle_particle]"), 0, contact_table);
   return parse_scene(s, "zhou2001_ci (early gates)");
 }
 
@@ -42,6 +44,8 @@ void expect_identical(const Simulation& a, const Simulation& b) {
   EXPECT_EQ(p.torque, q.torque);
   EXPECT_EQ(a.pair_contacts().tangential_displacement, b.pair_contacts().tangential_displacement);
   EXPECT_EQ(a.wall_contacts().tangential_displacement, b.wall_contacts().tangential_displacement);
+  EXPECT_EQ(a.pair_contacts().rolling_spring, b.pair_contacts().rolling_spring);
+  EXPECT_EQ(a.wall_contacts().rolling_spring, b.wall_contacts().rolling_spring);
 }
 
 std::vector<ParticleSpec> specs_of(const SimulationState& s) {
@@ -52,15 +56,14 @@ std::vector<ParticleSpec> specs_of(const SimulationState& s) {
   return out;
 }
 
-}  // namespace
-
-TEST(Checkpoint, WrittenReadAndImportedStateContinuesBitIdentically) {
-  const Scene scene = scene_with_early_gates();
+// Runs `scene` for `steps_before`, checkpoints, reads back, and checks the continued run against the
+// whole one through the gates' opening at `gates_time`.
+void check_continuation(const Scene& scene, int steps_before = 150, double gates_time = 0.01) {
   const auto particles = initial_particles(scene);
   const double dt = choose_time_step(scene, particles).time_step;
   Simulation whole(scene, particles, dt);
-  for (int k = 0; k < 150; ++k) whole.advance();
-  ASSERT_LT(whole.time(), 0.01);  // the gates are still closed at the checkpoint
+  for (int k = 0; k < steps_before; ++k) whole.advance();
+  ASSERT_LT(whole.time(), gates_time);  // the gates are still closed at the checkpoint
 
   Checkpoint written{scene.source_text, scene.source_path, whole.export_state(), {}};
   written.loop.rest_since = 0.125;
@@ -83,9 +86,37 @@ TEST(Checkpoint, WrittenReadAndImportedStateContinuesBitIdentically) {
     whole.advance();
     resumed.advance();
   }
-  EXPECT_GT(whole.time(), 0.01);                  // past the gates' removal
+  EXPECT_GT(whole.time(), gates_time);            // past the gates' removal
   EXPECT_GT(whole.rebuilds(), rebuilds_before);   // and at least one rebuild
   expect_identical(whole, resumed);
+}
+
+std::size_t loaded_springs(const ContactList& c) {
+  return std::size_t(std::count_if(c.rolling_spring.begin(), c.rolling_spring.end(), [](const Vec3& m) { return !m.isZero(0.0); }));
+}
+
+}  // namespace
+
+TEST(Checkpoint, WrittenReadAndImportedStateContinuesBitIdentically) { check_continuation(scene_with_early_gates()); }
+
+TEST(Checkpoint, EpsdRollingSpringsAreSavedAndContinueBitIdentically) {
+  // The first spheres land on the plate after about 330 steps: checkpoint after 400, gates at 0.03 s.
+  const Scene scene = scene_with_early_gates("[contact]\nrolling_model = \"epsd\"\n", "0.03");
+  ASSERT_TRUE(scene.particle_particle.epsd_rolling);
+  check_continuation(scene, 400, 0.03);
+  // The springs were carried, not merely empty on both sides.
+  const auto particles = initial_particles(scene);
+  Simulation sim(scene, particles, choose_time_step(scene, particles).time_step);
+  for (int k = 0; k < 400; ++k) sim.advance();
+  EXPECT_GT(loaded_springs(sim.pair_contacts()) + loaded_springs(sim.wall_contacts()), 0u);
+}
+
+TEST(Checkpoint, AStateWithoutTheScenesRollingSpringsIsRefused) {
+  const Scene constant = scene_with_early_gates(), epsd = scene_with_early_gates("[contact]\nrolling_model = \"epsd\"\n");
+  const auto particles = initial_particles(constant);
+  const double dt = choose_time_step(constant, particles).time_step;
+  Simulation from(constant, particles, dt), into(epsd, particles, dt);
+  EXPECT_THROW(into.import_state(from.export_state()), std::runtime_error);
 }
 
 TEST(Checkpoint, ADamagedCheckpointIsRefusedNamingTheFile) {

@@ -81,6 +81,11 @@ TEST(SceneOverrides, KeysOfATableMadeOnlyBySubTablesLandInThatTable) {
   EXPECT_TRUE(s.particle_wall.linear_tangential);
   const Scene plain = load_scene_with_overrides(kBase, {{"contact.tangential_model", "mindlin"}});
   EXPECT_FALSE(plain.particle_particle.linear_tangential);
+  const Scene epsd = load_scene_with_overrides(kBase, {{"contact.rolling_model", "epsd"}, {"contact.rolling_damping", "0.2"}});
+  EXPECT_TRUE(epsd.particle_particle.epsd_rolling && epsd.particle_wall.epsd_rolling);
+  EXPECT_EQ(epsd.particle_wall.rolling_damping_ratio, 0.2);
+  const Scene constant = load_scene_with_overrides(kBase, {{"contact.rolling_model", "constant"}});
+  EXPECT_FALSE(constant.particle_particle.epsd_rolling || constant.particle_wall.epsd_rolling);
 }
 
 TEST(SceneOverrides, BareWordsAreStrings) {

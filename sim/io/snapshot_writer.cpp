@@ -249,13 +249,16 @@ struct SnapshotWriter::Impl {
       a.push_back(p.id[i]);
       push3(fn, list.normal_force[c]);
       push3(ft, list.tangential_force[c]);
-      push3(ra, rolling_torque(p.angular_velocity[i], list.rolling_resistance[c]));
+      // The EPSD spring's torque is its own vector; the constant torque opposes each body's spin.
+      const bool spring = !list.rolling_torque.empty();
+      push3(ra, spring ? list.rolling_torque[c] : rolling_torque(p.angular_velocity[i], list.rolling_resistance[c]));
       resistance.push_back(list.rolling_resistance[c]);
       overlap.push_back(list.overlap[c]);
       if (pair) {
         const std::uint32_t j = list.other[c];
         b.push_back(p.id[j]);
-        push3(rb, rolling_torque(p.angular_velocity[j], list.rolling_resistance[c]));
+        push3(rb, spring ? Vec3(-list.rolling_torque[c])
+                         : rolling_torque(p.angular_velocity[j], list.rolling_resistance[c]));
         const Vec3 n = (p.position[j] - p.position[i]).normalized();
         push3(point, p.position[i] + (p.radius[i] - 0.5 * list.overlap[c]) * n);
       } else {

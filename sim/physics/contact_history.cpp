@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 
 #include "sim/physics/parallel.hpp"
 
@@ -12,65 +13,64 @@ std::uint64_t key(std::uint32_t high, std::uint32_t low) {
   return (std::uint64_t(high) << 32) | std::uint64_t(low);
 }
 
+// The contact's key, and whether its stored orientation is the reverse of (particle, other).
+std::pair<std::uint64_t, bool> key_of(const ContactList& contacts, const ParticleArrays& particles,
+                                      std::size_t c, bool pairs) {
+  const std::uint32_t a = particles.id[contacts.particle[c]];
+  if (!pairs) return {key(a, contacts.other[c]), false};
+  const std::uint32_t b = particles.id[contacts.other[c]];
+  return {key(std::min(a, b), std::max(a, b)), b < a};
+}
+
 }  // namespace
 
 SavedHistory SavedHistory::of_pairs(const ContactList& contacts, const ParticleArrays& particles) {
-  SavedHistory saved;
-  for (std::size_t c = 0; c < contacts.tangential_displacement.size(); ++c) {
-    const Vec3& d = contacts.tangential_displacement[c];
-    if (d.isZero(0.0)) continue;
-    const std::uint32_t a = particles.id[contacts.particle[c]];
-    const std::uint32_t b = particles.id[contacts.other[c]];
-    saved.entries_.emplace_back(key(std::min(a, b), std::max(a, b)), a < b ? d : Vec3(-d));
-  }
-  saved.sort();
-  return saved;
+  return of(contacts, particles, true);
 }
-
 SavedHistory SavedHistory::of_walls(const ContactList& contacts, const ParticleArrays& particles) {
+  return of(contacts, particles, false);
+}
+void SavedHistory::restore_pairs(ContactList& contacts, const ParticleArrays& particles) const {
+  restore(contacts, particles, true);
+}
+void SavedHistory::restore_walls(ContactList& contacts, const ParticleArrays& particles) const {
+  restore(contacts, particles, false);
+}
+
+SavedHistory SavedHistory::of(const ContactList& contacts, const ParticleArrays& particles, bool pairs) {
   SavedHistory saved;
-  for (std::size_t c = 0; c < contacts.tangential_displacement.size(); ++c) {
-    const Vec3& d = contacts.tangential_displacement[c];
-    if (d.isZero(0.0)) continue;
-    saved.entries_.emplace_back(key(particles.id[contacts.particle[c]], contacts.other[c]), d);
+  const bool tangential = !contacts.tangential_displacement.empty(), rolling = !contacts.rolling_spring.empty();
+  if (!tangential && !rolling) return saved;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const Vec3 d = tangential ? contacts.tangential_displacement[c] : Vec3::Zero();
+    const Vec3 m = rolling ? contacts.rolling_spring[c] : Vec3::Zero();
+    if (d.isZero(0.0) && m.isZero(0.0)) continue;
+    const auto [k, reversed] = key_of(contacts, particles, c, pairs);
+    saved.entries_.push_back({k, reversed ? Vec3(-d) : d, reversed ? Vec3(-m) : m});
   }
-  saved.sort();
+  std::sort(saved.entries_.begin(), saved.entries_.end(),
+            [](const Entry& x, const Entry& y) { return x.key < y.key; });
   return saved;
 }
 
-void SavedHistory::restore_pairs(ContactList& contacts, const ParticleArrays& particles) const {
-  if (entries_.empty() || contacts.tangential_displacement.empty()) return;
+void SavedHistory::restore(ContactList& contacts, const ParticleArrays& particles, bool pairs) const {
+  const bool tangential = !contacts.tangential_displacement.empty(), rolling = !contacts.rolling_spring.empty();
+  if (entries_.empty() || (!tangential && !rolling)) return;
   const std::int64_t n = std::int64_t(contacts.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
   for (std::int64_t c = 0; c < n; ++c) {
-    const std::uint32_t a = particles.id[contacts.particle[c]];
-    const std::uint32_t b = particles.id[contacts.other[c]];
-    if (const Vec3* d = find(key(std::min(a, b), std::max(a, b)))) {
-      contacts.tangential_displacement[c] = a < b ? *d : Vec3(-*d);
+    const auto [k, reversed] = key_of(contacts, particles, std::size_t(c), pairs);
+    if (const Entry* e = find(k)) {
+      if (tangential) contacts.tangential_displacement[c] = reversed ? Vec3(-e->tangential) : e->tangential;
+      if (rolling) contacts.rolling_spring[c] = reversed ? Vec3(-e->rolling) : e->rolling;
     }
   }
 }
 
-void SavedHistory::restore_walls(ContactList& contacts, const ParticleArrays& particles) const {
-  if (entries_.empty() || contacts.tangential_displacement.empty()) return;
-  const std::int64_t n = std::int64_t(contacts.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t c = 0; c < n; ++c) {
-    if (const Vec3* d = find(key(particles.id[contacts.particle[c]], contacts.other[c]))) {
-      contacts.tangential_displacement[c] = *d;
-    }
-  }
-}
-
-const Vec3* SavedHistory::find(std::uint64_t k) const {
+const SavedHistory::Entry* SavedHistory::find(std::uint64_t k) const {
   auto it = std::lower_bound(entries_.begin(), entries_.end(), k,
-                             [](const auto& e, std::uint64_t value) { return e.first < value; });
-  return it != entries_.end() && it->first == k ? &it->second : nullptr;
-}
-
-void SavedHistory::sort() {
-  std::sort(entries_.begin(), entries_.end(),
-            [](const auto& x, const auto& y) { return x.first < y.first; });
+                             [](const Entry& e, std::uint64_t value) { return e.key < value; });
+  return it != entries_.end() && it->key == k ? &*it : nullptr;
 }
 
 }  // namespace sandpile

@@ -6,11 +6,14 @@ void ContactList::clear() {
   particle.clear();
   other.clear();
   tangential_displacement.clear();
+  rolling_spring.clear();
 }
 
-void ContactList::prepare(bool keep_history) {
+void ContactList::prepare(bool keep_history, bool keep_rolling_spring) {
   const std::size_t n = size();
   tangential_displacement.assign(keep_history ? n : 0, Vec3::Zero());
+  rolling_spring.assign(keep_rolling_spring ? n : 0, Vec3::Zero());
+  rolling_torque.assign(keep_rolling_spring ? n : 0, Vec3::Zero());
   normal_force.assign(n, Vec3::Zero());
   tangential_force.assign(n, Vec3::Zero());
   tangential_moment.assign(n, Vec3::Zero());

@@ -1,6 +1,6 @@
 #pragma once
 // The candidate contacts of the Verlet list (particle pairs, or particle-wall pairs) with their
-// tangential history and the results of the last force computation. Sorted by particle so the
+// tangential (and EPSD rolling) history and the results of the last force computation. Sorted by particle so the
 // per-particle gather reads contiguous ranges.
 #include <cstdint>
 #include <vector>
@@ -14,12 +14,15 @@ struct ContactList {
   std::vector<std::uint32_t> other;     // row of particle j (pairs) or wall index (walls)
   // d_t of each contact; empty when the pairing has no tangential friction.
   std::vector<Vec3> tangential_displacement;
+  // The EPSD rolling spring torque M_k on `particle`; empty unless the scene's rolling model is "epsd".
+  std::vector<Vec3> rolling_spring;
 
   // Results of the last force computation, forces being those on `particle`.
   std::vector<Vec3> normal_force, tangential_force;
   std::vector<Vec3> tangential_moment;       // n x F_t: torque on a body is its radius times this
   std::vector<double> overlap;               // <= 0 when the candidate is not touching
-  std::vector<double> rolling_resistance;    // mu_r F_cn
+  std::vector<double> rolling_resistance;    // mu_r F_cn; for EPSD the size of rolling_torque
+  std::vector<Vec3> rolling_torque;          // EPSD only: the torque on `particle` (the other body gets -M)
 
   // Contacts of particle row p are [by_particle[p], by_particle[p + 1]).
   std::vector<std::uint32_t> by_particle;
@@ -28,8 +31,8 @@ struct ContactList {
 
   std::size_t size() const { return particle.size(); }
   void clear();
-  // Sizes the result arrays (and the history, if kept) to the candidate count, zeroed.
-  void prepare(bool keep_history);
+  // Sizes the result arrays (and the histories, if kept) to the candidate count, zeroed.
+  void prepare(bool keep_history, bool keep_rolling_spring = false);
   void index_by_particle(std::size_t particle_count);
   void index_by_other(std::size_t particle_count);
 };

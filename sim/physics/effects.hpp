@@ -12,11 +12,14 @@ struct ContactEffects {
   bool tangential = false;  // Mindlin tangential force with per-contact history
   bool rolling = false;     // rolling-friction torque
   bool linear_tangential = false;  // the tangential spring is linear_tangential.hpp, not Mindlin's
+  bool epsd_rolling = false;       // the rolling torque is epsd_rolling.hpp's spring, with history
 
   static ContactEffects from(const ContactCoefficients& c) {
     return {c.damping > 0.0, c.sliding_friction > 0.0, c.rolling_friction > 0.0,
-            c.sliding_friction > 0.0 && c.linear_tangential};
+            c.sliding_friction > 0.0 && c.linear_tangential, c.rolling_friction > 0.0 && c.epsd_rolling};
   }
+  // The constant torque of rolling_friction.hpp, applied in the kicks.
+  bool constant_rolling() const { return rolling && !epsd_rolling; }
   bool operator==(const ContactEffects&) const = default;
 };
 

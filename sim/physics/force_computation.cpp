@@ -5,6 +5,7 @@
 #include "sim/physics/contact/contact_law.hpp"
 #include "sim/physics/pair_batch.hpp"
 #include "sim/physics/parallel.hpp"
+#include "sim/physics/rolling_springs.hpp"
 
 namespace sandpile {
 namespace {
@@ -152,12 +153,16 @@ ForceComputation::ForceComputation(const Effects& effects,
       particle_wall_(particle_wall),
       gravity_(gravity),
       pair_kernel_(select<PairTable, PairKernel>(effects.particle_particle)),
-      wall_kernel_(select<WallTable, WallKernel>(effects.particle_wall)) {}
+      wall_kernel_(select<WallTable, WallKernel>(effects.particle_wall)),
+      pair_rolling_springs_(effects.particle_particle.epsd_rolling),
+      wall_rolling_springs_(effects.particle_wall.epsd_rolling) {}
 
 void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
                                const std::vector<Wall>& walls, double time_step) const {
   pair_kernel_(particle_particle_, p, pairs, time_step);
   wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+  if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);
+  if (wall_rolling_springs_) advance_wall_rolling_springs(particle_wall_, p, wall_contacts, walls, time_step);
 
   const std::int64_t n = std::int64_t(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
@@ -186,6 +191,7 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
     p.torque[i] = p.radius[i] * moment;
     p.rolling_resistance[i] = rolling;
   }
+  if (pair_rolling_springs_ || wall_rolling_springs_) add_rolling_spring_torques(p, pairs, wall_contacts);
 }
 
 }  // namespace sandpile

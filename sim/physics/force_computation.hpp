@@ -28,6 +28,7 @@ class ForceComputation {
   Vec3 gravity_;
   PairKernel pair_kernel_;  // instantiated for the scene's particle-particle effects
   WallKernel wall_kernel_;  // and for its particle-wall effects
+  bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
 };
 
 }  // namespace sandpile

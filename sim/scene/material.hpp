@@ -17,6 +17,11 @@ struct Material {
   }
 };
 
+// eta_r of the EPSD rolling model when a scene does not give [contact] rolling_damping: well below
+// critical, it still shrinks the elastic rolling oscillation about 7-fold per period
+// (log decrement 2 pi eta / sqrt(1 - eta^2) = 1.98).
+inline constexpr double kDefaultRollingDampingRatio = 0.3;
+
 struct ContactCoefficients {
   double sliding_friction = 0.0;  // mu_s, dimensionless
   double rolling_friction = 0.0;  // mu_r, a length in metres
@@ -24,6 +29,10 @@ struct ContactCoefficients {
   std::optional<double> restitution;  // the e that damping was computed from, when the scene gave e
   // [contact] tangential_model = "linear": a linear spring with Mindlin's initial stiffness.
   bool linear_tangential = false;
+  // [contact] rolling_model = "epsd": Ai et al.'s elastic-plastic spring-dashpot rolling torque
+  // (epsd_rolling.hpp) instead of the constant torque, with this damping ratio eta_r.
+  bool epsd_rolling = false;
+  double rolling_damping_ratio = 0.0;
 };
 
 }  // namespace sandpile

@@ -209,6 +209,7 @@ const std::vector<std::string>& known_scene_keys() {
       "contact.particle_particle.damping", "contact.particle_particle.restitution",
       "contact.particle_wall.sliding_friction", "contact.particle_wall.rolling_friction",
       "contact.particle_wall.damping", "contact.particle_wall.restitution", "contact.tangential_model",
+      "contact.rolling_model", "contact.rolling_damping",
       "gravity.acceleration",
       "particles.count", "particles.diameter", "particles.from", "particles.frame", "particles.region_min", "particles.region_max",
       "particles.list.*.position", "particles.list.*.velocity", "particles.list.*.angular_velocity",

@@ -238,6 +238,30 @@ void read_guard(TableReader t, Scene& scene) {
   t.finish();
 }
 
+// [contact] rolling_model and rolling_damping: the same rolling law for both pairings.
+void read_rolling_model(TableReader& contact, Scene& scene) {
+  bool epsd = false;
+  if (contact.has("rolling_model")) {
+    const std::string expected =
+        "\"constant\" (the torque mu_r F_cn against the spin, the paper's) or \"epsd\" (Ai et al.'s "
+        "elastic-plastic spring-dashpot)";
+    const std::string model = contact.string("rolling_model", expected);
+    if (model != "constant" && model != "epsd") contact.fail("rolling_model", expected);
+    epsd = model == "epsd";
+  }
+  double damping_ratio = kDefaultRollingDampingRatio;
+  if (contact.has("rolling_damping")) {
+    const std::string expected = "a damping ratio eta_r in [0, 1], with rolling_model = \"epsd\"";
+    if (!epsd) contact.fail("rolling_damping", expected);
+    damping_ratio = contact.number("rolling_damping", expected);
+    if (!(damping_ratio >= 0.0 && damping_ratio <= 1.0)) contact.fail("rolling_damping", expected);
+  }
+  for (ContactCoefficients* c : {&scene.particle_particle, &scene.particle_wall}) {
+    c->epsd_rolling = epsd;
+    c->rolling_damping_ratio = epsd ? damping_ratio : 0.0;
+  }
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
@@ -264,6 +288,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
       if (model != "mindlin" && model != "linear") contact.fail("tangential_model", expected);
       scene.particle_particle.linear_tangential = scene.particle_wall.linear_tangential = model == "linear";
     }
+    read_rolling_model(contact, scene);
     contact.finish();
   }
   {
