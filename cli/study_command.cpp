@@ -3,7 +3,7 @@
 //      drift of an undamped frictionless pack, for each time-step fraction and Young's modulus,
 //      with their wall time; written to DIR/probes.csv;
 //   2. the heap itself: the accuracy_* sweeps of data/sweeps (time-step fraction, modulus, skin,
-//      tangential model, 3 seeds each), run resumably into DIR/<sweep>/ like `sandpile sweep`.
+//      tangential model, rolling model, 3 seeds each), run resumably into DIR/<sweep>/ like `sandpile sweep`.
 // --quick: the CI scene, fewer settings, one seed; it fails unless every probe error falls as dt
 // falls. scripts/make-accuracy-doc turns the committed copy (data/accuracy/) into the doc.
 #include <algorithm>
@@ -124,7 +124,7 @@ void run_accuracy_study(const StudyArguments& a) {
   const std::filesystem::path data = a.data, out = a.out;
   const std::filesystem::path scene_file = data / "scenes" / (a.quick ? "zhou2001_ci.toml" : "zhou2001_base.toml");
   const std::vector<std::string> sweeps{"accuracy_time_step", "accuracy_modulus", "accuracy_skin",
-                                        "accuracy_tangential"};
+                                        "accuracy_tangential", "accuracy_rolling"};
   // Every sweep's scenes are read before anything runs: a broken file stops the study at once.
   std::vector<Sweep> loaded;
   for (const std::string& name : sweeps) {
@@ -164,8 +164,8 @@ void add_study_command(CLI::App& app) {
   study->require_subcommand(1);
   auto args = std::make_shared<StudyArguments>();
   CLI::App* accuracy = study->add_subcommand(
-      "accuracy", "what accuracy costs: probes against theory and the heap against the time step, modulus, skin "
-                  "and tangential model (resumable), into DIR");
+      "accuracy", "what accuracy costs: probes against theory and the heap against the time step, modulus, skin, "
+                  "tangential and rolling model (resumable), into DIR");
   accuracy->add_option("--out", args->out, "output directory (created; a rerun skips finished heap runs)")->required();
   accuracy->add_flag("--quick", args->quick, "CI size: the small scene, fewer settings, one seed; fails unless "
                                              "the errors fall as dt falls");
