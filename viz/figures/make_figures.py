@@ -32,8 +32,9 @@ def rows(path):
 
 
 def save(fig, out, name):
-    for ext in ("png", "pdf"):
-        fig.savefig(out / f"{name}.{ext}", dpi=150, bbox_inches="tight")
+    # No creation date in the PDF: regenerating a figure from the same table gives the same file.
+    for ext, metadata in (("png", {}), ("pdf", {"CreationDate": None})):
+        fig.savefig(out / f"{name}.{ext}", dpi=150, bbox_inches="tight", metadata=metadata)
     plt.close(fig)
 
 
