@@ -27,7 +27,7 @@ double stored_energy(const ContactList& contacts, const ParticleArrays& p,
       const double secant = hertz::normal_force(params.effective_modulus, reduced_radius, overlap) / overlap;
       energy += epsd_rolling::stored_energy(
           epsd_rolling::stiffness({params.rolling_friction_length, params.rolling_damping_ratio}, secant),
-          contacts.rolling_spring[c].norm());
+          std::hypot(contacts.rolling_spring[c].norm(), contacts.rolling_twist.empty() ? 0.0 : contacts.rolling_twist[c]));
     }
     if (contacts.tangential_displacement.empty()) continue;
     if (linear_tangential) {

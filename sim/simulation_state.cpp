@@ -48,7 +48,8 @@ void Simulation::import_state(const SimulationState& s) {
     if (list->tangential_displacement.size() != (effects->tangential ? list->size() : 0)) {
       refuse("its tangential histories do not match the scene's sliding friction");
     }
-    if (list->rolling_spring.size() != (effects->epsd_rolling ? list->size() : 0)) {
+    if (list->rolling_spring.size() != (effects->epsd_rolling ? list->size() : 0) ||
+        list->rolling_twist.size() != (effects->rolling_torsion ? list->size() : 0)) {
       refuse("its rolling springs do not match the scene's rolling model");
     }
   }

@@ -123,3 +123,26 @@ TEST(EpsdRolling, RotatesWithTheContactAndVanishesWithTheNormalForce) {
   EXPECT_TRUE(m.allFinite());
   EXPECT_EQ(m.norm(), 0.0);
 }
+
+TEST(EpsdRolling, TorsionLoadsATwistSpringUnderTheSameCap) {
+  epsd_rolling::Parameters torsion = kRolling;
+  torsion.torsion = true;
+  const epsd_rolling::ContactState s = rolling_state(Vec3(0.0, 0.0, 4.0));  // pure twist about n = z
+  const double k_r = 2.25 * s.normal_stiffness * 5e-5 * 5e-5, limit = 5e-5 * s.normal_elastic_force;
+  Vec3 spring = Vec3::Zero();
+  double twist = 0.0;
+  Vec3 m = epsd_rolling::torque(torsion, s, 1e-4, spring, &twist);
+  EXPECT_NEAR(twist, -k_r * 4.0 * 1e-4, 1e-12 * limit);
+  EXPECT_EQ(spring, Vec3::Zero());
+  EXPECT_NEAR(m.z(), twist - 0.3 * 2.0 * std::sqrt(s.rolling_inertia * k_r) * 4.0, 1e-12 * limit);
+  // Without torsion the same spin does nothing.
+  Vec3 plain = Vec3::Zero();
+  EXPECT_EQ(epsd_rolling::torque(kRolling, s, 1e-4, plain), Vec3::Zero());
+  // Twisted and rolled far: the whole torque sits at M_m.
+  const epsd_rolling::ContactState both = rolling_state(Vec3(3.0, 0.0, 4.0));
+  spring.setZero();
+  twist = 0.0;
+  for (int n = 0; n < int(4.0 * limit / (k_r * 5.0 * 1e-4)); ++n) m = epsd_rolling::torque(torsion, both, 1e-4, spring, &twist);
+  EXPECT_NEAR(m.norm(), limit, 1e-12 * limit);
+  EXPECT_NEAR(m.z() / m.x(), 4.0 / 3.0, 1e-6);
+}

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "scene_fixtures.hpp"
+#include "sim/physics/contact_history.hpp"
 #include "sim/simulation.hpp"
 
 using namespace sandpile;
@@ -246,4 +247,79 @@ TEST(EpsdRollingRun, SceneWithConstantRollingKeepsNoSpring) {
   EXPECT_EQ(sim.effects().describe().find("EPSD"), std::string::npos);
   EXPECT_NE(Simulation(stack_scene(), {sphere(Vec3(0, 0, 0.004), kDiameter)}, 1e-5).effects().describe().find("EPSD spring"),
             std::string::npos);
+}
+
+namespace {
+
+// A sphere resting on the floor, spinning about the vertical (its contact normal) at w0.
+Simulation twisting_sphere(const Scene& scene, double spin, double dt) {
+  return Simulation(scene, {sphere(Vec3(0, 0, kRadius - resting_overlap(scene)), kDiameter, Vec3::Zero(),
+                                   Vec3(0, 0, spin))},
+                    dt);
+}
+
+Scene torsion_floor_scene(double rolling_damping) {
+  Scene s = floor_scene(rolling_damping);
+  s.particle_wall.rolling_torsion = true;
+  return s;
+}
+
+}  // namespace
+
+TEST(EpsdRollingRun, WithoutTorsionATwistingSphereKeepsItsSpin) {
+  // Ai et al.'s model resists rolling only, and a point contact has no tangential lever about
+  // the normal: nothing slows a sphere spinning about it (so a heap of such spheres never rests).
+  const Scene scene = floor_scene(0.3);
+  Simulation sim = twisting_sphere(scene, 2.0, 2e-5);
+  while (sim.time() < 0.5) sim.advance();
+  EXPECT_NEAR(sim.particles().angular_velocity[0].z(), 2.0, 1e-9);
+}
+
+TEST(EpsdRollingRun, TorsionRocksATwistingSphereWithThePeriodOfTheSpringAndStopsIt) {
+  // Twisting about the contact normal turns the sphere about its own centre: inertia (2/5) m R^2.
+  const Scene undamped = torsion_floor_scene(0.0);
+  const double inertia = 0.4 * sphere_mass(undamped, kDiameter) * kRadius * kRadius;
+  const double k_r = resting_rolling_stiffness(undamped);
+  const double omega = std::sqrt(k_r / inertia), w0 = 1.0;
+  ASSERT_LT(w0 / omega, kRollingLength * sphere_mass(undamped, kDiameter) * kGravity / k_r) << "would mobilise";
+  Simulation sim = twisting_sphere(undamped, w0, 1e-5);
+  std::vector<double> crossings;
+  double previous = w0;
+  while (sim.time() < 3.2 * 2.0 * std::numbers::pi / omega) {
+    sim.advance();
+    const double w = sim.particles().angular_velocity[0].z();
+    if ((w > 0) != (previous > 0)) crossings.push_back(sim.time() - sim.time_step() * w / (w - previous));
+    previous = w;
+  }
+  ASSERT_GE(crossings.size(), 6u);
+  const double period = 2.0 * (crossings.back() - crossings.front()) / double(crossings.size() - 1);
+  EXPECT_NEAR(period, 2.0 * std::numbers::pi / omega, 0.01 * period);
+
+  // With the default dashpot the twist dies out: the dashpot uses the rolling inertia
+  // I + m R^2 = 3.5 I, so the twist's damping ratio is 0.3 sqrt(3.5) = 0.56.
+  Simulation damped = twisting_sphere(torsion_floor_scene(0.3), w0, 1e-5);
+  while (damped.time() < 1.0) damped.advance();
+  EXPECT_LT(std::abs(damped.particles().angular_velocity[0].z()), 1e-3 * w0);
+}
+
+TEST(EpsdRollingRun, SavedTwistKeepsItsSignWhenThePairIsStoredTheOtherWayRound) {
+  ParticleArrays p;
+  p.add(7, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), kRadius, 2500.0);
+  p.add(3, Vec3(kDiameter, 0, 0), Vec3::Zero(), Vec3::Zero(), kRadius, 2500.0);
+  ContactList before;
+  before.particle = {0};
+  before.other = {1};
+  before.prepare(false, true, true);
+  before.rolling_spring[0] = Vec3(0, 1e-7, 0);
+  before.rolling_twist[0] = 2e-7;
+  const SavedHistory saved = SavedHistory::of_pairs(before, p);
+  // After a re-sort the same pair is found as (id 3, id 7): the spring, a torque on `particle`,
+  // flips; the twist, a size along the normal from `particle` to `other`, does not.
+  ContactList after;
+  after.particle = {1};
+  after.other = {0};
+  after.prepare(false, true, true);
+  saved.restore_pairs(after, p);
+  EXPECT_EQ(after.rolling_spring[0], Vec3(0, -1e-7, 0));
+  EXPECT_EQ(after.rolling_twist[0], 2e-7);
 }

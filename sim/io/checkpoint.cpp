@@ -17,7 +17,7 @@ namespace {
 
 using namespace hdf5;
 
-constexpr int kFormatVersion = 2;  // 2: EPSD rolling springs and torques
+constexpr int kFormatVersion = 2;  // 2: EPSD rolling springs, twists and torques
 
 template <class T> hid_t native_type();
 template <> hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
@@ -48,6 +48,7 @@ void write_contacts(hid_t file, const std::string& name, const ContactList& c) {
   write_array(g, "tangential_displacement", c.tangential_displacement);
   write_array(g, "rolling_spring", c.rolling_spring);
   write_array(g, "rolling_torque", c.rolling_torque);
+  write_array(g, "rolling_twist", c.rolling_twist);
   write_array(g, "normal_force", c.normal_force);
   write_array(g, "tangential_force", c.tangential_force);
   write_array(g, "tangential_moment", c.tangential_moment);
@@ -200,6 +201,7 @@ ContactList read_contacts(const Reader& r, const std::string& name) {
   c.tangential_displacement = r.vectors(name + "/tangential_displacement");
   c.rolling_spring = r.vectors(name + "/rolling_spring");
   c.rolling_torque = r.vectors(name + "/rolling_torque");
+  c.rolling_twist = r.array<double>(name + "/rolling_twist", 1);
   c.normal_force = r.vectors(name + "/normal_force");
   c.tangential_force = r.vectors(name + "/tangential_force");
   c.tangential_moment = r.vectors(name + "/tangential_moment");
@@ -213,7 +215,8 @@ ContactList read_contacts(const Reader& r, const std::string& name) {
       c.tangential_moment.size() != n || c.overlap.size() != n || c.rolling_resistance.size() != n ||
       (!c.tangential_displacement.empty() && c.tangential_displacement.size() != n) ||
       c.rolling_spring.size() != c.rolling_torque.size() ||
-      (!c.rolling_spring.empty() && c.rolling_spring.size() != n)) {
+      (!c.rolling_spring.empty() && c.rolling_spring.size() != n) ||
+      (!c.rolling_twist.empty() && c.rolling_twist.size() != n)) {
     r.fail("/" + name + ": its arrays disagree in length");
   }
   return c;

@@ -40,13 +40,15 @@ void SavedHistory::restore_walls(ContactList& contacts, const ParticleArrays& pa
 SavedHistory SavedHistory::of(const ContactList& contacts, const ParticleArrays& particles, bool pairs) {
   SavedHistory saved;
   const bool tangential = !contacts.tangential_displacement.empty(), rolling = !contacts.rolling_spring.empty();
+  const bool twisting = !contacts.rolling_twist.empty();
   if (!tangential && !rolling) return saved;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const Vec3 d = tangential ? contacts.tangential_displacement[c] : Vec3::Zero();
     const Vec3 m = rolling ? contacts.rolling_spring[c] : Vec3::Zero();
-    if (d.isZero(0.0) && m.isZero(0.0)) continue;
+    const double t = twisting ? contacts.rolling_twist[c] : 0.0;
+    if (d.isZero(0.0) && m.isZero(0.0) && t == 0.0) continue;
     const auto [k, reversed] = key_of(contacts, particles, c, pairs);
-    saved.entries_.push_back({k, reversed ? Vec3(-d) : d, reversed ? Vec3(-m) : m});
+    saved.entries_.push_back({k, reversed ? Vec3(-d) : d, reversed ? Vec3(-m) : m, t});
   }
   std::sort(saved.entries_.begin(), saved.entries_.end(),
             [](const Entry& x, const Entry& y) { return x.key < y.key; });
@@ -63,6 +65,7 @@ void SavedHistory::restore(ContactList& contacts, const ParticleArrays& particle
     if (const Entry* e = find(k)) {
       if (tangential) contacts.tangential_displacement[c] = reversed ? Vec3(-e->tangential) : e->tangential;
       if (rolling) contacts.rolling_spring[c] = reversed ? Vec3(-e->rolling) : e->rolling;
+      if (!contacts.rolling_twist.empty()) contacts.rolling_twist[c] = e->twist;
     }
   }
 }

@@ -3,7 +3,8 @@
 // under the EPSD rolling model, the rolling spring torque M_k. Rows change at a rebuild (the
 // particles are re-sorted), so contacts are matched by particle id: the pair (id_a, id_b) with
 // both stored oriented from the lower id to the higher one (each flips sign when i and j swap),
-// and (id, wall index) for walls.
+// and (id, wall index) for walls. The EPSD twisting spring M_tw does not flip: the normal and
+// the relative spin both change sign with the order, so their product does not.
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,7 @@ class SavedHistory {
   struct Entry {
     std::uint64_t key;
     Vec3 tangential, rolling;
+    double twist;
   };
   static SavedHistory of(const ContactList& contacts, const ParticleArrays& particles, bool pairs);
   void restore(ContactList& contacts, const ParticleArrays& particles, bool pairs) const;

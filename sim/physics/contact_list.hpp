@@ -16,6 +16,8 @@ struct ContactList {
   std::vector<Vec3> tangential_displacement;
   // The EPSD rolling spring torque M_k on `particle`; empty unless the scene's rolling model is "epsd".
   std::vector<Vec3> rolling_spring;
+  // Its twisting spring M_tw (along the normal i -> j), only under rolling_model = "epsd_torsion".
+  std::vector<double> rolling_twist;
 
   // Results of the last force computation, forces being those on `particle`.
   std::vector<Vec3> normal_force, tangential_force;
@@ -32,7 +34,7 @@ struct ContactList {
   std::size_t size() const { return particle.size(); }
   void clear();
   // Sizes the result arrays (and the histories, if kept) to the candidate count, zeroed.
-  void prepare(bool keep_history, bool keep_rolling_spring = false);
+  void prepare(bool keep_history, bool keep_rolling_spring = false, bool keep_twist = false);
   void index_by_particle(std::size_t particle_count);
   void index_by_other(std::size_t particle_count);
 };

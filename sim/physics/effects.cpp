@@ -8,7 +8,10 @@ std::string describe_contact(const ContactEffects& e) {
   if (e.damping) s += ", normal-damping";
   if (e.tangential) s += e.linear_tangential ? ", tangential-history (linear spring)" : ", tangential-history";
   if (e.tangential && e.damping) s += ", tangential-damping";
-  if (e.rolling) s += e.epsd_rolling ? ", rolling-friction (EPSD spring)" : ", rolling-friction";
+  if (e.rolling) {
+    s += !e.epsd_rolling ? ", rolling-friction"
+                         : (e.rolling_torsion ? ", rolling-friction (EPSD spring, with twisting)" : ", rolling-friction (EPSD spring)");
+  }
   return s;
 }
 

@@ -13,10 +13,12 @@ struct ContactEffects {
   bool rolling = false;     // rolling-friction torque
   bool linear_tangential = false;  // the tangential spring is linear_tangential.hpp, not Mindlin's
   bool epsd_rolling = false;       // the rolling torque is epsd_rolling.hpp's spring, with history
+  bool rolling_torsion = false;    // and that spring resists twisting too
 
   static ContactEffects from(const ContactCoefficients& c) {
+    const bool epsd = c.rolling_friction > 0.0 && c.epsd_rolling;
     return {c.damping > 0.0, c.sliding_friction > 0.0, c.rolling_friction > 0.0,
-            c.sliding_friction > 0.0 && c.linear_tangential, c.rolling_friction > 0.0 && c.epsd_rolling};
+            c.sliding_friction > 0.0 && c.linear_tangential, epsd, epsd && c.rolling_torsion};
   }
   // The constant torque of rolling_friction.hpp, applied in the kicks.
   bool constant_rolling() const { return rolling && !epsd_rolling; }

@@ -11,7 +11,7 @@ namespace sandpile {
 namespace {
 
 epsd_rolling::Parameters rolling_parameters(const ContactParameters& params) {
-  return {params.rolling_friction_length, params.rolling_damping_ratio};
+  return {params.rolling_friction_length, params.rolling_damping_ratio, params.rolling_torsion};
 }
 
 // k_n = F_cn / d_n, the secant Hertz stiffness (4/3) E* a that Ai et al.'s k_r scales with.
@@ -21,6 +21,7 @@ double secant_stiffness(const ContactParameters& params, double reduced_radius, 
 
 void open_contact(ContactList& contacts, std::int64_t c) {
   contacts.rolling_spring[c].setZero();
+  if (!contacts.rolling_twist.empty()) contacts.rolling_twist[c] = 0.0;
   contacts.rolling_torque[c].setZero();
   contacts.rolling_resistance[c] = 0.0;
 }
@@ -28,6 +29,10 @@ void open_contact(ContactList& contacts, std::int64_t c) {
 void store(ContactList& contacts, std::int64_t c, const Vec3& torque) {
   contacts.rolling_torque[c] = torque;
   contacts.rolling_resistance[c] = torque.norm();
+}
+
+double* twist_of(ContactList& contacts, std::int64_t c) {
+  return contacts.rolling_twist.empty() ? nullptr : &contacts.rolling_twist[c];
 }
 
 }  // namespace
@@ -51,7 +56,7 @@ void advance_pair_rolling_springs(const ContactParameters& params, const Particl
         (p.position[j] - p.position[i]).normalized(), p.angular_velocity[i] - p.angular_velocity[j], normal_elastic,
         secant_stiffness(params, reduced_radius, overlap),
         epsd_rolling::rolling_inertia(p.inertia[i], p.mass[i], ri, p.inertia[j], p.mass[j], rj)};
-    store(pairs, c, epsd_rolling::torque(rolling, state, time_step, pairs.rolling_spring[c]));
+    store(pairs, c, epsd_rolling::torque(rolling, state, time_step, pairs.rolling_spring[c], twist_of(pairs, c)));
   }
 }
 
@@ -75,7 +80,8 @@ void advance_wall_rolling_springs(const ContactParameters& params, const Particl
                                            hertz::normal_force(params.effective_modulus, r, overlap),
                                            secant_stiffness(params, r, overlap),
                                            epsd_rolling::rolling_inertia(p.inertia[i], p.mass[i], r)};
-    store(contacts, c, epsd_rolling::torque(rolling, state, time_step, contacts.rolling_spring[c]));
+    store(contacts, c,
+          epsd_rolling::torque(rolling, state, time_step, contacts.rolling_spring[c], twist_of(contacts, c)));
   }
 }
 

@@ -32,6 +32,7 @@ struct ContactCoefficients {
   // [contact] rolling_model = "epsd": Ai et al.'s elastic-plastic spring-dashpot rolling torque
   // (epsd_rolling.hpp) instead of the constant torque, with this damping ratio eta_r.
   bool epsd_rolling = false;
+  bool rolling_torsion = false;  // "epsd_torsion": its spring resists the twist about the normal too
   double rolling_damping_ratio = 0.0;
 };
 

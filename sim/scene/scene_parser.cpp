@@ -240,24 +240,26 @@ void read_guard(TableReader t, Scene& scene) {
 
 // [contact] rolling_model and rolling_damping: the same rolling law for both pairings.
 void read_rolling_model(TableReader& contact, Scene& scene) {
-  bool epsd = false;
+  bool epsd = false, torsion = false;
   if (contact.has("rolling_model")) {
     const std::string expected =
-        "\"constant\" (the torque mu_r F_cn against the spin, the paper's) or \"epsd\" (Ai et al.'s "
-        "elastic-plastic spring-dashpot)";
+        "\"constant\" (the torque mu_r F_cn against the spin, the paper's), \"epsd\" (Ai et al.'s "
+        "elastic-plastic spring-dashpot) or \"epsd_torsion\" (the same, resisting twist too)";
     const std::string model = contact.string("rolling_model", expected);
-    if (model != "constant" && model != "epsd") contact.fail("rolling_model", expected);
-    epsd = model == "epsd";
+    if (model != "constant" && model != "epsd" && model != "epsd_torsion") contact.fail("rolling_model", expected);
+    epsd = model != "constant";
+    torsion = model == "epsd_torsion";
   }
   double damping_ratio = kDefaultRollingDampingRatio;
   if (contact.has("rolling_damping")) {
-    const std::string expected = "a damping ratio eta_r in [0, 1], with rolling_model = \"epsd\"";
+    const std::string expected = "a damping ratio eta_r in [0, 1], with rolling_model = \"epsd\" or \"epsd_torsion\"";
     if (!epsd) contact.fail("rolling_damping", expected);
     damping_ratio = contact.number("rolling_damping", expected);
     if (!(damping_ratio >= 0.0 && damping_ratio <= 1.0)) contact.fail("rolling_damping", expected);
   }
   for (ContactCoefficients* c : {&scene.particle_particle, &scene.particle_wall}) {
     c->epsd_rolling = epsd;
+    c->rolling_torsion = torsion;
     c->rolling_damping_ratio = epsd ? damping_ratio : 0.0;
   }
 }
