@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   std::cout << "scene " << scene_path << (bed_in.empty() ? "" : ", bed " + bed_in) << ", settled for " << settle << " s: " << settled.particles().size()
             << " spheres, " << touching(settled.pair_contacts()) << " touching pairs of "
             << settled.pair_contacts().size() << " candidates, " << touching(settled.wall_contacts())
-            << " wall contacts; dt " << dt << " s; " << steps << " steps, " << threads << " thread(s)\n";
+            << " wall contacts; dt " << dt << " s; skin " << scene.neighbor_skin << " m; " << steps << " steps, " << threads << " thread(s)\n";
   std::vector<double> rates;
   for (int r = 0; r < repeats; ++r) {
     Simulation sim = settled;
