@@ -1,17 +1,19 @@
 // Cost against N: particle-steps per second and peak memory per particle for a wide bed of N
 // spheres. The bed is a square lattice of --layers layers, spacing (1 - 1e-3) d, resting on a
-// floor plane under gravity, with the base scene's material and contact law: every sphere starts
-// in lasting contact with its lattice neighbours (about 3 pairs and a wall per sphere in the
-// bottom layer), as in a settled bed, without the minutes of settling a random fill would need.
+// floor plane under gravity, between side walls, with the base scene's material and contact law:
+// every sphere starts in lasting contact with its lattice neighbours (about 3 pairs per sphere),
+// as in a settled bed, without the minutes of settling a random fill would need.
 // Timed: --steps steps after one untimed step (which builds the neighbour list). Peak memory is
-// the process's maximum resident set (getrusage) after the run, divided by N: it includes the
-// executable and libraries, which matters only at small N.
+// the process's peak resident set after the run, divided by N: it includes the executable and
+// libraries, which matters only at small N.
 #include <CLI/CLI.hpp>
 #include <omp.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <string>
 #include <iomanip>
 #include <iostream>
 
@@ -23,9 +25,12 @@ using namespace sandpile;
 
 namespace {
 
+double lattice_spacing(double diameter) { return diameter * (1.0 - 1e-3); }
+std::size_t lattice_side(std::size_t count, int layers) { return std::size_t(std::ceil(std::sqrt(double(count) / layers))); }
+
 std::vector<ParticleSpec> lattice_bed(std::size_t count, int layers, double diameter) {
-  const double spacing = diameter * (1.0 - 1e-3);
-  const auto side = std::size_t(std::ceil(std::sqrt(double(count) / layers)));
+  const double spacing = lattice_spacing(diameter);
+  const std::size_t side = lattice_side(count, layers);
   std::vector<ParticleSpec> bed;
   bed.reserve(count);
   for (std::size_t k = 0; bed.size() < count; ++k) {
@@ -36,10 +41,20 @@ std::vector<ParticleSpec> lattice_bed(std::size_t count, int layers, double diam
   return bed;
 }
 
+// The process's peak resident set, VmHWM of /proc/self/status (getrusage's ru_maxrss would carry
+// the high-water mark of whatever process exec'd this one).
 double peak_resident_bytes() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return double(usage.ru_maxrss) * 1024.0;  // Linux reports kilobytes
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  double kilobytes = 0.0;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      status >> kilobytes;
+      break;
+    }
+    status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return kilobytes * 1024.0;
 }
 
 }  // namespace
@@ -62,7 +77,15 @@ int main(int argc, char** argv) {
   scene.fill.reset();
   scene.heap_region.reset();
   scene.sink_below_height.reset();
-  scene.walls = {Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ())};
+  // Side walls as far from the outer spheres as neighbours are from each other, so every sphere
+  // is pressed alike sideways and the lattice does not spread.
+  const double spacing = lattice_spacing(diameter);
+  const double far = (double(lattice_side(count, layers)) - 0.5) * spacing;
+  scene.walls = {Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ()),
+                 Wall::plane("left", Vec3(-0.5 * spacing, 0, 0), Vec3::UnitX()),
+                 Wall::plane("right", Vec3(far, 0, 0), -Vec3::UnitX()),
+                 Wall::plane("front", Vec3(0, -0.5 * spacing, 0), Vec3::UnitY()),
+                 Wall::plane("rear", Vec3(0, far, 0), -Vec3::UnitY())};
   const std::vector<ParticleSpec> bed = lattice_bed(count, layers, diameter);
   // The scene's own rule for dt (its fraction of the Rayleigh and Hertz times of these spheres).
   Simulation sim(scene, bed, choose_time_step(scene, bed).time_step);
