@@ -14,6 +14,7 @@ sweeps with their fitted law (DATA/<sweep>_fit.json), final F_t and M against d.
 """
 import csv
 import json
+import re
 import math
 import sys
 from pathlib import Path
@@ -164,6 +165,57 @@ def study_forces(table_path, out):
     save(fig, out, "study_forces_" + meta["sweep"])
 
 
+def thickness_fits(data):
+    """(d in mm, fit) of every fitted thickness sweep fig13_thickness_d<N>mm, by d."""
+    fits = []
+    for path in data.glob("fig13_thickness_d*mm_fit.json"):
+        m = re.search(r"_d(\d+(?:\.\d+)?)mm_fit", path.name)
+        fit = json.loads(path.read_text())
+        if m and "k" in fit:
+            fits.append((float(m.group(1)), fit))
+    return sorted(fits, key=lambda f: f[0])
+
+
+def study_k_against_d(data, out):
+    """Fig. 17: the fitted decay constant k of the thickness law against the diameter."""
+    fits = thickness_fits(data)
+    if len(fits) < 2:
+        return
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    ax.errorbar([d for d, _ in fits], [f["k"] for _, f in fits], yerr=[f["k_error"] for _, f in fits],
+                marker="o", capsize=3, label="sandpile (fit-thickness)")
+    ax.set_xlabel("d (mm)")
+    ax.set_ylabel("k (per d of thickness)")
+    ax.set_title("thickness law θ = θ₀(1 + α e^(-k w/d)): k against d", fontsize=9)
+    ax.legend(fontsize=7)
+    save(fig, out, "study_k_against_d")
+
+
+def study_force_histories(data, out):
+    """Figs. 9 and 10: the heap's F_t and M over time, one line per diameter."""
+    path = data / "force_histories.csv"
+    if not path.exists():
+        return
+    by_d = {}
+    for r in rows(path):
+        by_d.setdefault(float(r["d_m"]), []).append(r)
+    fig, (ft, m) = plt.subplots(1, 2, figsize=(10, 3.6))
+    for d, rs in sorted(by_d.items()):
+        t = [float(r["time_s"]) for r in rs]
+        ft.plot(t, [float(r["tangential_force_Ft"]) for r in rs], marker=".", label=f"d = {d * 1000:g} mm")
+        m.plot(t, [float(r["rolling_torque_M_per_s2"]) for r in rs], marker=".", label=f"d = {d * 1000:g} mm")
+    ft.set_xlabel("t (s)")
+    ft.set_ylabel("F_t (dimensionless)")
+    m.set_xlabel("t (s)")
+    m.set_ylabel("M (1/s²)")
+    m.set_yscale("log")
+    for a in (ft, m):
+        a.legend(fontsize=7)
+    ft.set_title("tangential force on the heap (Fig. 9)", fontsize=9)
+    m.set_title("rolling torque on the heap (Fig. 10)", fontsize=9)
+    save(fig, out, "study_force_histories")
+
+
 def study(data, out):
     """Every study figure from the committed results tables DATA/<sweep>.csv (+ .json)."""
     out.mkdir(parents=True, exist_ok=True)
@@ -173,6 +225,8 @@ def study(data, out):
         study_plot(table, data / (table.stem + "_fit.json"), out)
         if "diameter" in table.stem:
             study_forces(table, out)
+    study_k_against_d(data, out)
+    study_force_histories(data, out)
 
 
 if __name__ == "__main__":
