@@ -14,11 +14,6 @@ epsd_rolling::Parameters rolling_parameters(const ContactParameters& params) {
   return {params.rolling_friction_length, params.rolling_damping_ratio, params.rolling_torsion};
 }
 
-// k_n = F_cn / d_n, the secant Hertz stiffness (4/3) E* a that Ai et al.'s k_r scales with.
-double secant_stiffness(const ContactParameters& params, double reduced_radius, double overlap) {
-  return hertz::normal_force(params.effective_modulus, reduced_radius, overlap) / overlap;
-}
-
 void open_contact(ContactList& contacts, std::int64_t c) {
   contacts.rolling_spring[c].setZero();
   if (!contacts.rolling_twist.empty()) contacts.rolling_twist[c] = 0.0;
@@ -52,9 +47,10 @@ void advance_pair_rolling_springs(const ContactParameters& params, const Particl
     const double ri = p.radius[i], rj = p.radius[j];
     const double reduced_radius = ri * rj / (ri + rj);
     const double normal_elastic = hertz::normal_force(params.effective_modulus, reduced_radius, overlap);
+    // k_n = F_cn / d_n, the secant Hertz stiffness (4/3) E* a that Ai et al.'s k_r scales with.
     const epsd_rolling::ContactState state{
         (p.position[j] - p.position[i]).normalized(), p.angular_velocity[i] - p.angular_velocity[j], normal_elastic,
-        secant_stiffness(params, reduced_radius, overlap),
+        normal_elastic / overlap,
         epsd_rolling::rolling_inertia(p.inertia[i], p.mass[i], ri, p.inertia[j], p.mass[j], rj)};
     store(pairs, c, epsd_rolling::torque(rolling, state, time_step, pairs.rolling_spring[c], twist_of(pairs, c)));
   }
@@ -76,9 +72,8 @@ void advance_wall_rolling_springs(const ContactParameters& params, const Particl
       continue;
     }
     const double r = p.radius[i];
-    const epsd_rolling::ContactState state{touch->normal, p.angular_velocity[i],
-                                           hertz::normal_force(params.effective_modulus, r, overlap),
-                                           secant_stiffness(params, r, overlap),
+    const double normal_elastic = hertz::normal_force(params.effective_modulus, r, overlap);
+    const epsd_rolling::ContactState state{touch->normal, p.angular_velocity[i], normal_elastic, normal_elastic / overlap,
                                            epsd_rolling::rolling_inertia(p.inertia[i], p.mass[i], r)};
     store(contacts, c,
           epsd_rolling::torque(rolling, state, time_step, contacts.rolling_spring[c], twist_of(contacts, c)));
