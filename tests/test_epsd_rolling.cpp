@@ -88,7 +88,7 @@ TEST(EpsdRollingRun, FullyMobilisedSpringDeceleratesARollingSphereAtTheConstantM
 TEST(EpsdRollingRun, StoppedSphereComesToRestInTheSpring) {
   const Scene scene = floor_scene(0.3);
   const double v0 = 0.05;
-  Simulation sim = rolling_sphere(scene, v0, 2e-5);
+  Simulation sim = rolling_sphere(scene, v0, 4e-5);
   // It stops after v0 / a = 0.73 s; the rocking it then does decays by exp(-eta omega t), with
   // omega = sqrt(k_r / (I + m R^2)) = 8.2 rad/s here: 1.0e-4 of its size after 3.7 s.
   const double inertia = 1.4 * sphere_mass(scene, kDiameter) * kRadius * kRadius;
@@ -115,7 +115,7 @@ struct Rocking {
 Rocking rock(double rolling_damping, double duration) {
   const Scene scene = floor_scene(rolling_damping);
   const double w0 = 0.5;
-  Simulation sim = rolling_sphere(scene, w0 * kRadius, 2e-5);
+  Simulation sim = rolling_sphere(scene, w0 * kRadius, 4e-5);
   Rocking r;
   double previous = w0, extreme = w0;
   while (sim.time() < duration) {
@@ -270,7 +270,7 @@ TEST(EpsdRollingRun, WithoutTorsionATwistingSphereKeepsItsSpin) {
   // Ai et al.'s model resists rolling only, and a point contact has no tangential lever about
   // the normal: nothing slows a sphere spinning about it (so a heap of such spheres never rests).
   const Scene scene = floor_scene(0.3);
-  Simulation sim = twisting_sphere(scene, 2.0, 2e-5);
+  Simulation sim = twisting_sphere(scene, 2.0, 4e-5);
   while (sim.time() < 0.5) sim.advance();
   EXPECT_NEAR(sim.particles().angular_velocity[0].z(), 2.0, 1e-9);
 }
@@ -282,7 +282,7 @@ TEST(EpsdRollingRun, TorsionRocksATwistingSphereWithThePeriodOfTheSpringAndStops
   const double k_r = resting_rolling_stiffness(undamped);
   const double omega = std::sqrt(k_r / inertia), w0 = 1.0;
   ASSERT_LT(w0 / omega, kRollingLength * sphere_mass(undamped, kDiameter) * kGravity / k_r) << "would mobilise";
-  Simulation sim = twisting_sphere(undamped, w0, 1e-5);
+  Simulation sim = twisting_sphere(undamped, w0, 4e-5);
   std::vector<double> crossings;
   double previous = w0;
   while (sim.time() < 3.2 * 2.0 * std::numbers::pi / omega) {
@@ -297,7 +297,7 @@ TEST(EpsdRollingRun, TorsionRocksATwistingSphereWithThePeriodOfTheSpringAndStops
 
   // With the default dashpot the twist dies out: the dashpot uses the rolling inertia
   // I + m R^2 = 3.5 I, so the twist's damping ratio is 0.3 sqrt(3.5) = 0.56.
-  Simulation damped = twisting_sphere(torsion_floor_scene(0.3), w0, 1e-5);
+  Simulation damped = twisting_sphere(torsion_floor_scene(0.3), w0, 4e-5);
   while (damped.time() < 1.0) damped.advance();
   EXPECT_LT(std::abs(damped.particles().angular_velocity[0].z()), 1e-3 * w0);
 }
