@@ -284,8 +284,12 @@ LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& di
           ": the same normal damping as c = " + number(pp.damping),
       "tangential: linear Mindlin stiffness up to the Coulomb cap (no (1 - x)^(3/2) softening), cap on the total "
       "normal force",
-      "rolling: sds spring-dashpot on relative rolling, capped at mu_r F_n (sandpile: mu_r F_cn against each "
-      "sphere's own spin)",
+      pp.epsd_rolling
+          ? std::string("rolling: sds spring-dashpot on relative rolling, capped at mu_r F_n, as the scene's EPSD model, "
+                        "but with the tangential stiffness and critical damping (sandpile: 2.25 k_n mu_r^2, eta_r)") +
+                (pp.rolling_torsion ? "; the twist about the normal is not resisted (sandpile: epsd_torsion resists it)" : "")
+          : "rolling: sds spring-dashpot on relative rolling, capped at mu_r F_n (sandpile: mu_r F_cn against each "
+            "sphere's own spin)",
       "wall contact history restarts at each cue (the wall fixes are re-created)"};
   return deck;
 }
