@@ -203,7 +203,9 @@ def study_force_histories(data, out):
     for d, rs in sorted(by_d.items()):
         t = [float(r["time_s"]) for r in rs]
         ft.plot(t, [float(r["tangential_force_Ft"]) for r in rs], marker=".", label=f"d = {d * 1000:g} mm")
-        m.plot(t, [float(r["rolling_torque_M_per_s2"]) for r in rs], marker=".", label=f"d = {d * 1000:g} mm")
+        # M is zero before the spheres reach the plate: left out of the log scale.
+        positive = [(float(r["time_s"]), float(r["rolling_torque_M_per_s2"])) for r in rs if float(r["rolling_torque_M_per_s2"]) > 0]
+        m.plot([p[0] for p in positive], [p[1] for p in positive], marker=".", label=f"d = {d * 1000:g} mm")
     ft.set_xlabel("t (s)")
     ft.set_ylabel("F_t (dimensionless)")
     m.set_xlabel("t (s)")
