@@ -177,16 +177,34 @@ def thickness_fits(data):
 
 
 def study_k_against_d(data, out):
-    """Fig. 17: the fitted decay constant k of the thickness law against the diameter."""
+    """Figs. 16 and 17: the angle against w/d at every diameter with its fitted law, and the fitted
+    decay constant k against the diameter."""
     fits = thickness_fits(data)
     if len(fits) < 2:
         return
-    fig, ax = plt.subplots(figsize=(5, 3.6))
+    fig, (laws, ax) = plt.subplots(1, 2, figsize=(10, 3.6))
+    for d, f in fits:
+        table = rows(data / f"fig13_thickness_d{d:g}mm.csv")
+        points = []
+        for key, group in point_groups(table, ["w_d"]):
+            m, s = mean_and_spread([float(r["angle_mean_degrees"]) for r in group])
+            points.append((key[-1], m, s))
+        if not points:
+            continue
+        x, y, e = zip(*sorted(points))
+        line = laws.errorbar(x, y, yerr=e, marker="o", capsize=3, ls="none", label=f"d = {d:g} mm")
+        grid = [x[0] + (x[-1] - x[0]) * k / 100 for k in range(101)]
+        laws.plot(grid, [f["theta_0"] * (1 + f["alpha"] * math.exp(-f["k"] * w)) for w in grid], "--",
+                  color=line[0].get_color())
+    laws.set_xlabel("w / d")
+    laws.set_ylabel("angle of repose (°)")
+    laws.set_title("the thickness law at each d (Fig. 16)", fontsize=9)
+    laws.legend(fontsize=7)
     ax.errorbar([d for d, _ in fits], [f["k"] for _, f in fits], yerr=[f["k_error"] for _, f in fits],
                 marker="o", capsize=3, label="sandpile (fit-thickness)")
     ax.set_xlabel("d (mm)")
     ax.set_ylabel("k (per d of thickness)")
-    ax.set_title("thickness law θ = θ₀(1 + α e^(-k w/d)): k against d", fontsize=9)
+    ax.set_title("θ = θ₀(1 + α e^(-k w/d)): k against d (Fig. 17)", fontsize=9)
     ax.legend(fontsize=7)
     save(fig, out, "study_k_against_d")
 
