@@ -98,15 +98,13 @@ void Simulation::rebuild() {
   const CellIndex cells = sort_by_cell(particles_, 2.0 * largest_radius + skin_, keep);
 
   find_pair_candidates(particles_, cells, skin_, pairs_);
-  pairs_.prepare(effects_.particle_particle.tangential, effects_.particle_particle.epsd_rolling,
-                 effects_.particle_particle.rolling_torsion);
+  pairs_.prepare(effects_.particle_particle);
   pairs_.index_by_particle(particles_.size());
   pairs_.index_by_other(particles_.size());
   pair_history.restore_pairs(pairs_, particles_);
 
   find_wall_candidates(particles_, walls_, time_, skin_, wall_contacts_);
-  wall_contacts_.prepare(effects_.particle_wall.tangential, effects_.particle_wall.epsd_rolling,
-                         effects_.particle_wall.rolling_torsion);
+  wall_contacts_.prepare(effects_.particle_wall);
   wall_contacts_.index_by_particle(particles_.size());
   wall_history.restore_walls(wall_contacts_, particles_);
 

@@ -306,10 +306,12 @@ TEST(EpsdRollingRun, SavedTwistKeepsItsSignWhenThePairIsStoredTheOtherWayRound) 
   ParticleArrays p;
   p.add(7, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), kRadius, 2500.0);
   p.add(3, Vec3(kDiameter, 0, 0), Vec3::Zero(), Vec3::Zero(), kRadius, 2500.0);
+  ContactEffects torsion;
+  torsion.rolling = torsion.epsd_rolling = torsion.rolling_torsion = true;
   ContactList before;
   before.particle = {0};
   before.other = {1};
-  before.prepare(false, true, true);
+  before.prepare(torsion);
   before.rolling_spring[0] = Vec3(0, 1e-7, 0);
   before.rolling_twist[0] = 2e-7;
   const SavedHistory saved = SavedHistory::of_pairs(before, p);
@@ -318,7 +320,7 @@ TEST(EpsdRollingRun, SavedTwistKeepsItsSignWhenThePairIsStoredTheOtherWayRound) 
   ContactList after;
   after.particle = {1};
   after.other = {0};
-  after.prepare(false, true, true);
+  after.prepare(torsion);
   saved.restore_pairs(after, p);
   EXPECT_EQ(after.rolling_spring[0], Vec3(0, -1e-7, 0));
   EXPECT_EQ(after.rolling_twist[0], 2e-7);

@@ -62,7 +62,9 @@ void expect_batch_matches_law() {
     list.particle.push_back(2 * k);
     list.other.push_back(2 * k + 1);
   }
-  list.prepare(kTangential);
+  ContactEffects effects;
+  effects.tangential = kTangential;
+  list.prepare(effects);
   if (kTangential) list.tangential_displacement = pairs.history;
   PairBatch batch;
   for (int k = 0; k < count; ++k) {

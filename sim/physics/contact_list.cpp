@@ -10,12 +10,12 @@ void ContactList::clear() {
   rolling_twist.clear();
 }
 
-void ContactList::prepare(bool keep_history, bool keep_rolling_spring, bool keep_twist) {
+void ContactList::prepare(const ContactEffects& effects) {
   const std::size_t n = size();
-  tangential_displacement.assign(keep_history ? n : 0, Vec3::Zero());
-  rolling_spring.assign(keep_rolling_spring ? n : 0, Vec3::Zero());
-  rolling_torque.assign(keep_rolling_spring ? n : 0, Vec3::Zero());
-  rolling_twist.assign(keep_twist ? n : 0, 0.0);
+  tangential_displacement.assign(effects.tangential ? n : 0, Vec3::Zero());
+  rolling_spring.assign(effects.epsd_rolling ? n : 0, Vec3::Zero());
+  rolling_torque.assign(effects.epsd_rolling ? n : 0, Vec3::Zero());
+  rolling_twist.assign(effects.rolling_torsion ? n : 0, 0.0);
   normal_force.assign(n, Vec3::Zero());
   tangential_force.assign(n, Vec3::Zero());
   tangential_moment.assign(n, Vec3::Zero());

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/physics/effects.hpp"
 #include "sim/physics/vector.hpp"
 
 namespace sandpile {
@@ -33,8 +34,8 @@ struct ContactList {
 
   std::size_t size() const { return particle.size(); }
   void clear();
-  // Sizes the result arrays (and the histories, if kept) to the candidate count, zeroed.
-  void prepare(bool keep_history, bool keep_rolling_spring = false, bool keep_twist = false);
+  // Sizes the result arrays, and the histories the pairing's effects keep, to the candidate count, zeroed.
+  void prepare(const ContactEffects& effects);
   void index_by_particle(std::size_t particle_count);
   void index_by_other(std::size_t particle_count);
 };
