@@ -125,8 +125,7 @@ TEST(EpsdRolling, RotatesWithTheContactAndVanishesWithTheNormalForce) {
 }
 
 TEST(EpsdRolling, TorsionLoadsATwistSpringUnderTheSameCap) {
-  epsd_rolling::Parameters torsion = kRolling;
-  torsion.torsion = true;
+  const epsd_rolling::Parameters& torsion = kRolling;  // torsion is the twist given below
   const epsd_rolling::ContactState s = rolling_state(Vec3(0.0, 0.0, 4.0));  // pure twist about n = z
   const double k_r = 2.25 * s.normal_stiffness * 5e-5 * 5e-5, limit = 5e-5 * s.normal_elastic_force;
   Vec3 spring = Vec3::Zero();

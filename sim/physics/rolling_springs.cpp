@@ -11,7 +11,7 @@ namespace sandpile {
 namespace {
 
 epsd_rolling::Parameters rolling_parameters(const ContactParameters& params) {
-  return {params.rolling_friction_length, params.rolling_damping_ratio, params.rolling_torsion};
+  return {params.rolling_friction_length, params.rolling_damping_ratio};
 }
 
 void open_contact(ContactList& contacts, std::int64_t c) {
@@ -26,6 +26,7 @@ void store(ContactList& contacts, std::int64_t c, const Vec3& torque) {
   contacts.rolling_resistance[c] = torque.norm();
 }
 
+// The twisting spring of contact c, or none: the lists keep one only for "epsd_torsion" (prepare()).
 double* twist_of(ContactList& contacts, std::int64_t c) {
   return contacts.rolling_twist.empty() ? nullptr : &contacts.rolling_twist[c];
 }

@@ -11,7 +11,6 @@ struct ContactParameters {
   double rolling_friction_length = 0.0;  // mu_r (m)
   double damping = 0.0;                  // c_n = c_t
   double rolling_damping_ratio = 0.0;    // eta_r of the EPSD rolling model
-  bool rolling_torsion = false;          // its spring resists twisting too
   // d_tmax / d_n = mu_s (2 - nu) / (2 (1 - nu)): full sliding starts at d_t = ratio * overlap.
   double sliding_onset_ratio = 0.0;
 
@@ -23,7 +22,6 @@ struct ContactParameters {
     p.rolling_friction_length = coefficients.rolling_friction;
     p.damping = coefficients.damping;
     p.rolling_damping_ratio = coefficients.rolling_damping_ratio;
-    p.rolling_torsion = coefficients.epsd_rolling && coefficients.rolling_torsion;
     p.sliding_onset_ratio = coefficients.sliding_friction * (2.0 - nu) / (2.0 * (1.0 - nu));
     return p;
   }

@@ -8,8 +8,8 @@
 //   M_d = -eta_r 2 sqrt(I_r k_r) (w_i - w_j)_t while |M_k| < M_m, zero once fully mobilised,
 // with mu_r the rolling-friction length (Ai's mu_r R_r), k_n = F_cn / d_n the secant Hertz
 // stiffness (4/3) E* a, and I_r = 1 / (1/(I_i + m_i R_i^2) + 1/(I_j + m_j R_j^2)). The torque is on i; j gets -M.
-// Ai's model resists rolling only: a sphere spinning about its contact normal feels nothing. With
-// `torsion` (rolling_model = "epsd_torsion", LIGGGHTS's torsionTorque on) the twisting rate loads
+// Ai's model resists rolling only: a sphere spinning about its contact normal feels nothing. Given
+// a twist (rolling_model = "epsd_torsion", LIGGGHTS's torsionTorque on), the twisting rate loads
 // a second spring, M_tw n, a signed size along n with the same k_r and dashpot; the cap M_m then
 // holds for the whole torque, |M_k + M_tw n| <= M_m.
 #include <cmath>
@@ -22,7 +22,6 @@ namespace sandpile::epsd_rolling {
 struct Parameters {
   double rolling_friction_length = 0.0;  // mu_r (m)
   double damping_ratio = 0.0;            // eta_r, of the critical 2 sqrt(I_r k_r)
-  bool torsion = false;                  // the twist about n is resisted too
 };
 
 struct ContactState {
@@ -51,8 +50,8 @@ inline double stored_energy(double rolling_stiffness, double spring_torque) {
   return rolling_stiffness > 0.0 ? 0.5 * spring_torque * spring_torque / rolling_stiffness : 0.0;
 }
 
-// Advances the contact's spring torque (and, with p.torsion, its twisting spring `twist`, which
-// must then be given) by one step and returns the rolling torque on i.
+// Advances the contact's spring torque (and its twisting spring, where `twist` is given: the
+// contacts of an "epsd_torsion" scene) by one step and returns the rolling torque on i.
 inline Vec3 torque(const Parameters& p, const ContactState& c, double time_step, Vec3& spring_torque,
                    double* twist = nullptr) {
   // The spring turns with the contact, keeping its size (as the tangential history does).
@@ -61,7 +60,7 @@ inline Vec3 torque(const Parameters& p, const ContactState& c, double time_step,
   const Vec3 rolling_spin = c.relative_spin - twist_rate * c.normal;
   const double k = stiffness(p, c.normal_stiffness);
   spring_torque -= k * time_step * rolling_spin;
-  const bool torsion = p.torsion && twist;
+  const bool torsion = twist != nullptr;
   if (torsion) *twist -= k * time_step * twist_rate;
   const double twisting = torsion ? *twist : 0.0;
   const double limit = p.rolling_friction_length * c.normal_elastic_force;  // M_m
