@@ -26,6 +26,8 @@ import matplotlib.pyplot as plt
 from matplotlib.collections import PatchCollection
 from matplotlib.patches import Circle
 
+from study_fits import thickness_fits
+
 
 def rows(path):
     with open(path, newline="") as f:
@@ -163,17 +165,6 @@ def study_forces(table_path, out):
     if len(variables) == 2:
         a.legend(fontsize=7)
     save(fig, out, "study_forces_" + meta["sweep"])
-
-
-def thickness_fits(data):
-    """(d in mm, fit) of every fitted thickness sweep fig13_thickness_d<N>mm, by d."""
-    fits = []
-    for path in data.glob("fig13_thickness_d*mm_fit.json"):
-        m = re.search(r"_d(\d+(?:\.\d+)?)mm_fit", path.name)
-        fit = json.loads(path.read_text())
-        if m and "k" in fit:
-            fits.append((float(m.group(1)), fit))
-    return sorted(fits, key=lambda f: f[0])
 
 
 def study_k_against_d(data, out):
