@@ -29,6 +29,11 @@ inline double sphere_mass(const Scene& s, double diameter) {
   return s.material.density * std::numbers::pi * diameter * diameter * diameter / 6.0;
 }
 
+// Hertz theory: the overlap at which (4/3) E* sqrt(R*) d^(3/2) carries `load` (N).
+inline double hertz_static_overlap(double load, double effective_modulus, double reduced_radius) {
+  return std::pow(load / (4.0 / 3.0 * effective_modulus * std::sqrt(reduced_radius)), 2.0 / 3.0);
+}
+
 // Advances until `done(sim)` or `max_steps`; returns the steps taken.
 template <class Done>
 std::uint64_t run_until(Simulation& sim, std::uint64_t max_steps, Done done) {

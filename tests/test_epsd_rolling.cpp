@@ -37,7 +37,7 @@ Scene floor_scene(double rolling_damping) {
 // The static Hertz overlap under the sphere's weight: the sphere starts there and does not bounce.
 double resting_overlap(const Scene& s) {
   const double m = sphere_mass(s, kDiameter);
-  return std::pow(m * kGravity / (4.0 / 3.0 * s.material.effective_modulus() * std::sqrt(kRadius)), 2.0 / 3.0);
+  return hertz_static_overlap(m * kGravity, s.material.effective_modulus(), kRadius);
 }
 
 // Ai et al.'s k_r = 2.25 (F_cn / d_n) mu_r^2 at that overlap.

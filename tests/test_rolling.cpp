@@ -25,7 +25,7 @@ Scene floor_scene(double sliding, double rolling) {
 // The sphere starts at its static Hertz overlap under its own weight, so it does not bounce.
 double resting_height(const Scene& s) {
   const double m = sphere_mass(s, kDiameter);
-  const double overlap = std::pow(m * kGravity / (4.0 / 3.0 * s.material.effective_modulus() * std::sqrt(kRadius)), 2.0 / 3.0);
+  const double overlap = hertz_static_overlap(m * kGravity, s.material.effective_modulus(), kRadius);
   return kRadius - overlap;
 }
 
