@@ -10,7 +10,6 @@
 #include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/discharge_box.hpp"
 #include "sim/scene/scene_limits.hpp"
-#include "sim/scene/toml_ascii_guard.hpp"
 #include "sim/scene/toml_table_reader.hpp"
 #include "sim/scene/scene_error.hpp"
 
@@ -267,11 +266,6 @@ void read_rolling_model(TableReader& contact, Scene& scene) {
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
-  if (const auto line = non_ascii_outside_strings(text)) {
-    throw SceneError(source_name + ":" + std::to_string(*line) +
-                     ": not valid TOML: a non-ASCII character outside a string or comment "
-                     "(units and names go in comments or quotes)");
-  }
   const toml::table root_table = parse_toml(text, source_name);
   Scene scene;
   scene.source_path = source_name;

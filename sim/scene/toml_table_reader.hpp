@@ -11,12 +11,17 @@
 #include <toml++/toml.h>
 
 #include "sim/scene/scene_error.hpp"
+#include "sim/scene/toml_ascii_guard.hpp"
 #include "sim/physics/vector.hpp"
 
 namespace sandpile {
 
 // Parses TOML text; a syntax error becomes a SceneError worded "NAME:LINE: not valid TOML: ...".
 inline toml::table parse_toml(const std::string& text, const std::string& source_name) {
+  if (const auto bad = unreadable_non_ascii(text)) {
+    throw SceneError(source_name + ":" + std::to_string(bad->line) + ": not valid TOML: a non-ASCII character " +
+                     bad->where);
+  }
   try {
     return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
