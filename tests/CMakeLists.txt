@@ -16,6 +16,7 @@ endfunction()
 
 sandpile_test(test_contact_law)
 sandpile_test(test_pair_batch)
+sandpile_test(test_wall_batch)
 sandpile_test(test_contact_models)
 add_subdirectory(stability)
 sandpile_test(test_normal_impact)

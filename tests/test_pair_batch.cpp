@@ -1,4 +1,4 @@
-// The batched pair law (sim/physics/pair_batch.hpp) against the one-contact law it mirrors
+// The batched pair law (sim/physics/pair_batch.hpp and contact_batch.hpp) against the one-contact law it mirrors
 // (sim/physics/contact/contact_law.hpp, itself tested against theory): on random contacts of
 // every kind (apart, grazing, deep, coincident, sticking, sliding, with and without history) and
 // for every combination of effects, the two give the same forces, torques and history to the bit.

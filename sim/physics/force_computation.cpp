@@ -6,6 +6,7 @@
 #include "sim/physics/pair_batch.hpp"
 #include "sim/physics/parallel.hpp"
 #include "sim/physics/rolling_springs.hpp"
+#include "sim/physics/wall_batch.hpp"
 
 namespace sandpile {
 namespace {
@@ -96,27 +97,47 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   }
 }
 
+// The wall search stays per contact; the touching contacts go through WallBatch in groups (the
+// paper's law), or one at a time through ContactLaw for the linear tangential spring.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void wall_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& contacts,
                  const std::vector<Wall>& walls, double time_step) {
   using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const std::int64_t n = std::int64_t(contacts.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t c = 0; c < n; ++c) {
-    const std::uint32_t i = contacts.particle[c];
-    const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
-    const double overlap = touch ? p.radius[i] - touch->distance : 0.0;
-    if (!touch || overlap <= 0.0) {
-      clear(contacts, c, overlap, kTangential);
-      continue;
+  const int threads = n >= kMinParallelLoop ? omp_get_max_threads() : 1;
+#pragma omp parallel num_threads(threads)
+  {
+    WallBatch batch;
+    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
+    const std::int64_t begin = n * rank / team, end = n * (rank + 1) / team;
+    for (std::int64_t c = begin; c < end; ++c) {
+      const std::uint32_t i = contacts.particle[c];
+      const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
+      const double overlap = touch ? p.radius[i] - touch->distance : 0.0;
+      if (!touch || overlap <= 0.0) {
+        clear(contacts, c, overlap, kTangential);
+        continue;
+      }
+      const Vec3& normal = touch->normal;
+      Vec3* history = kTangential ? &contacts.tangential_displacement[c] : nullptr;
+      if constexpr (kLinear) {
+        // The wall is at rest: V = -v_i - w_i x (R_i n).
+        const Vec3 relative_velocity = -p.velocity[i] - p.angular_velocity[i].cross(p.radius[i] * normal);
+        const ContactKinematics k{normal, overlap, relative_velocity, p.radius[i], p.mass[i]};
+        store(contacts, c, Law::evaluate(params, k, time_step, history), normal, overlap);
+        continue;
+      }
+      batch.add(std::uint32_t(c), i, p, normal, overlap, history);
+      if (batch.full()) {
+        batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
+        batch.store(contacts, kTangential);
+        batch.count = 0;
+      }
     }
-    const Vec3& normal = touch->normal;
-    // The wall is at rest: V = -v_i - w_i x (R_i n).
-    const Vec3 relative_velocity =
-        -p.velocity[i] - p.angular_velocity[i].cross(p.radius[i] * normal);
-    const ContactKinematics k{normal, overlap, relative_velocity, p.radius[i], p.mass[i]};
-    Vec3* history = kTangential ? &contacts.tangential_displacement[c] : nullptr;
-    store(contacts, c, Law::evaluate(params, k, time_step, history), normal, overlap);
+    if (batch.count > 0) {
+      batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
+      batch.store(contacts, kTangential);
+    }
   }
 }
 

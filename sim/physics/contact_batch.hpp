@@ -1,0 +1,143 @@
+#pragma once
+// The paper's contact law for a batch of near contacts at once, over plain arrays, so the
+// compiler evaluates several contacts per instruction. One contact at a time the law is a chain
+// of about nine square roots and ten divisions, each waiting for the last: latency-bound.
+// A batch holds each contact's kinematics (normal, d_n, relative velocity, R*, m*, d_t); the
+// front ends fill them: PairBatch (pair_batch.hpp) from two spheres, WallBatch (wall_batch.hpp)
+// from a sphere and its closest wall point. Each line of evaluate_law() repeats an operation of
+// ContactLaw<...>::evaluate (sim/physics/contact/) in the same order, so the results are the same
+// to the last bit; tests/test_pair_batch.cpp and test_wall_batch.cpp hold them together.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "sim/physics/contact/contact_parameters.hpp"
+#include "sim/physics/contact_list.hpp"
+
+namespace sandpile {
+
+struct ContactBatch {
+  // A multiple of every vector width: batches are padded to it, so each contact goes through
+  // the vector loop body (never a scalar remainder) whatever batch it lands in.
+  static constexpr int kCapacity = 64;
+  static constexpr int kPadding = 8;
+
+  int count = 0;
+  std::uint32_t contact[kCapacity];
+  // Kinematics: unit normal i -> j (or -> wall), d_n (0 where not touching), V of j relative to
+  // i at the contact point, R*, m*, and the stored d_t.
+  double nx[kCapacity], ny[kCapacity], nz[kCapacity], dn[kCapacity];
+  double relx[kCapacity], rely[kCapacity], relz[kCapacity], rstar[kCapacity], mstar[kCapacity];
+  double tx[kCapacity], ty[kCapacity], tz[kCapacity];  // d_t in, then out
+  // Outputs (forces on i); zero, and d_n = 0, where the contact does not touch.
+  double fnx[kCapacity], fny[kCapacity], fnz[kCapacity], ftx[kCapacity], fty[kCapacity], ftz[kCapacity];
+  double mx[kCapacity], my[kCapacity], mz[kCapacity], overlap[kCapacity], rolling[kCapacity];
+
+  bool full() const { return count == kCapacity; }
+  static int padded(int count) { return std::min(kCapacity, (count + kPadding - 1) / kPadding * kPadding); }
+
+  // The law on lanes [0, n), n a multiple of the padding.
+  template <bool kDamping, bool kTangential, bool kRolling>
+  void evaluate_law(const ContactParameters& p, double time_step, int n);
+
+  // Writes the results of the real lanes back to their contacts, and the new d_t.
+  void store(ContactList& contacts, bool has_history) const;
+
+ protected:
+  // Copies the kinematics of lane `from` into lane `to`: padding whose results are unused.
+  void copy_kinematics(int from, int to);
+};
+
+template <bool kDamping, bool kTangential, bool kRolling>
+void ContactBatch::evaluate_law(const ContactParameters& p, double time_step, int n) {
+  const double modulus = p.effective_modulus, friction = p.sliding_friction, ratio = p.sliding_onset_ratio;
+  const double damping = p.damping, rolling_length = p.rolling_friction_length;
+#pragma omp simd
+  for (int k = 0; k < n; ++k) {
+    const double d_n = dn[k];
+    const bool touching = d_n > 0.0;
+    const double nxk = nx[k], nyk = ny[k], nzk = nz[k];
+    const double rx = relx[k], ry = rely[k], rz = relz[k];
+    const double contact_radius = std::sqrt(rstar[k] * d_n);
+    const double normal_elastic = (4.0 / 3.0) * modulus * contact_radius * d_n;
+    const double normal_speed = (rx * nxk + ry * nyk) + rz * nzk;
+    double normal_total = normal_elastic;
+    if constexpr (kDamping) {
+      normal_total -= damping * std::sqrt(6.0 * mstar[k] * modulus * contact_radius) * normal_speed;
+    }
+    normal_total = std::max(normal_total, 0.0);
+    normal_total = touching ? normal_total : 0.0;
+    fnx[k] = -normal_total * nxk, fny[k] = -normal_total * nyk, fnz[k] = -normal_total * nzk;
+
+    double fx = 0.0, fy = 0.0, fz = 0.0;
+    if constexpr (kTangential) {
+      const double vtx = rx - normal_speed * nxk, vty = ry - normal_speed * nyk, vtz = rz - normal_speed * nzk;
+      // Into the current tangent plane, length kept (mindlin::rotate_into_tangent_plane).
+      double hx = tx[k], hy = ty[k], hz = tz[k];
+      const double length_before = std::sqrt((hx * hx + hy * hy) + hz * hz);
+      const double along = (hx * nxk + hy * nyk) + hz * nzk;
+      const double px = hx - along * nxk, py = hy - along * nyk, pz = hz - along * nzk;
+      const double length_after = std::sqrt((px * px + py * py) + pz * pz);
+      const bool vanishes = length_after <= 1e-12 * length_before;
+      const double rescale = length_before / (vanishes ? 1.0 : length_after);
+      hx = length_before == 0.0 ? hx : (vanishes ? 0.0 : px * rescale);
+      hy = length_before == 0.0 ? hy : (vanishes ? 0.0 : py * rescale);
+      hz = length_before == 0.0 ? hz : (vanishes ? 0.0 : pz * rescale);
+      hx = hx + vtx * time_step, hy = hy + vty * time_step, hz = hz + vtz * time_step;
+
+      const double max_displacement = ratio * d_n;
+      double length = std::sqrt((hx * hx + hy * hy) + hz * hz);
+      const bool no_spring = !(max_displacement > 0.0);
+      const bool sliding = !no_spring & (length > max_displacement);
+      const double cap = max_displacement / (sliding ? length : 1.0);
+      hx = no_spring ? 0.0 : (sliding ? hx * cap : hx);
+      hy = no_spring ? 0.0 : (sliding ? hy * cap : hy);
+      hz = no_spring ? 0.0 : (sliding ? hz * cap : hz);
+      length = no_spring ? 0.0 : (sliding ? max_displacement : length);
+      const double x = max_displacement > 0.0 ? length / (no_spring ? 1.0 : max_displacement) : 0.0;
+      const double root_of_remaining = std::sqrt(1.0 - x);
+      const double coulomb_limit = friction * normal_elastic;
+      const double s = root_of_remaining;
+      const double loading = x * (1.0 + s + s * s) / (1.0 + s);
+      const double spring = coulomb_limit * loading / (length > 0.0 ? length : 1.0);
+      fx = length > 0.0 ? spring * hx : 0.0;
+      fy = length > 0.0 ? spring * hy : 0.0;
+      fz = length > 0.0 ? spring * hz : 0.0;
+      if constexpr (kDamping) {
+        const double force_per_displacement = (4.0 / 3.0) * modulus * contact_radius / ratio;
+        const double beta =
+            damping * std::sqrt(6.0 * mstar[k] * friction * force_per_displacement * root_of_remaining);
+        fx += beta * vtx, fy += beta * vty, fz += beta * vtz;
+      }
+      const double magnitude = std::sqrt((fx * fx + fy * fy) + fz * fz);
+      const bool capped = magnitude > coulomb_limit;
+      const double coulomb = coulomb_limit / (capped ? magnitude : 1.0);
+      fx = capped ? fx * coulomb : fx, fy = capped ? fy * coulomb : fy, fz = capped ? fz * coulomb : fz;
+      fx = touching ? fx : 0.0, fy = touching ? fy : 0.0, fz = touching ? fz : 0.0;
+      tx[k] = touching ? hx : 0.0, ty[k] = touching ? hy : 0.0, tz[k] = touching ? hz : 0.0;
+    }
+    ftx[k] = fx, fty[k] = fy, ftz[k] = fz;
+    mx[k] = nyk * fz - nzk * fy, my[k] = nzk * fx - nxk * fz, mz[k] = nxk * fy - nyk * fx;
+    overlap[k] = d_n;
+    rolling[k] = kRolling && touching ? rolling_length * normal_elastic : 0.0;
+  }
+}
+
+inline void ContactBatch::copy_kinematics(int from, int to) {
+  double* lanes[] = {nx, ny, nz, dn, relx, rely, relz, rstar, mstar, tx, ty, tz};
+  for (double* lane : lanes) lane[to] = lane[from];
+}
+
+inline void ContactBatch::store(ContactList& contacts, bool has_history) const {
+  for (int k = 0; k < count; ++k) {
+    const std::uint32_t c = contact[k];
+    contacts.normal_force[c] = Vec3(fnx[k], fny[k], fnz[k]);
+    contacts.tangential_force[c] = Vec3(ftx[k], fty[k], ftz[k]);
+    contacts.tangential_moment[c] = Vec3(mx[k], my[k], mz[k]);
+    contacts.overlap[c] = overlap[k];
+    contacts.rolling_resistance[c] = rolling[k];
+    if (has_history) contacts.tangential_displacement[c] = Vec3(tx[k], ty[k], tz[k]);
+  }
+}
+
+}  // namespace sandpile
