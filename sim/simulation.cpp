@@ -49,12 +49,13 @@ void Simulation::request_rebuild() { rebuild_requested_ = true; }
 
 void Simulation::advance() {
   const double half = 0.5 * time_step_;
-  kick(particles_, half, rolling_friction_);
-  drift(particles_, time_step_);
+  const bool moved = kick_drift_and_test(particles_, half, time_step_, rolling_friction_, positions_at_rebuild_,
+                                         half_skin_squared());
   time_ += time_step_;
   ++step_;
   remove_expired_walls();
-  compute_forces();
+  if (rebuild_requested_ || moved) rebuild();
+  forces_.compute(particles_, pairs_, wall_contacts_, walls_, time_step_);
   kick(particles_, half, rolling_friction_);
 }
 
@@ -68,7 +69,7 @@ void Simulation::remove_expired_walls() {
 }
 
 bool Simulation::moved_half_skin() const {
-  const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
+  const double limit = half_skin_squared();
   const std::int64_t n = std::int64_t(particles_.size());
   bool moved = false;
 #pragma omp parallel for reduction(|| : moved) schedule(static) if (n >= kMinParallelLoop)

@@ -61,6 +61,7 @@ class Simulation {
   void rebuild();
   void compute_forces();
   bool moved_half_skin() const;
+  double half_skin_squared() const { return 0.25 * skin_ * skin_; }  // (skin / 2)^2: the rebuild trigger
   void remove_expired_walls();
 
   Scene scene_;  // a copy: the run outlives whoever parsed it

@@ -55,7 +55,8 @@ void evaluate_one(const ContactParameters& params, const ParticleArrays& p, Cont
   store(pairs, c, Law::evaluate(params, k, time_step, history), normal, overlap);
 }
 
-// Distant candidates are settled here, without a square root and, when they were apart at the
+// Called inside a parallel region: the contacts are shared out over its team (or run serially
+// outside one). Distant candidates are settled here, without a square root and, when they were apart at the
 // last step too, without a store. The near ones go through PairBatch in groups (the paper's
 // law), or one at a time through ContactLaw for the linear tangential spring.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
@@ -63,14 +64,10 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
                  double time_step) {
   using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const std::int64_t n = std::int64_t(pairs.size());
-  const int threads = n >= kMinParallelLoop ? omp_get_max_threads() : 1;
-#pragma omp parallel num_threads(threads)
   {
     PairBatch batch;
-    // The same contiguous share of contacts per thread as schedule(static).
-    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
-    const std::int64_t begin = n * rank / team, end = n * (rank + 1) / team;
-    for (std::int64_t c = begin; c < end; ++c) {
+#pragma omp for schedule(static) nowait
+    for (std::int64_t c = 0; c < n; ++c) {
       const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
       const Vec3 delta = p.position[j] - p.position[i];
       if (surely_apart(delta.squaredNorm(), p.radius[i] + p.radius[j])) {
@@ -97,20 +94,17 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   }
 }
 
-// The wall search stays per contact; the touching contacts go through WallBatch in groups (the
+// Called inside a parallel region, as pair_kernel. The wall search stays per contact; the touching contacts go through WallBatch in groups (the
 // paper's law), or one at a time through ContactLaw for the linear tangential spring.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void wall_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& contacts,
                  const std::vector<Wall>& walls, double time_step) {
   using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const std::int64_t n = std::int64_t(contacts.size());
-  const int threads = n >= kMinParallelLoop ? omp_get_max_threads() : 1;
-#pragma omp parallel num_threads(threads)
   {
     WallBatch batch;
-    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
-    const std::int64_t begin = n * rank / team, end = n * (rank + 1) / team;
-    for (std::int64_t c = begin; c < end; ++c) {
+#pragma omp for schedule(static) nowait
+    for (std::int64_t c = 0; c < n; ++c) {
       const std::uint32_t i = contacts.particle[c];
       const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
       const double overlap = touch ? p.radius[i] - touch->distance : 0.0;
@@ -180,8 +174,15 @@ ForceComputation::ForceComputation(const Effects& effects,
 
 void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
                                const std::vector<Wall>& walls, double time_step) const {
-  pair_kernel_(particle_particle_, p, pairs, time_step);
-  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+  // Both kernels in one thread team: each shares out its contacts (omp for ... nowait) and
+  // writes only its own list, so a thread goes on to the walls without waiting at a barrier.
+  const int threads =
+      std::int64_t(pairs.size() + wall_contacts.size()) >= kMinParallelLoop ? omp_get_max_threads() : 1;
+#pragma omp parallel num_threads(threads)
+  {
+    pair_kernel_(particle_particle_, p, pairs, time_step);
+    wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+  }
   if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);
   if (wall_rolling_springs_) advance_wall_rolling_springs(particle_wall_, p, wall_contacts, walls, time_step);
 
