@@ -52,6 +52,12 @@ SavedHistory SavedHistory::of(const ContactList& contacts, const ParticleArrays&
   }
   std::sort(saved.entries_.begin(), saved.entries_.end(),
             [](const Entry& x, const Entry& y) { return x.key < y.key; });
+  if (!saved.entries_.empty()) {
+    const std::size_t highs = std::size_t(saved.entries_.back().key >> 32) + 1;
+    saved.first_of_high_.assign(highs + 1, 0);
+    for (const Entry& e : saved.entries_) ++saved.first_of_high_[(e.key >> 32) + 1];
+    for (std::size_t h = 0; h < highs; ++h) saved.first_of_high_[h + 1] += saved.first_of_high_[h];
+  }
   return saved;
 }
 
@@ -71,9 +77,12 @@ void SavedHistory::restore(ContactList& contacts, const ParticleArrays& particle
 }
 
 const SavedHistory::Entry* SavedHistory::find(std::uint64_t k) const {
-  auto it = std::lower_bound(entries_.begin(), entries_.end(), k,
-                             [](const Entry& e, std::uint64_t value) { return e.key < value; });
-  return it != entries_.end() && it->key == k ? &*it : nullptr;
+  const std::uint64_t high = k >> 32;
+  if (high + 1 >= first_of_high_.size()) return nullptr;
+  for (std::uint32_t e = first_of_high_[high]; e < first_of_high_[high + 1]; ++e) {
+    if (entries_[e].key == k) return &entries_[e];
+  }
+  return nullptr;
 }
 
 }  // namespace sandpile

@@ -32,7 +32,11 @@ class SavedHistory {
   static SavedHistory of(const ContactList& contacts, const ParticleArrays& particles, bool pairs);
   void restore(ContactList& contacts, const ParticleArrays& particles, bool pairs) const;
   const Entry* find(std::uint64_t key) const;
-  std::vector<Entry> entries_;
+  std::vector<Entry> entries_;  // sorted by key
+  // The entries whose key's high word (the lower particle id) is h are
+  // entries_[first_of_high_[h] .. first_of_high_[h + 1]): a handful, scanned in place of a
+  // binary search over all of them (the lookup runs for every candidate at every rebuild).
+  std::vector<std::uint32_t> first_of_high_;
 };
 
 }  // namespace sandpile
