@@ -53,7 +53,7 @@ void expect_batch_matches_law() {
       ContactParameters::from(material, ContactCoefficients{kTangential ? 0.4 : 0.0, kRolling ? 5e-5 : 0.0,
                                                             kDamping ? 0.4 : 0.0});
   const double time_step = 4.6e-5;
-  const int count = 1000;  // several full batches and a padded last one
+  const int count = 1003;  // several full batches and a padded last one (1003 = 15 x 64 + 43)
   RandomPairs pairs = random_pairs(count, 7);
   const ParticleArrays& p = pairs.particles;
 

@@ -22,6 +22,10 @@ TEST(TomlAsciiGuard, PassesNonAsciiInStringsAndComments) {
       "m = \"\"\"\n\u00e9 \\n \u00e9\"\"\"\n",
       "m = '''\\\n\u00e9'''\n",
       "[[runs]]\nnote = \"\u0416\"\n",
+      "a = [\r\n  \"\u00e9\",\r\n]\r\n",                       // CRLF line ends
+      "\xEF\xBB\xBFname = \"\u00e9\"\n",                         // a byte-order mark
+      "t = 1979-05-27 07:32:00\nname = \"\u00e9\"\n",             // a date-time with a space
+      "t = [1979-05-27, 1979-05-28]\nname = \"\u00e9\"\n",
   };
   for (const char* text : accepted) EXPECT_FALSE(unreadable_non_ascii(text).has_value()) << text;
 }
@@ -40,6 +44,11 @@ TEST(TomlAsciiGuard, RefusesEachPlaceTomlPlusPlusClassifiesOne) {
       {"x = \"\"\"a\\\n\n  \u00e9\"\"\"\n", 3},      // first after a line-ending backslash
       {"a = [\n 1,\n 2 \u00e9\n]\n", 3},
       {"[t]\u00e9\n", 1},
+      // After a date, a space and a digit, toml++ reads on past the next character unseen.
+      {"x = 1979-05-27 0#\u00e9\n", 1},
+      {"x = 1979-05-27 07=\"\u00e9\"\n", 1},
+      {"x = 1_979-05-27 0,\"\u00e9\"\n", 1},
+      {"x = 1979-05-27 0\n\"\u00e9\" = 1\n", 2},
   };
   for (const Case& c : refused) {
     const auto found = unreadable_non_ascii(c.text);

@@ -1,7 +1,7 @@
 // The batched wall law (sim/physics/wall_batch.hpp) against the one-contact law it mirrors
 // (sim/physics/contact/contact_law.hpp, itself tested against theory): on random spheres near a
-// plane and a plate (face, edge and corner contacts, grazing and deep, sticking and sliding, with
-// and without history) and for every combination of effects, the two give the same forces,
+// plane and a plate (face, edge and corner contacts, grazing and deep, behind the plane and with
+// the centre on the plate, sticking and sliding, with and without history) and for every combination of effects, the two give the same forces,
 // torques and history to the bit.
 #include <gtest/gtest.h>
 
@@ -39,7 +39,7 @@ void expect_batch_matches_law() {
   ParticleArrays p;
   std::vector<WallCase> cases;
   std::vector<Vec3> history;
-  const int count = 1000;  // several full batches and a padded last one
+  const int count = 1003;  // several full batches and a padded last one (1003 = 15 x 64 + 43)
   for (int k = 0; cases.size() < std::size_t(count); ++k) {
     const double r = 0.003 + 0.004 * fraction(rng);
     const Wall& wall = walls[k % 2];
@@ -48,12 +48,14 @@ void expect_batch_matches_law() {
                            ? Vec3(Vec3(unit(rng), unit(rng), 0.0) * 0.05)
                            : Vec3(wall.point + (1.2 * fraction(rng) - 0.1) * wall.edge_a +
                                  (1.2 * fraction(rng) - 0.1) * wall.edge_b);
-    const double height = r * (1.0 - (0.2 * fraction(rng) - 0.02) * (k % 13 == 0 ? 1e-10 : 1.0));
+    double height = r * (1.0 - (0.2 * fraction(rng) - 0.02) * (k % 13 == 0 ? 1e-10 : 1.0));
+    if (k % 31 == 0) height = -0.3 * r;  // behind the plane (overlap > R), or under the plate
+    if (k % 37 == 0) height = 0.0;       // the centre on the wall: the plate's normal fallback
     Vec3 centre = along + height * wall.normal;
     if (wall.shape == WallShape::plane) centre += (wall.point - along).dot(wall.normal) * wall.normal;
     const auto touch = closest_point(wall, centre);
     if (!touch || r - touch->distance <= 0.0) continue;
-    auto random_vector = [&](double scale) { return Vec3(unit(rng), unit(rng), unit(rng)) * scale; };
+    auto random_vector = [&](double scale) -> Vec3 { return Vec3(unit(rng), unit(rng), unit(rng)) * scale; };
     p.add(std::uint32_t(cases.size()), centre, random_vector(k % 5 == 0 ? 5.0 : 0.5), random_vector(100.0), r, 2500.0);
     cases.push_back({std::uint32_t(cases.size()), touch->normal, r - touch->distance});
     const double scale = (k % 3 == 0) ? 0.0 : (k % 3 == 1 ? 1e-7 : 1e-3);  // none, sticking, sliding

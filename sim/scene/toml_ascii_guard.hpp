@@ -3,9 +3,10 @@
 // __builtin_unreachable for most non-ASCII code points (undefined behaviour, found by tests/fuzz).
 // It asks that question of every character outside strings and comments; of every character of
 // a bare value as it scans ahead for the value's end (quotes included: in `x = 1"é"` the quote
-// opens no string); of the character after a backslash in a multi-line basic string; and of the
+// opens no string, and a date followed by " 0" is read on past whatever comes next); of the character after a backslash in a multi-line basic string; and of the
 // first one after a line-ending backslash. Every TOML text we read passes this check first, so
 // toml++ never sees a non-ASCII character in one of those places.
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -39,9 +40,20 @@ inline std::optional<UnreadableNonAscii> unreadable_non_ascii(std::string_view t
     if (!brackets.empty()) brackets.pop_back();
     in_key = false;
   };
+  std::size_t word_start = 0;    // where that value began
+  // toml++'s test for a date that may go on with " HH:MM": 10 characters but underscores, with
+  // '-' as the 5th and 8th.
+  const auto looks_like_date = [](std::string_view word) {
+    std::string kept;
+    for (char c : word) {
+      if (c != '_') kept += c;
+    }
+    return kept.size() == 10 && kept[4] == '-' && kept[7] == '-';
+  };
   std::size_t line = 1;
   enum class State { code, comment, basic, literal, multi_basic, multi_literal } state = State::code;
-  for (std::size_t k = 0; k < text.size(); ++k) {
+  // toml++ skips a UTF-8 byte-order mark at the start.
+  for (std::size_t k = text.starts_with("\xEF\xBB\xBF") ? 3 : 0; k < text.size(); ++k) {
     const char c = text[k];
     const std::string_view rest = text.substr(k);
     if (c == '\n') ++line;
@@ -54,8 +66,20 @@ inline std::optional<UnreadableNonAscii> unreadable_non_ascii(std::string_view t
           last = c;
           break;
         }
+        if (in_value_word && c == ' ' && k + 1 < text.size() && text[k + 1] >= '0' && text[k + 1] <= '9' &&
+            looks_like_date(text.substr(word_start, k - word_start))) {
+          // A date, a space and a digit: toml++ reads on for a time of day, taking the character
+          // after the digit unseen, whatever it is, and scanning from there to the word's end.
+          if (k + 2 < text.size()) {
+            if (is_high(text[k + 2])) return UnreadableNonAscii{line, "in a date-time"};
+            if (text[k + 2] == '\n') ++line;
+          }
+          k = std::min(k + 2, text.size() - 1);
+          last = text[k];
+          break;
+        }
         in_value_word = false;
-        if (c == ' ' || c == '\t') break;
+        if (c == ' ' || c == '\t' || c == '\r') break;
         const bool opens_string = (c == '"' || c == '\'') &&
                                   (in_key ? (last == '\n' || last == '[' || last == '{' || last == ',' || last == '.')
                                           : (last == '=' || last == '[' || last == ','));
@@ -83,7 +107,7 @@ inline std::optional<UnreadableNonAscii> unreadable_non_ascii(std::string_view t
           in_key = true;
         } else if (c == ']' || c == '}') after_close();
         else if (c == ',') in_key = inner() == Bracket::inline_table;
-        else if (!in_key && (last == '=' || last == '[' || last == ',')) in_value_word = true;
+        else if (!in_key && (last == '=' || last == '[' || last == ',')) in_value_word = true, word_start = k;
         last = c;
         break;
       }
