@@ -4,10 +4,22 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/physics/contact/contact_parameters.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/simulation.hpp"
 
 namespace sandpile::testing {
+
+// The paper's base material (2500 kg/m^3, E = 2.16e6 Pa, nu = 0.3) with the given coefficients,
+// each effect on only where its switch is: the batched laws' tests compare with these.
+inline ContactParameters base_contact_parameters(bool damping, bool tangential, bool rolling) {
+  Material material;
+  material.density = 2500.0;
+  material.youngs_modulus = 2.16e6;
+  material.poisson_ratio = 0.3;
+  return ContactParameters::from(material, ContactCoefficients{tangential ? 0.4 : 0.0, rolling ? 5e-5 : 0.0,
+                                                               damping ? 0.4 : 0.0});
+}
 
 inline Scene bare_scene() {
   Scene s;

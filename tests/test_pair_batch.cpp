@@ -8,6 +8,7 @@
 
 #include "sim/physics/contact/contact_law.hpp"
 #include "sim/physics/pair_batch.hpp"
+#include "scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {
@@ -45,13 +46,7 @@ RandomPairs random_pairs(int count, std::uint32_t seed) {
 
 template <bool kDamping, bool kTangential, bool kRolling>
 void expect_batch_matches_law() {
-  Material material;
-  material.density = 2500.0;
-  material.youngs_modulus = 2.16e6;
-  material.poisson_ratio = 0.3;
-  const ContactParameters params =
-      ContactParameters::from(material, ContactCoefficients{kTangential ? 0.4 : 0.0, kRolling ? 5e-5 : 0.0,
-                                                            kDamping ? 0.4 : 0.0});
+  const ContactParameters params = testing::base_contact_parameters(kDamping, kTangential, kRolling);
   const double time_step = 4.6e-5;
   const int count = 1003;  // several full batches and a padded last one (1003 = 15 x 64 + 43)
   RandomPairs pairs = random_pairs(count, 7);

@@ -10,6 +10,7 @@
 #include "sim/physics/contact/contact_law.hpp"
 #include "sim/physics/wall.hpp"
 #include "sim/physics/wall_batch.hpp"
+#include "scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {
@@ -22,13 +23,7 @@ struct WallCase {
 
 template <bool kDamping, bool kTangential, bool kRolling>
 void expect_batch_matches_law() {
-  Material material;
-  material.density = 2500.0;
-  material.youngs_modulus = 2.16e6;
-  material.poisson_ratio = 0.3;
-  const ContactParameters params =
-      ContactParameters::from(material, ContactCoefficients{kTangential ? 0.4 : 0.0, kRolling ? 5e-5 : 0.0,
-                                                            kDamping ? 0.4 : 0.0});
+  const ContactParameters params = testing::base_contact_parameters(kDamping, kTangential, kRolling);
   const double time_step = 4.6e-5;
   const std::vector<Wall> walls = {
       Wall::plane("floor", Vec3(0.0, 0.0, 0.0), Vec3(0.3, -0.2, 1.0)),

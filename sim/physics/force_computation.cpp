@@ -55,6 +55,14 @@ void evaluate_one(const ContactParameters& params, const ParticleArrays& p, Cont
   store(pairs, c, Law::evaluate(params, k, time_step, history), normal, overlap);
 }
 
+// Evaluates a full (or the last) batch of contacts, writes the results back and empties it.
+template <bool kDamping, bool kTangential, bool kRolling, class Batch>
+void flush(Batch& batch, const ContactParameters& params, double time_step, ContactList& contacts) {
+  batch.template evaluate<kDamping, kTangential, kRolling>(params, time_step);
+  batch.store(contacts, kTangential);
+  batch.count = 0;
+}
+
 // Called inside a parallel region: the contacts are shared out over its team (or run serially
 // outside one). Distant candidates are settled here, without a square root and, when they were apart at the
 // last step too, without a store. The near ones go through PairBatch in groups (the paper's
@@ -81,16 +89,9 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
         continue;
       }
       batch.add(std::uint32_t(c), i, j, p, delta, kTangential ? &pairs.tangential_displacement[c] : nullptr);
-      if (batch.full()) {
-        batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
-        batch.store(pairs, kTangential);
-        batch.count = 0;
-      }
+      if (batch.full()) flush<kDamping, kTangential, kRolling>(batch, params, time_step, pairs);
     }
-    if (batch.count > 0) {
-      batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
-      batch.store(pairs, kTangential);
-    }
+    if (batch.count > 0) flush<kDamping, kTangential, kRolling>(batch, params, time_step, pairs);
   }
 }
 
@@ -122,16 +123,9 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
         continue;
       }
       batch.add(std::uint32_t(c), i, p, normal, overlap, history);
-      if (batch.full()) {
-        batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
-        batch.store(contacts, kTangential);
-        batch.count = 0;
-      }
+      if (batch.full()) flush<kDamping, kTangential, kRolling>(batch, params, time_step, contacts);
     }
-    if (batch.count > 0) {
-      batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
-      batch.store(contacts, kTangential);
-    }
+    if (batch.count > 0) flush<kDamping, kTangential, kRolling>(batch, params, time_step, contacts);
   }
 }
 
