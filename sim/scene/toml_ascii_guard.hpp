@@ -34,7 +34,7 @@ inline std::optional<UnreadableNonAscii> unreadable_non_ascii(std::string_view t
   std::string brackets;         // open [ and {, innermost last, as Bracket values
   bool in_key = true;           // reading a key (or a table header), not a value
   bool in_value_word = false;   // inside a bare value (number, date, true...), scanned to its end
-  char last = '\n';             // the last character of code that is not a space or tab
+  char last = '\n';             // the last character of code that is not a space, tab or CR
   const auto inner = [&]() { return brackets.empty() ? Bracket::header : Bracket(brackets.back()); };
   const auto after_close = [&]() {  // after ] or }: a value inside an array or inline table, or a header's end
     if (!brackets.empty()) brackets.pop_back();
