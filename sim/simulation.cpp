@@ -5,7 +5,6 @@
 #include "sim/physics/contact_history.hpp"
 #include "sim/physics/integrator.hpp"
 #include "sim/physics/neighbor_search.hpp"
-#include "sim/physics/parallel.hpp"
 
 namespace sandpile {
 namespace {
@@ -42,7 +41,7 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
   update_edge_cover(walls_, time_);
   active_walls_ = std::count_if(walls_.begin(), walls_.end(),
                                 [&](const Wall& w) { return is_active(w, time_); });
-  compute_forces();  // Verlet's first kick needs the forces at t = 0
+  compute_forces(false);  // Verlet's first kick needs the forces at t = 0 (a first rebuild is requested)
 }
 
 void Simulation::request_rebuild() { rebuild_requested_ = true; }
@@ -54,8 +53,7 @@ void Simulation::advance() {
   time_ += time_step_;
   ++step_;
   remove_expired_walls();
-  if (rebuild_requested_ || moved) rebuild();
-  forces_.compute(particles_, pairs_, wall_contacts_, walls_, time_step_);
+  compute_forces(moved);
   kick(particles_, half, rolling_friction_);
 }
 
@@ -68,19 +66,8 @@ void Simulation::remove_expired_walls() {
   rebuild_requested_ = true;  // a removed wall is never visited again
 }
 
-bool Simulation::moved_half_skin() const {
-  const double limit = half_skin_squared();
-  const std::int64_t n = std::int64_t(particles_.size());
-  bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t i = 0; i < n; ++i) {
-    moved = moved || (particles_.position[i] - positions_at_rebuild_[i]).squaredNorm() > limit;
-  }
-  return moved;
-}
-
-void Simulation::compute_forces() {
-  if (rebuild_requested_ || moved_half_skin()) rebuild();
+void Simulation::compute_forces(bool moved_half_skin) {
+  if (rebuild_requested_ || moved_half_skin) rebuild();
   forces_.compute(particles_, pairs_, wall_contacts_, walls_, time_step_);
 }
 

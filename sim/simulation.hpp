@@ -59,8 +59,9 @@ class Simulation {
 
  private:
   void rebuild();
-  void compute_forces();
-  bool moved_half_skin() const;
+  // Rebuilds the neighbour lists when asked to or when some particle has moved half the skin
+  // since the last rebuild, then computes the forces.
+  void compute_forces(bool moved_half_skin);
   double half_skin_squared() const { return 0.25 * skin_ * skin_; }  // (skin / 2)^2: the rebuild trigger
   void remove_expired_walls();
 
