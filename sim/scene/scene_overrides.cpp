@@ -71,13 +71,10 @@ std::string did_you_mean(const std::string& pattern) {
 // The value text to write: the user's text when it is a TOML value, a quoted string for a bare
 // word (so --set run.time_step=auto works), an error otherwise.
 std::string value_text(const SceneOverride& o) {
-  const std::string assignment = "v = " + o.value;
-  if (!unreadable_non_ascii(assignment)) {  // toml++ must not see what it cannot classify
-    try {
-      (void)toml::parse(assignment);
-      return o.value;
-    } catch (const toml::parse_error&) {
-    }
+  try {
+    (void)parse_toml("v = " + o.value, "--set");  // guarded like every TOML text we read
+    return o.value;
+  } catch (const SceneError&) {
   }
   const bool bare_word = !o.value.empty() && std::all_of(o.value.begin(), o.value.end(), [](unsigned char c) {
     return std::isalnum(c) || c == '_' || c == '-' || c == '.';
