@@ -3,6 +3,7 @@
 // off unless a test turns it on, no walls, no gravity.
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "sim/physics/contact/contact_parameters.hpp"
 #include "sim/scene/scene.hpp"
@@ -19,6 +20,22 @@ inline ContactParameters base_contact_parameters(bool damping, bool tangential, 
   material.poisson_ratio = 0.3;
   return ContactParameters::from(material, ContactCoefficients{tangential ? 0.4 : 0.0, rolling ? 5e-5 : 0.0,
                                                                damping ? 0.4 : 0.0});
+}
+
+// Calls check(damping, tangential, rolling) for all 8 combinations of the three effects, each as
+// a std::bool_constant so the check can pass it on as a template argument.
+template <class Check>
+void for_every_effect_combination(Check&& check) {
+  const auto with = [&](auto damping) {
+    const auto and_tangential = [&](auto tangential) {
+      check(damping, tangential, std::false_type{});
+      check(damping, tangential, std::true_type{});
+    };
+    and_tangential(std::false_type{});
+    and_tangential(std::true_type{});
+  };
+  with(std::false_type{});
+  with(std::true_type{});
 }
 
 inline Scene bare_scene() {

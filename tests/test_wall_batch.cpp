@@ -100,14 +100,9 @@ void expect_batch_matches_law() {
 }
 
 TEST(WallBatch, MatchesTheOneContactLawBitForBit) {
-  expect_batch_matches_law<false, false, false>();
-  expect_batch_matches_law<false, false, true>();
-  expect_batch_matches_law<false, true, false>();
-  expect_batch_matches_law<false, true, true>();
-  expect_batch_matches_law<true, false, false>();
-  expect_batch_matches_law<true, false, true>();
-  expect_batch_matches_law<true, true, false>();
-  expect_batch_matches_law<true, true, true>();
+  testing::for_every_effect_combination([](auto damping, auto tangential, auto rolling) {
+    expect_batch_matches_law<damping(), tangential(), rolling()>();
+  });
 }
 
 }  // namespace
