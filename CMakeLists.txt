@@ -13,19 +13,32 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # No fused multiply-adds: every operation rounds as written, so results are the same to the bit
 # whatever the vector width (and the batched contact law matches the one-contact law exactly).
 add_compile_options(-ffp-contract=off)
-# AVX2 (x86-64-v3) doubles the width of the batched contact loop (x1.3-1.5 on the settled bed);
-# used when the build machine has it, since the binary is meant to run where it was built.
+# Wider vectors for the batched contact loop, chosen for the build machine, since the binary is
+# meant to run where it was built: AVX2 (x86-64-v3) gives x1.3-1.5 on the settled bed over SSE2,
+# and AVX-512 at 512 bits (x86-64-v4) a further x1.17 on one thread, x1.14 on two
+# (docs/PERFORMANCE.md, "Optimisations tried"). Without fused multiply-adds every width gives the
+# same bits.
 option(SANDPILE_AVX2 "build for x86-64-v3 (AVX2, FMA) when the build machine supports it" ON)
-if(SANDPILE_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+option(SANDPILE_AVX512 "build for x86-64-v4 (AVX-512, 512-bit vectors) when the build machine supports it" ON)
+function(sandpile_cpu_runs flags features result)
   include(CheckCXXSourceRuns)
-  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
-  check_cxx_source_runs([[
-    int main() {
-      __builtin_cpu_init();
-      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 0 : 1;
-    }]] SANDPILE_HAS_AVX2)
-  unset(CMAKE_REQUIRED_FLAGS)
-  if(SANDPILE_HAS_AVX2)
+  set(checks "")
+  foreach(feature IN LISTS features)
+    string(APPEND checks " && __builtin_cpu_supports(\"${feature}\")")
+  endforeach()
+  set(CMAKE_REQUIRED_FLAGS "${flags}")
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return (1${checks}) ? 0 : 1; }" ${result})
+endfunction()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(SANDPILE_AVX512)
+    sandpile_cpu_runs("-march=x86-64-v4" "avx512f;avx512dq;avx512bw;avx512vl;avx2;fma" SANDPILE_HAS_AVX512)
+  endif()
+  if(SANDPILE_AVX2)
+    sandpile_cpu_runs("-march=x86-64-v3" "avx2;fma" SANDPILE_HAS_AVX2)
+  endif()
+  if(SANDPILE_AVX512 AND SANDPILE_HAS_AVX512)
+    add_compile_options(-march=x86-64-v4 -mprefer-vector-width=512)
+  elseif(SANDPILE_AVX2 AND SANDPILE_HAS_AVX2)
     add_compile_options(-march=x86-64-v3)
   endif()
 endif()
