@@ -53,8 +53,8 @@ void Simulation::advance() {
   time_ += time_step_;
   ++step_;
   remove_expired_walls();
-  compute_forces(moved);
-  kick(particles_, half, rolling_friction_);
+  const ForceComputation::Kick second_half{half, rolling_friction_};
+  compute_forces(moved, &second_half);
 }
 
 void Simulation::remove_expired_walls() {
@@ -66,9 +66,9 @@ void Simulation::remove_expired_walls() {
   rebuild_requested_ = true;  // a removed wall is never visited again
 }
 
-void Simulation::compute_forces(bool moved_half_skin) {
+void Simulation::compute_forces(bool moved_half_skin, const ForceComputation::Kick* then_kick) {
   if (rebuild_requested_ || moved_half_skin) rebuild();
-  forces_.compute(particles_, pairs_, wall_contacts_, walls_, time_step_);
+  forces_.compute(particles_, pairs_, wall_contacts_, walls_, time_step_, then_kick);
 }
 
 void Simulation::rebuild() {

@@ -60,8 +60,8 @@ class Simulation {
  private:
   void rebuild();
   // Rebuilds the neighbour lists when asked to or when some particle has moved half the skin
-  // since the last rebuild, then computes the forces.
-  void compute_forces(bool moved_half_skin);
+  // since the last rebuild, then computes the forces (and, given one, the kick that follows them).
+  void compute_forces(bool moved_half_skin, const ForceComputation::Kick* then_kick = nullptr);
   double half_skin_squared() const { return 0.25 * skin_ * skin_; }  // (skin / 2)^2: the rebuild trigger
   void remove_expired_walls();
 

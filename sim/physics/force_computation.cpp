@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include "sim/physics/contact/contact_law.hpp"
+#include "sim/physics/integrator.hpp"
 #include "sim/physics/pair_batch.hpp"
 #include "sim/physics/parallel.hpp"
 #include "sim/physics/rolling_springs.hpp"
@@ -166,12 +167,64 @@ ForceComputation::ForceComputation(const Effects& effects,
       pair_rolling_springs_(effects.particle_particle.epsd_rolling),
       wall_rolling_springs_(effects.particle_wall.epsd_rolling) {}
 
+namespace {
+
+// Sums particle i's contact forces and moments (its own slots, in a fixed order) with gravity.
+inline void gather_one(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts,
+                       const Vec3& gravity, std::int64_t i) {
+  Vec3 force = p.mass[i] * gravity;
+  Vec3 moment = Vec3::Zero();  // sum of n x F_t; times R_i it is the torque
+  double rolling = 0.0;
+  for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) {
+    force += pairs.normal_force[c] + pairs.tangential_force[c];
+    moment += pairs.tangential_moment[c];
+    rolling += pairs.rolling_resistance[c];
+  }
+  // As body j of a pair: the force is opposite, and the torque R_j n x F_t has the same sign.
+  for (std::uint32_t e = pairs.by_other[i]; e < pairs.by_other[i + 1]; ++e) {
+    const std::uint32_t c = pairs.by_other_entries[e];
+    force -= pairs.normal_force[c] + pairs.tangential_force[c];
+    moment += pairs.tangential_moment[c];
+    rolling += pairs.rolling_resistance[c];
+  }
+  for (std::uint32_t c = wall_contacts.by_particle[i]; c < wall_contacts.by_particle[i + 1]; ++c) {
+    force += wall_contacts.normal_force[c] + wall_contacts.tangential_force[c];
+    moment += wall_contacts.tangential_moment[c];
+    rolling += wall_contacts.rolling_resistance[c];
+  }
+  p.force[i] = force;
+  p.torque[i] = p.radius[i] * moment;
+  p.rolling_resistance[i] = rolling;
+}
+
+}  // namespace
+
 void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
-                               const std::vector<Wall>& walls, double time_step) const {
-  // Both kernels in one thread team: each shares out its contacts (omp for ... nowait) and
-  // writes only its own list, so a thread goes on to the walls without waiting at a barrier.
+                               const std::vector<Wall>& walls, double time_step, const Kick* then_kick) const {
+  const std::int64_t n = std::int64_t(p.size());
   const int threads =
-      std::int64_t(pairs.size() + wall_contacts.size()) >= kMinParallelLoop ? omp_get_max_threads() : 1;
+      std::int64_t(pairs.size() + wall_contacts.size()) >= kMinParallelLoop || n >= kMinParallelLoop
+          ? omp_get_max_threads()
+          : 1;
+  if (!pair_rolling_springs_ && !wall_rolling_springs_) {
+    // One thread team for the whole of it. Each kernel shares out its contacts (omp for ...
+    // nowait) and writes only its own list, so a thread goes on to the walls without waiting;
+    // the one barrier is before the gather, which reads every contact of its particles.
+#pragma omp parallel num_threads(threads)
+    {
+      pair_kernel_(particle_particle_, p, pairs, time_step);
+      wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+#pragma omp barrier
+#pragma omp for schedule(static) nowait
+      for (std::int64_t i = 0; i < n; ++i) {
+        gather_one(p, pairs, wall_contacts, gravity_, i);
+        if (then_kick) kick_one(p, i, then_kick->half_step, then_kick->rolling_friction);
+      }
+    }
+    return;
+  }
+  // The EPSD rolling springs: their pass needs every contact's new normal force, and their
+  // torques join each particle's after its gather.
 #pragma omp parallel num_threads(threads)
   {
     pair_kernel_(particle_particle_, p, pairs, time_step);
@@ -179,35 +232,10 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
   }
   if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);
   if (wall_rolling_springs_) advance_wall_rolling_springs(particle_wall_, p, wall_contacts, walls, time_step);
-
-  const std::int64_t n = std::int64_t(p.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t i = 0; i < n; ++i) {
-    Vec3 force = p.mass[i] * gravity_;
-    Vec3 moment = Vec3::Zero();  // sum of n x F_t; times R_i it is the torque
-    double rolling = 0.0;
-    for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) {
-      force += pairs.normal_force[c] + pairs.tangential_force[c];
-      moment += pairs.tangential_moment[c];
-      rolling += pairs.rolling_resistance[c];
-    }
-    // As body j of a pair: the force is opposite, and the torque R_j n x F_t has the same sign.
-    for (std::uint32_t e = pairs.by_other[i]; e < pairs.by_other[i + 1]; ++e) {
-      const std::uint32_t c = pairs.by_other_entries[e];
-      force -= pairs.normal_force[c] + pairs.tangential_force[c];
-      moment += pairs.tangential_moment[c];
-      rolling += pairs.rolling_resistance[c];
-    }
-    for (std::uint32_t c = wall_contacts.by_particle[i]; c < wall_contacts.by_particle[i + 1]; ++c) {
-      force += wall_contacts.normal_force[c] + wall_contacts.tangential_force[c];
-      moment += wall_contacts.tangential_moment[c];
-      rolling += wall_contacts.rolling_resistance[c];
-    }
-    p.force[i] = force;
-    p.torque[i] = p.radius[i] * moment;
-    p.rolling_resistance[i] = rolling;
-  }
-  if (pair_rolling_springs_ || wall_rolling_springs_) add_rolling_spring_torques(p, pairs, wall_contacts);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::int64_t i = 0; i < n; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
+  add_rolling_spring_torques(p, pairs, wall_contacts);
+  if (then_kick) kick(p, then_kick->half_step, then_kick->rolling_friction);
 }
 
 }  // namespace sandpile

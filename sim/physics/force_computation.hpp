@@ -16,8 +16,16 @@ class ForceComputation {
  public:
   ForceComputation(const Effects& effects, const ContactParameters& particle_particle,
                    const ContactParameters& particle_wall, const Vec3& gravity);
+  // The half-step kick that follows the forces in velocity Verlet (integrator.hpp).
+  struct Kick {
+    double half_step;
+    bool rolling_friction;
+  };
+  // The forces, then (given `then_kick`) the kick, which each particle takes in the gather's
+  // pass, right after its forces are summed: the contact kernels and the gather share one
+  // thread team, as one team costs a few microseconds to wake (docs/PERFORMANCE.md).
   void compute(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
-               const std::vector<Wall>& walls, double time_step) const;
+               const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr) const;
 
   using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double);
   using WallKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&,

@@ -2,21 +2,9 @@
 
 #include <cstdint>
 
-#include "sim/physics/contact/rolling_friction.hpp"
 #include "sim/physics/parallel.hpp"
 
 namespace sandpile {
-namespace {
-
-inline void kick_one(ParticleArrays& p, std::int64_t i, double half_step, bool rolling_friction) {
-  p.velocity[i] += (half_step / p.mass[i]) * p.force[i];
-  p.angular_velocity[i] += (half_step / p.inertia[i]) * p.torque[i];
-  if (rolling_friction) {
-    rolling_friction::reduce_spin(p.angular_velocity[i], half_step * p.rolling_resistance[i] / p.inertia[i]);
-  }
-}
-
-}  // namespace
 
 void kick(ParticleArrays& p, double half_step, bool rolling_friction) {
   const std::int64_t n = std::int64_t(p.size());

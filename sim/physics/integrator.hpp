@@ -2,11 +2,22 @@
 // Velocity Verlet for translation and rotation, as LAMMPS/LIGGGHTS nve/sphere:
 //   kick (half step), drift (full step), forces, kick (half step).
 // Rolling friction enters each kick as a decrement of |w| that cannot pass zero.
+#include <cstdint>
 #include <vector>
 
+#include "sim/physics/contact/rolling_friction.hpp"
 #include "sim/physics/particles.hpp"
 
 namespace sandpile {
+
+// The half-step kick of one particle from its force, torque and rolling resistance.
+inline void kick_one(ParticleArrays& p, std::int64_t i, double half_step, bool rolling_friction) {
+  p.velocity[i] += (half_step / p.mass[i]) * p.force[i];
+  p.angular_velocity[i] += (half_step / p.inertia[i]) * p.torque[i];
+  if (rolling_friction) {
+    rolling_friction::reduce_spin(p.angular_velocity[i], half_step * p.rolling_resistance[i] / p.inertia[i]);
+  }
+}
 
 void kick(ParticleArrays& particles, double half_step, bool rolling_friction);
 
