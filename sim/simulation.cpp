@@ -39,8 +39,7 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
   initial_count_ = particles_.size();
   link_coplanar_rectangles(walls_);
   update_edge_cover(walls_, time_);
-  active_walls_ = std::count_if(walls_.begin(), walls_.end(),
-                                [&](const Wall& w) { return is_active(w, time_); });
+  active_walls_ = active_wall_count(time_);
   compute_forces(false);  // Verlet's first kick needs the forces at t = 0 (a first rebuild is requested)
 }
 
@@ -48,18 +47,35 @@ void Simulation::request_rebuild() { rebuild_requested_ = true; }
 
 void Simulation::advance() {
   const double half = 0.5 * time_step_;
-  const bool moved = kick_drift_and_test(particles_, half, time_step_, rolling_friction_, positions_at_rebuild_,
-                                         half_skin_squared());
+  const ForceComputation::Kick second_half{half, rolling_friction_};
+  // A step that keeps its neighbour lists runs in one thread team: kick, drift and the rebuild
+  // test, then (every thread having the test's answer) the forces and the second kick. A step
+  // that rebuilds (a sphere moved half the skin, a wall goes, or a rebuild was asked for) leaves
+  // the team after the test: the rebuild runs its own teams.
+  const bool lists_go = rebuild_requested_ || !forces_.fits_in_team() ||
+                        active_wall_count(time_ + time_step_) != active_walls_;
+  bool moved = false;
+#pragma omp parallel num_threads(ForceComputation::team_size(particles_, pairs_, wall_contacts_))
+  {
+    const bool moved_here = kick_drift_and_test_in_team(particles_, half, time_step_, rolling_friction_,
+                                                        positions_at_rebuild_, half_skin_squared(), moved);
+    if (!moved_here && !lists_go) {
+      forces_.compute_in_team(particles_, pairs_, wall_contacts_, walls_, time_step_, &second_half);
+    }
+  }
   time_ += time_step_;
   ++step_;
+  if (!moved && !lists_go) return;
   remove_expired_walls();
-  const ForceComputation::Kick second_half{half, rolling_friction_};
   compute_forces(moved, &second_half);
 }
 
+std::size_t Simulation::active_wall_count(double time) const {
+  return std::count_if(walls_.begin(), walls_.end(), [&](const Wall& w) { return is_active(w, time); });
+}
+
 void Simulation::remove_expired_walls() {
-  const std::size_t active = std::count_if(walls_.begin(), walls_.end(),
-                                           [&](const Wall& w) { return is_active(w, time_); });
+  const std::size_t active = active_wall_count(time_);
   if (active == active_walls_) return;
   active_walls_ = active;
   update_edge_cover(walls_, time_);

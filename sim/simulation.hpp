@@ -64,6 +64,7 @@ class Simulation {
   void compute_forces(bool moved_half_skin, const ForceComputation::Kick* then_kick = nullptr);
   double half_skin_squared() const { return 0.25 * skin_ * skin_; }  // (skin / 2)^2: the rebuild trigger
   void remove_expired_walls();
+  std::size_t active_wall_count(double time) const;
 
   Scene scene_;  // a copy: the run outlives whoever parsed it
   Effects effects_;

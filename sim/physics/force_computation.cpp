@@ -199,28 +199,34 @@ inline void gather_one(ParticleArrays& p, const ContactList& pairs, const Contac
 
 }  // namespace
 
+int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts) {
+  const bool enough = std::int64_t(p.size()) >= kMinParallelLoop ||
+                      std::int64_t(pairs.size() + wall_contacts.size()) >= kMinParallelLoop;
+  return enough ? omp_get_max_threads() : 1;
+}
+
+void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
+                                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick) const {
+  // Each kernel shares out its contacts (omp for ... nowait) and writes only its own list, so a
+  // thread goes on to the walls without waiting; the one barrier is before the gather, which
+  // reads every contact of its particles.
+  pair_kernel_(particle_particle_, p, pairs, time_step);
+  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+#pragma omp barrier
+  const std::int64_t n = std::int64_t(p.size());
+#pragma omp for schedule(static) nowait
+  for (std::int64_t i = 0; i < n; ++i) {
+    gather_one(p, pairs, wall_contacts, gravity_, i);
+    if (then_kick) kick_one(p, i, then_kick->half_step, then_kick->rolling_friction);
+  }
+}
+
 void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
                                const std::vector<Wall>& walls, double time_step, const Kick* then_kick) const {
-  const std::int64_t n = std::int64_t(p.size());
-  const int threads =
-      std::int64_t(pairs.size() + wall_contacts.size()) >= kMinParallelLoop || n >= kMinParallelLoop
-          ? omp_get_max_threads()
-          : 1;
-  if (!pair_rolling_springs_ && !wall_rolling_springs_) {
-    // One thread team for the whole of it. Each kernel shares out its contacts (omp for ...
-    // nowait) and writes only its own list, so a thread goes on to the walls without waiting;
-    // the one barrier is before the gather, which reads every contact of its particles.
+  const int threads = team_size(p, pairs, wall_contacts);
+  if (fits_in_team()) {
 #pragma omp parallel num_threads(threads)
-    {
-      pair_kernel_(particle_particle_, p, pairs, time_step);
-      wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
-#pragma omp barrier
-#pragma omp for schedule(static) nowait
-      for (std::int64_t i = 0; i < n; ++i) {
-        gather_one(p, pairs, wall_contacts, gravity_, i);
-        if (then_kick) kick_one(p, i, then_kick->half_step, then_kick->rolling_friction);
-      }
-    }
+    compute_in_team(p, pairs, wall_contacts, walls, time_step, then_kick);
     return;
   }
   // The EPSD rolling springs: their pass needs every contact's new normal force, and their
@@ -232,6 +238,7 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
   }
   if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);
   if (wall_rolling_springs_) advance_wall_rolling_springs(particle_wall_, p, wall_contacts, walls, time_step);
+  const std::int64_t n = std::int64_t(p.size());
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::int64_t i = 0; i < n; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
   add_rolling_spring_torques(p, pairs, wall_contacts);

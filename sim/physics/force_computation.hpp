@@ -26,6 +26,14 @@ class ForceComputation {
   // thread team, as one team costs a few microseconds to wake (docs/PERFORMANCE.md).
   void compute(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
                const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr) const;
+  // Whether compute_in_team() can do the whole of compute(): not under the EPSD rolling model,
+  // whose spring pass comes between the contacts and the gather.
+  bool fits_in_team() const { return !pair_rolling_springs_ && !wall_rolling_springs_; }
+  // compute() for every thread of an enclosing team (which shares out the work); needs fits_in_team().
+  void compute_in_team(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
+                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick) const;
+  // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
+  static int team_size(const ParticleArrays& particles, const ContactList& pairs, const ContactList& wall_contacts);
 
   using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double);
   using WallKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&,

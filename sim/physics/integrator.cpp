@@ -14,15 +14,31 @@ void kick(ParticleArrays& p, double half_step, bool rolling_friction) {
 
 bool kick_drift_and_test(ParticleArrays& p, double half_step, double time_step, bool rolling_friction,
                          const std::vector<Vec3>& reference, double squared_limit) {
+  bool any_moved = false;
+#pragma omp parallel if (std::int64_t(p.size()) >= kMinParallelLoop)
+  kick_drift_and_test_in_team(p, half_step, time_step, rolling_friction, reference, squared_limit, any_moved);
+  return any_moved;
+}
+
+bool kick_drift_and_test_in_team(ParticleArrays& p, double half_step, double time_step, bool rolling_friction,
+                                 const std::vector<Vec3>& reference, double squared_limit, bool& any_moved) {
   const std::int64_t n = std::int64_t(p.size());
   bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static) if (n >= kMinParallelLoop)
+#pragma omp for schedule(static) nowait
   for (std::int64_t i = 0; i < n; ++i) {
     kick_one(p, i, half_step, rolling_friction);
     p.position[i] += time_step * p.velocity[i];
     moved = moved || (p.position[i] - reference[i]).squaredNorm() > squared_limit;
   }
-  return moved;
+  if (moved) {
+#pragma omp atomic write
+    any_moved = true;
+  }
+#pragma omp barrier
+  bool answer;
+#pragma omp atomic read
+  answer = any_moved;
+  return answer;
 }
 
 }  // namespace sandpile

@@ -28,4 +28,10 @@ void kick(ParticleArrays& particles, double half_step, bool rolling_friction);
 bool kick_drift_and_test(ParticleArrays& particles, double half_step, double time_step, bool rolling_friction,
                          const std::vector<Vec3>& reference, double squared_limit);
 
+// The same, called by every thread of an enclosing team, which shares out the particles; each
+// thread gets the answer for all of them. `any_moved` is shared by the team and starts false.
+bool kick_drift_and_test_in_team(ParticleArrays& particles, double half_step, double time_step,
+                                 bool rolling_friction, const std::vector<Vec3>& reference, double squared_limit,
+                                 bool& any_moved);
+
 }  // namespace sandpile
