@@ -55,9 +55,12 @@ void Simulation::advance() {
   const bool lists_go = rebuild_requested_ || !forces_.fits_in_team() ||
                         active_wall_count(time_ + time_step_) != active_walls_;
   bool moved = false;
-#pragma omp parallel num_threads(ForceComputation::team_size(particles_, pairs_, wall_contacts_))
+  const int team = ForceComputation::team_size(particles_, pairs_, wall_contacts_);
+  forces_.rebalance(team);
+#pragma omp parallel num_threads(team)
   {
-    const bool moved_here = kick_drift_and_test_in_team(particles_, half, time_step_, rolling_friction_,
+    const RowShare mine = forces_.particle_share(particles_, pairs_, wall_contacts_);
+    const bool moved_here = kick_drift_and_test_in_team(particles_, mine, half, time_step_, rolling_friction_,
                                                         positions_at_rebuild_, half_skin_squared(), moved);
     if (!moved_here && !lists_go) {
       forces_.compute_in_team(particles_, pairs_, wall_contacts_, walls_, time_step_, &second_half);
@@ -102,6 +105,7 @@ void Simulation::rebuild() {
   const CellIndex cells = sort_by_cell(particles_, 2.0 * largest_radius + skin_, keep);
 
   find_pair_candidates(particles_, cells, skin_, pairs_);
+  count_touching(particles_, pairs_);
   pairs_.prepare(effects_.particle_particle);
   pairs_.index_by_particle(particles_.size());
   pairs_.index_by_other(particles_.size());

@@ -8,6 +8,7 @@ void ContactList::clear() {
   tangential_displacement.clear();
   rolling_spring.clear();
   rolling_twist.clear();
+  touching_before.clear();
 }
 
 void ContactList::prepare(const ContactEffects& effects) {

@@ -70,13 +70,18 @@ void flush(Batch& batch, const ContactParameters& params, double time_step, Cont
 // law), or one at a time through ContactLaw for the linear tangential spring.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void pair_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs,
-                 double time_step) {
+                 double time_step, const TeamBalance* balance) {
   using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const std::int64_t n = std::int64_t(pairs.size());
+  // Touching candidates weigh several distant ones (a distance test against the full law).
+  constexpr std::int64_t kTouchingWeight = 5;
+  const bool counted = pairs.touching_before.size() == pairs.size() + 1;
+  const RowShare share = share_by_work(n, [&](std::int64_t c) {
+    return counted ? c + kTouchingWeight * std::int64_t(pairs.touching_before[c]) : c;
+  }, balance);
   {
     PairBatch batch;
-#pragma omp for schedule(static) nowait
-    for (std::int64_t c = 0; c < n; ++c) {
+    for (std::int64_t c = share.begin; c < share.end; ++c) {
       const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
       const Vec3 delta = p.position[j] - p.position[i];
       if (surely_apart(delta.squaredNorm(), p.radius[i] + p.radius[j])) {
@@ -199,6 +204,19 @@ inline void gather_one(ParticleArrays& p, const ContactList& pairs, const Contac
 
 }  // namespace
 
+RowShare ForceComputation::particle_share(const ParticleArrays& p, const ContactList& pairs,
+                                          const ContactList& wall_contacts) const {
+  // A particle's gather reads each of its contacts once, and its kicks and sums weigh about two more.
+  constexpr std::int64_t kParticleWeight = 2;
+  const std::int64_t n = std::int64_t(p.size());
+  const bool indexed = pairs.by_particle.size() == p.size() + 1 && pairs.by_other.size() == p.size() + 1 &&
+                       wall_contacts.by_particle.size() == p.size() + 1;
+  return share_by_work(n, [&](std::int64_t i) {
+    return indexed ? kParticleWeight * i + pairs.by_particle[i] + pairs.by_other[i] + wall_contacts.by_particle[i]
+                   : i;
+  }, &balance_);
+}
+
 int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts) {
   const bool enough = std::int64_t(p.size()) >= kMinParallelLoop ||
                       std::int64_t(pairs.size() + wall_contacts.size()) >= kMinParallelLoop;
@@ -206,23 +224,28 @@ int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pair
 }
 
 void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
-                                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick) const {
+                                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
   // Each kernel shares out its contacts (omp for ... nowait) and writes only its own list, so a
   // thread goes on to the walls without waiting; the one barrier is before the gather, which
   // reads every contact of its particles.
-  pair_kernel_(particle_particle_, p, pairs, time_step);
+  const double started = omp_get_wtime();
+  pair_kernel_(particle_particle_, p, pairs, time_step, &balance_);
   wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+  const double kernels_done = omp_get_wtime();
 #pragma omp barrier
-  const std::int64_t n = std::int64_t(p.size());
-#pragma omp for schedule(static) nowait
-  for (std::int64_t i = 0; i < n; ++i) {
+  const double gather_started = omp_get_wtime();
+  const RowShare mine = particle_share(p, pairs, wall_contacts);
+  for (std::int64_t i = mine.begin; i < mine.end; ++i) {
     gather_one(p, pairs, wall_contacts, gravity_, i);
     if (then_kick) kick_one(p, i, then_kick->half_step, then_kick->rolling_friction);
   }
+  // The time this thread was busy, the barrier's wait left out.
+  balance_.report(omp_get_thread_num(), omp_get_num_threads(),
+                  (kernels_done - started) + (omp_get_wtime() - gather_started));
 }
 
 void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
-                               const std::vector<Wall>& walls, double time_step, const Kick* then_kick) const {
+                               const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
   const int threads = team_size(p, pairs, wall_contacts);
   if (fits_in_team()) {
 #pragma omp parallel num_threads(threads)
@@ -233,7 +256,7 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
   // torques join each particle's after its gather.
 #pragma omp parallel num_threads(threads)
   {
-    pair_kernel_(particle_particle_, p, pairs, time_step);
+    pair_kernel_(particle_particle_, p, pairs, time_step, nullptr);
     wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
   }
   if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);

@@ -9,6 +9,7 @@
 #include "sim/physics/effects.hpp"
 #include "sim/physics/particles.hpp"
 #include "sim/physics/wall.hpp"
+#include "sim/physics/work_share.hpp"
 
 namespace sandpile {
 
@@ -25,17 +26,25 @@ class ForceComputation {
   // pass, right after its forces are summed: the contact kernels and the gather share one
   // thread team, as one team costs a few microseconds to wake (docs/PERFORMANCE.md).
   void compute(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
-               const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr) const;
+               const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr);
   // Whether compute_in_team() can do the whole of compute(): not under the EPSD rolling model,
   // whose spring pass comes between the contacts and the gather.
   bool fits_in_team() const { return !pair_rolling_springs_ && !wall_rolling_springs_; }
   // compute() for every thread of an enclosing team (which shares out the work); needs fits_in_team().
+  // Each thread times its work there, and the split of the next step follows (TeamBalance).
   void compute_in_team(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
-                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick) const;
+                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick);
+  // Re-splits the work from the last step's timings; by one thread, between steps.
+  void rebalance(int team) { balance_.update(team); }
+  // The calling thread's share of the particles in the gather, by their contact counts; a step
+  // gives each thread the same share in its kicks, so a particle stays in one core's cache.
+  RowShare particle_share(const ParticleArrays& particles, const ContactList& pairs,
+                          const ContactList& wall_contacts) const;
   // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
   static int team_size(const ParticleArrays& particles, const ContactList& pairs, const ContactList& wall_contacts);
 
-  using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double);
+  using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double,
+                              const TeamBalance*);
   using WallKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&,
                               const std::vector<Wall>&, double);
 
@@ -45,6 +54,7 @@ class ForceComputation {
   PairKernel pair_kernel_;  // instantiated for the scene's particle-particle effects
   WallKernel wall_kernel_;  // and for its particle-wall effects
   bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
+  TeamBalance balance_;  // how the pair list and the particles are split over the team
 };
 
 }  // namespace sandpile

@@ -7,6 +7,7 @@
 
 #include "sim/physics/contact/rolling_friction.hpp"
 #include "sim/physics/particles.hpp"
+#include "sim/physics/work_share.hpp"
 
 namespace sandpile {
 
@@ -28,9 +29,9 @@ void kick(ParticleArrays& particles, double half_step, bool rolling_friction);
 bool kick_drift_and_test(ParticleArrays& particles, double half_step, double time_step, bool rolling_friction,
                          const std::vector<Vec3>& reference, double squared_limit);
 
-// The same, called by every thread of an enclosing team, which shares out the particles; each
-// thread gets the answer for all of them. `any_moved` is shared by the team and starts false.
-bool kick_drift_and_test_in_team(ParticleArrays& particles, double half_step, double time_step,
+// The same, called by every thread of an enclosing team, each on its share of the particles;
+// each thread gets the answer for all of them. `any_moved` is shared by the team and starts false.
+bool kick_drift_and_test_in_team(ParticleArrays& particles, RowShare share, double half_step, double time_step,
                                  bool rolling_friction, const std::vector<Vec3>& reference, double squared_limit,
                                  bool& any_moved);
 

@@ -110,6 +110,16 @@ void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cell
   });
 }
 
+void count_touching(const ParticleArrays& particles, ContactList& pairs) {
+  pairs.touching_before.assign(pairs.size() + 1, 0);
+  for (std::size_t c = 0; c < pairs.size(); ++c) {
+    const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
+    const double reach = particles.radius[i] + particles.radius[j];
+    const bool touching = (particles.position[j] - particles.position[i]).squaredNorm() < reach * reach;
+    pairs.touching_before[c + 1] = pairs.touching_before[c] + (touching ? 1 : 0);
+  }
+}
+
 void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wall>& walls,
                           double time, double skin, ContactList& wall_contacts) {
   collect_in_row_order(particles.size(), wall_contacts, [&](std::uint32_t p, std::vector<std::uint32_t>& firsts,

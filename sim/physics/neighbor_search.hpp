@@ -38,6 +38,10 @@ CellIndex sort_by_cell(ParticleArrays& particles, double cell_size, const std::v
 // cells must be at least the largest diameter plus the skin wide.
 void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs);
 
+// Fills pairs.touching_before: how many candidates before each one touch now (the kernel's
+// estimate of its work, work_share.hpp).
+void count_touching(const ParticleArrays& particles, ContactList& pairs);
+
 // Active walls within radius + skin of each particle.
 void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wall>& walls,
                           double time, double skin, ContactList& wall_contacts);

@@ -1,0 +1,104 @@
+#pragma once
+// Each thread's share of a loop's rows, contiguous and in order, so that the shares hold about
+// equal work rather than equal rows, and the faster core takes more of it. A thread team is only
+// as fast as its slowest member: on the settled bed an even split of the pair list left one
+// thread idle a quarter of each step, both because the bottom of a bed touches more than its top
+// and because one core of a shared machine can run well behind the other for minutes
+// (docs/PERFORMANCE.md). Any split gives the same results to the bit: every row is computed
+// alone and written to its own slot.
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+namespace sandpile {
+
+struct RowShare {
+  std::int64_t begin, end;
+};
+
+// How the work of each step is split over a team: thread t takes the part of it from start(t)
+// to start(t + 1), fractions of the whole. Parts start equal and follow the measured speed of
+// each thread: after a step, each thread reports how long its part kept it busy, and update()
+// moves the parts towards those that would have finished together.
+class TeamBalance {
+ public:
+  static constexpr int kMaxTeam = 64;  // larger teams are split evenly
+
+  double start(int t, int team) const {
+    if (team != team_ || team > kMaxTeam) return double(t) / double(team);
+    return start_[t];
+  }
+  // Called by each thread of a team of `team` after its step's work.
+  void report(int t, int team, double busy_seconds) {
+    if (team <= kMaxTeam && t < team) busy_[t] = busy_seconds;
+  }
+  // Called by one thread, between steps.
+  void update(int team);
+
+ private:
+  int team_ = 0;
+  std::array<double, kMaxTeam + 1> start_{};
+  std::array<double, kMaxTeam> busy_{};
+};
+
+inline void TeamBalance::update(int team) {
+  if (team < 2 || team > kMaxTeam) return;
+  if (team != team_) {  // a new team: even parts, nothing measured yet
+    team_ = team;
+    for (int t = 0; t <= team; ++t) start_[t] = double(t) / double(team);
+    busy_.fill(0.0);
+    return;
+  }
+  // A thread's speed is its part over its busy time; the parts that would have finished
+  // together are proportional to the speeds. Move a quarter of the way there each step, so
+  // one noisy timing cannot swing the split, and keep every part above a tenth of an even one.
+  std::array<double, kMaxTeam> speed{};
+  double total = 0.0;
+  for (int t = 0; t < team; ++t) {
+    if (!(busy_[t] > 0.0)) return;  // someone did not report: keep the split
+    speed[t] = (start_[t + 1] - start_[t]) / busy_[t];
+    total += speed[t];
+  }
+  const double floor = 0.1 / double(team);
+  double sum = 0.0;
+  std::array<double, kMaxTeam> part{};
+  for (int t = 0; t < team; ++t) {
+    const double now = start_[t + 1] - start_[t];
+    part[t] = std::max(floor, 0.75 * now + 0.25 * speed[t] / total);
+    sum += part[t];
+  }
+  for (int t = 0; t < team; ++t) start_[t + 1] = start_[t] + part[t] / sum;
+  start_[team] = 1.0;
+  busy_.fill(0.0);
+}
+
+// The calling thread's rows of [0, n), where work_before(k) (non-decreasing, k = 0 .. n) is the
+// work of rows [0, k), split by `balance` (even parts when null). Outside a parallel region the
+// share is all of [0, n).
+template <class WorkBefore>
+RowShare share_by_work(std::int64_t n, WorkBefore work_before, const TeamBalance* balance = nullptr) {
+  const int team = omp_get_num_threads(), rank = omp_get_thread_num();
+  if (team == 1) return {0, n};
+  const double total = double(work_before(n));
+  // The first row whose preceding work reaches part t's start: a binary search over [0, n].
+  const auto boundary = [&](int t) {
+    if (t == 0) return std::int64_t(0);
+    if (t == team) return n;
+    const double target = total * (balance ? balance->start(t, team) : double(t) / double(team));
+    std::int64_t lo = 0, hi = n;
+    while (lo < hi) {
+      const std::int64_t mid = lo + (hi - lo) / 2;
+      if (double(work_before(mid)) < target) {
+        lo = mid + 1;
+      } else {
+        hi = mid;
+      }
+    }
+    return lo;
+  };
+  return {boundary(rank), boundary(rank + 1)};
+}
+
+}  // namespace sandpile

@@ -1,0 +1,110 @@
+// The split of a loop over a thread team (sim/physics/work_share.hpp): the shares tile the rows
+// in order, hold equal work to within one row, and follow the measured speeds of the threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <vector>
+
+#include "sim/physics/work_share.hpp"
+
+namespace sandpile {
+namespace {
+
+// Each thread's share of n rows of the given per-row work, found inside a team of `team`.
+std::vector<RowShare> shares(const std::vector<int>& work, int team, const TeamBalance* balance = nullptr) {
+  std::vector<long> before(work.size() + 1, 0);
+  for (std::size_t k = 0; k < work.size(); ++k) before[k + 1] = before[k] + work[k];
+  std::vector<RowShare> out(team);
+#pragma omp parallel num_threads(team)
+  {
+    EXPECT_EQ(omp_get_num_threads(), team);
+    out[omp_get_thread_num()] =
+        share_by_work(std::int64_t(work.size()), [&](std::int64_t k) { return before[k]; }, balance);
+  }
+  return out;
+}
+
+long work_of(const std::vector<int>& work, RowShare s) {
+  long w = 0;
+  for (std::int64_t k = s.begin; k < s.end; ++k) w += work[k];
+  return w;
+}
+
+TEST(WorkShare, SharesTileTheRowsInOrder) {
+  const std::vector<int> work(1001, 1);
+  for (int team : {1, 2, 3, 7}) {
+    const auto s = shares(work, team);
+    EXPECT_EQ(s.front().begin, 0);
+    EXPECT_EQ(s.back().end, 1001);
+    for (int t = 1; t < team; ++t) EXPECT_EQ(s[t].begin, s[t - 1].end);
+  }
+}
+
+TEST(WorkShare, UnevenRowsAreSplitByTheirWork) {
+  // The first 100 rows weigh 9 each, the other 900 rows 1: 900 + 900, so two threads split at row 100.
+  std::vector<int> work(1000, 1);
+  for (int k = 0; k < 100; ++k) work[k] = 9;
+  const auto s = shares(work, 2);
+  EXPECT_EQ(s[0].end, 100);
+  EXPECT_EQ(work_of(work, s[0]), work_of(work, s[1]));
+  // Three threads: 600 each, to within one row's work.
+  const auto three = shares(work, 3);
+  for (const RowShare& r : three) EXPECT_NEAR(double(work_of(work, r)), 600.0, 9.0);
+}
+
+TEST(WorkShare, OutsideATeamTheShareIsEveryRow) {
+  const RowShare s = share_by_work(57, [](std::int64_t k) { return k; });
+  EXPECT_EQ(s.begin, 0);
+  EXPECT_EQ(s.end, 57);
+}
+
+TEST(TeamBalance, StartsEvenAndMovesWorkToTheFasterThread) {
+  TeamBalance b;
+  b.update(2);  // a new team: even parts
+  EXPECT_DOUBLE_EQ(b.start(1, 2), 0.5);
+  // Thread 1 takes 3 times as long for the same work: its speed is a third of thread 0's, so
+  // the parts that finish together are 3/4 and 1/4; each update moves a quarter of the way.
+  double part0 = 0.5;
+  for (int step = 0; step < 200; ++step) {
+    const double speed0 = 1.0, speed1 = 1.0 / 3.0;
+    b.report(0, 2, part0 / speed0);
+    b.report(1, 2, (1.0 - part0) / speed1);
+    b.update(2);
+    const double next = b.start(1, 2);
+    EXPECT_GE(next, part0 - 1e-12);  // moves one way only, towards the fixed point
+    part0 = next;
+  }
+  EXPECT_NEAR(part0, 0.75, 1e-6);
+  // The rows follow: with 1000 even rows thread 0 now takes 750.
+  const auto s = shares(std::vector<int>(1000, 1), 2, &b);
+  EXPECT_NEAR(double(s[0].end), 750.0, 1.0);
+}
+
+TEST(TeamBalance, AMissingReportKeepsTheSplit) {
+  TeamBalance b;
+  b.update(2);
+  b.report(0, 2, 1.0);
+  b.update(2);  // thread 1 never reported
+  EXPECT_DOUBLE_EQ(b.start(1, 2), 0.5);
+  // A team of another size starts even again.
+  b.update(3);
+  EXPECT_DOUBLE_EQ(b.start(1, 3), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(b.start(2, 3), 2.0 / 3.0);
+}
+
+TEST(TeamBalance, NoPartFallsBelowATenthOfAnEvenOne) {
+  TeamBalance b;
+  b.update(2);
+  for (int step = 0; step < 500; ++step) {
+    b.report(0, 2, 1e-9);  // thread 0 all but infinitely fast
+    b.report(1, 2, 1.0);
+    b.update(2);
+  }
+  // The floor is 0.05; normalising the parts (whose sum is at most 1.05) can shrink it only to 0.05 / 1.05.
+  const double part1 = 1.0 - b.start(1, 2);
+  EXPECT_GE(part1, 0.05 / 1.05);
+  EXPECT_LE(part1, 0.06);
+}
+
+}  // namespace
+}  // namespace sandpile
