@@ -91,8 +91,9 @@ void Simulation::compute_forces(bool moved_half_skin, const ForceComputation::Ki
 }
 
 void Simulation::rebuild() {
-  const SavedHistory pair_history = SavedHistory::of_pairs(pairs_, particles_);
-  const SavedHistory wall_history = SavedHistory::of_walls(wall_contacts_, particles_);
+  // The old rows and histories stay until they are carried into the new lists.
+  const std::vector<std::uint32_t> old_ids = particles_.id;
+  const ContactList old_pairs = pairs_.take_history(), old_wall_contacts = wall_contacts_.take_history();
 
   std::vector<bool> keep(particles_.size(), true);
   if (scene_.sink_below_height) {
@@ -103,18 +104,19 @@ void Simulation::rebuild() {
   double largest_radius = 0.0;
   for (double r : particles_.radius) largest_radius = std::max(largest_radius, r);
   const CellIndex cells = sort_by_cell(particles_, 2.0 * largest_radius + skin_, keep);
+  const std::vector<std::uint32_t> row_of_id = rows_of_ids(particles_.id, old_ids);
 
   find_pair_candidates(particles_, cells, skin_, pairs_);
   count_touching(particles_, pairs_);
   pairs_.prepare(effects_.particle_particle);
   pairs_.index_by_particle(particles_.size());
   pairs_.index_by_other(particles_.size());
-  pair_history.restore_pairs(pairs_, particles_);
+  carry_history(old_pairs, old_ids, row_of_id, pairs_, true);
 
   find_wall_candidates(particles_, walls_, time_, skin_, wall_contacts_);
   wall_contacts_.prepare(effects_.particle_wall);
   wall_contacts_.index_by_particle(particles_.size());
-  wall_history.restore_walls(wall_contacts_, particles_);
+  carry_history(old_wall_contacts, old_ids, row_of_id, wall_contacts_, false);
 
   positions_at_rebuild_ = particles_.position;
   rebuild_requested_ = false;

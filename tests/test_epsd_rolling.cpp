@@ -314,14 +314,17 @@ TEST(EpsdRollingRun, SavedTwistKeepsItsSignWhenThePairIsStoredTheOtherWayRound) 
   before.prepare(torsion);
   before.rolling_spring[0] = Vec3(0, 1e-7, 0);
   before.rolling_twist[0] = 2e-7;
-  const SavedHistory saved = SavedHistory::of_pairs(before, p);
-  // After a re-sort the same pair is found as (id 3, id 7): the spring, a torque on `particle`,
-  // flips; the twist, a size along the normal from `particle` to `other`, does not.
+  // After a re-sort the same pair is found as (id 3, id 7), rows (0, 1) of the re-sorted particles:
+  // the spring, a torque on `particle`, flips; the twist, a size along the normal from
+  // `particle` to `other`, does not.
+  const std::vector<std::uint32_t> old_ids = p.id;  // {7, 3}
+  const std::vector<std::uint32_t> new_ids = {3, 7};
   ContactList after;
-  after.particle = {1};
-  after.other = {0};
+  after.particle = {0};
+  after.other = {1};
   after.prepare(torsion);
-  saved.restore_pairs(after, p);
+  after.index_by_particle(2);
+  carry_history(before, old_ids, rows_of_ids(new_ids, old_ids), after, true);
   EXPECT_EQ(after.rolling_spring[0], Vec3(0, -1e-7, 0));
   EXPECT_EQ(after.rolling_twist[0], 2e-7);
 }

@@ -1,42 +1,29 @@
 #pragma once
 // Carries contact history across neighbour-list rebuilds: the tangential displacement d_t and,
-// under the EPSD rolling model, the rolling spring torque M_k. Rows change at a rebuild (the
-// particles are re-sorted), so contacts are matched by particle id: the pair (id_a, id_b) with
-// both stored oriented from the lower id to the higher one (each flips sign when i and j swap),
-// and (id, wall index) for walls. The EPSD twisting spring M_tw does not flip: the normal and
-// the relative spin both change sign with the order, so their product does not.
+// under the EPSD rolling model, the rolling spring torque M_k and twist M_tw. Rows change at a
+// rebuild (the particles are re-sorted by cell, and sunk ones dropped), so each contact of the
+// old list is found in the new one through the particles' ids: old row -> id -> new row, then
+// the new row's few candidates are scanned for its partner. The new list stores each pair as
+// (lower row, higher row), so a pair may come back the other way round: d_t and M_k, quantities
+// on `particle`, then flip sign; M_tw does not, as the normal and the relative spin both flip.
+// Each old contact lands in its own new slot, so the carry runs in parallel, with no sort.
 #include <cstdint>
 #include <vector>
 
 #include "sim/physics/contact_list.hpp"
-#include "sim/physics/particles.hpp"
 
 namespace sandpile {
 
-class SavedHistory {
- public:
-  // Takes the non-zero histories of `contacts`; rows refer to `particles` as they are now.
-  static SavedHistory of_pairs(const ContactList& contacts, const ParticleArrays& particles);
-  static SavedHistory of_walls(const ContactList& contacts, const ParticleArrays& particles);
-  // Writes them into freshly built lists (after prepare()); unmatched contacts start at zero.
-  void restore_pairs(ContactList& contacts, const ParticleArrays& particles) const;
-  void restore_walls(ContactList& contacts, const ParticleArrays& particles) const;
-  std::size_t size() const { return entries_.size(); }
+// For each particle id in `old_ids`, its row in `ids` (after the rebuild), or kGone if the
+// rebuild dropped it.
+constexpr std::uint32_t kGone = 0xffffffffu;
+std::vector<std::uint32_t> rows_of_ids(const std::vector<std::uint32_t>& ids, const std::vector<std::uint32_t>& old_ids);
 
- private:
-  struct Entry {
-    std::uint64_t key;
-    Vec3 tangential, rolling;
-    double twist;
-  };
-  static SavedHistory of(const ContactList& contacts, const ParticleArrays& particles, bool pairs);
-  void restore(ContactList& contacts, const ParticleArrays& particles, bool pairs) const;
-  const Entry* find(std::uint64_t key) const;
-  std::vector<Entry> entries_;  // sorted by key
-  // The entries whose key's high word (the lower particle id) is h are
-  // entries_[first_of_high_[h] .. first_of_high_[h + 1]): a handful, scanned in place of a
-  // binary search over all of them (the lookup runs for every candidate at every rebuild).
-  std::vector<std::uint32_t> first_of_high_;
-};
+// Copies the non-zero histories of `old_list` (rows of the particles whose ids were `old_ids`)
+// into `fresh` (built after prepare() and its index_by_particle(); rows through `row_of_id`).
+// Contacts not found again start at zero. `pairs`: particle pairs; else particle-wall contacts,
+// whose `other` is a wall index.
+void carry_history(const ContactList& old_list, const std::vector<std::uint32_t>& old_ids,
+                   const std::vector<std::uint32_t>& row_of_id, ContactList& fresh, bool pairs);
 
 }  // namespace sandpile

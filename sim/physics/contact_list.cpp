@@ -1,5 +1,7 @@
 #include "sim/physics/contact_list.hpp"
 
+#include <utility>
+
 namespace sandpile {
 
 void ContactList::clear() {
@@ -9,6 +11,17 @@ void ContactList::clear() {
   rolling_spring.clear();
   rolling_twist.clear();
   touching_before.clear();
+}
+
+ContactList ContactList::take_history() {
+  ContactList old;
+  old.particle = std::move(particle);
+  old.other = std::move(other);
+  old.tangential_displacement = std::move(tangential_displacement);
+  old.rolling_spring = std::move(rolling_spring);
+  old.rolling_twist = std::move(rolling_twist);
+  clear();
+  return old;
 }
 
 void ContactList::prepare(const ContactEffects& effects) {

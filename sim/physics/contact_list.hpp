@@ -38,6 +38,9 @@ struct ContactList {
 
   std::size_t size() const { return particle.size(); }
   void clear();
+  // Moves the rows and histories out into a list of their own (what carry_history reads),
+  // leaving this one empty but for its result arrays, whose storage the next build reuses.
+  ContactList take_history();
   // Sizes the result arrays, and the histories the pairing's effects keep, to the candidate count, zeroed.
   void prepare(const ContactEffects& effects);
   void index_by_particle(std::size_t particle_count);

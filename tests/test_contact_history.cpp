@@ -1,0 +1,106 @@
+// Contact history across a rebuild (sim/physics/contact_history.hpp): each old contact's d_t
+// and rolling springs land on the same pair in the new list, found by particle id, with the
+// sign of the quantities on `particle` flipped when the pair comes back the other way round.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "sim/physics/contact_history.hpp"
+
+namespace sandpile {
+namespace {
+
+ContactEffects sliding_and_torsion() {
+  ContactEffects e;
+  e.tangential = e.rolling = e.epsd_rolling = e.rolling_torsion = true;
+  return e;
+}
+
+// A list of the given (particle, other) rows over `rows` particles, prepared and indexed.
+ContactList list_of(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& contacts, std::size_t rows) {
+  ContactList l;
+  for (const auto& [a, b] : contacts) {
+    l.particle.push_back(a);
+    l.other.push_back(b);
+  }
+  l.prepare(sliding_and_torsion());
+  l.index_by_particle(rows);
+  return l;
+}
+
+TEST(ContactHistory, RowsOfIdsFollowTheNewOrderAndMarkTheDropped) {
+  const auto row = rows_of_ids({5, 2}, {2, 9, 5});
+  ASSERT_EQ(row.size(), 10u);
+  EXPECT_EQ(row[5], 0u);
+  EXPECT_EQ(row[2], 1u);
+  EXPECT_EQ(row[9], kGone);
+}
+
+TEST(ContactHistory, APairKeptInItsOrderKeepsItsSigns) {
+  // Old rows: id 3, id 7; new rows: id 3, id 9, id 7. Pair (id 3, id 7) was (0, 1), is now (0, 2).
+  ContactList old = list_of({{0, 1}}, 2);
+  old.tangential_displacement[0] = Vec3(1e-6, -2e-6, 3e-6);
+  old.rolling_spring[0] = Vec3(0, 4e-7, 0);
+  old.rolling_twist[0] = -5e-7;
+  const std::vector<std::uint32_t> old_ids = {3, 7}, new_ids = {3, 9, 7};
+  ContactList fresh = list_of({{0, 1}, {0, 2}, {1, 2}}, 3);
+  carry_history(old, old_ids, rows_of_ids(new_ids, old_ids), fresh, true);
+  EXPECT_EQ(fresh.tangential_displacement[1], old.tangential_displacement[0]);
+  EXPECT_EQ(fresh.rolling_spring[1], old.rolling_spring[0]);
+  EXPECT_EQ(fresh.rolling_twist[1], old.rolling_twist[0]);
+  // The other candidates, new pairs, start at zero.
+  for (int c : {0, 2}) {
+    EXPECT_TRUE(fresh.tangential_displacement[c].isZero(0.0));
+    EXPECT_TRUE(fresh.rolling_spring[c].isZero(0.0));
+    EXPECT_EQ(fresh.rolling_twist[c], 0.0);
+  }
+}
+
+TEST(ContactHistory, APairStoredTheOtherWayRoundFlipsWhatActsOnParticle) {
+  // Old rows: id 7, id 3, pair (0, 1) on id 7. New rows: id 3, id 7: the pair is (0, 1) on id 3.
+  ContactList old = list_of({{0, 1}}, 2);
+  old.tangential_displacement[0] = Vec3(1e-6, -2e-6, 3e-6);
+  old.rolling_spring[0] = Vec3(0, 4e-7, 0);
+  old.rolling_twist[0] = -5e-7;
+  const std::vector<std::uint32_t> old_ids = {7, 3}, new_ids = {3, 7};
+  ContactList fresh = list_of({{0, 1}}, 2);
+  carry_history(old, old_ids, rows_of_ids(new_ids, old_ids), fresh, true);
+  EXPECT_EQ(fresh.tangential_displacement[0], Vec3(-1e-6, 2e-6, -3e-6));
+  EXPECT_EQ(fresh.rolling_spring[0], Vec3(0, -4e-7, 0));
+  EXPECT_EQ(fresh.rolling_twist[0], -5e-7);  // along the normal, which flipped too
+}
+
+TEST(ContactHistory, ADroppedParticleTakesItsContactsWithIt) {
+  ContactList old = list_of({{0, 1}, {1, 2}}, 3);
+  old.tangential_displacement[0] = Vec3(1e-6, 0, 0);
+  old.tangential_displacement[1] = Vec3(0, 2e-6, 0);
+  const std::vector<std::uint32_t> old_ids = {4, 5, 6}, new_ids = {5, 6};  // id 4 sank
+  ContactList fresh = list_of({{0, 1}}, 2);
+  carry_history(old, old_ids, rows_of_ids(new_ids, old_ids), fresh, true);
+  EXPECT_EQ(fresh.tangential_displacement[0], Vec3(0, 2e-6, 0));
+}
+
+TEST(ContactHistory, WallContactsKeepTheirWallAndNeverFlip) {
+  // Old rows: id 7 (touching wall 2), id 3; new rows: id 3, id 7, whose candidates are walls 0 and 2.
+  ContactList old = list_of({{0, 2}}, 2);
+  old.tangential_displacement[0] = Vec3(1e-6, -2e-6, 0);
+  const std::vector<std::uint32_t> old_ids = {7, 3}, new_ids = {3, 7};
+  ContactList fresh = list_of({{0, 2}, {1, 0}, {1, 2}}, 2);
+  carry_history(old, old_ids, rows_of_ids(new_ids, old_ids), fresh, false);
+  EXPECT_TRUE(fresh.tangential_displacement[0].isZero(0.0));  // id 3 on wall 2: another contact
+  EXPECT_TRUE(fresh.tangential_displacement[1].isZero(0.0));  // id 7 on wall 0
+  EXPECT_EQ(fresh.tangential_displacement[2], Vec3(1e-6, -2e-6, 0));
+}
+
+TEST(ContactHistory, TakeHistoryLeavesTheResultStorageBehind) {
+  ContactList l = list_of({{0, 1}}, 2);
+  l.tangential_displacement[0] = Vec3(1, 2, 3);
+  const ContactList old = l.take_history();
+  EXPECT_EQ(old.size(), 1u);
+  EXPECT_EQ(old.tangential_displacement[0], Vec3(1, 2, 3));
+  EXPECT_EQ(l.size(), 0u);
+  EXPECT_GE(l.normal_force.capacity(), 1u);
+}
+
+}  // namespace
+}  // namespace sandpile
