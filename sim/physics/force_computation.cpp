@@ -64,21 +64,24 @@ void flush(Batch& batch, const ContactParameters& params, double time_step, Cont
   batch.count = 0;
 }
 
-// Called inside a parallel region: the contacts are shared out over its team (or run serially
-// outside one). Distant candidates are settled here, without a square root and, when they were apart at the
+// The contacts of particle rows `rows`, when the list is indexed by particle (always, after a
+// rebuild); else an even share of the list, so the team still covers every contact once.
+RowShare contacts_of(const ContactList& contacts, std::size_t particle_count, RowShare rows) {
+  if (contacts.by_particle.size() == particle_count + 1) {
+    return {std::int64_t(contacts.by_particle[rows.begin]), std::int64_t(contacts.by_particle[rows.end])};
+  }
+  return share_by_work(std::int64_t(contacts.size()), [](std::int64_t c) { return c; });
+}
+
+// Called by each thread of a team for the contacts of its particle rows (or serially for all).
+// Distant candidates are settled here, without a square root and, when they were apart at the
 // last step too, without a store. The near ones go through PairBatch in groups (the paper's
 // law), or one at a time through ContactLaw for the linear tangential spring.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void pair_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs,
-                 double time_step, const TeamBalance* balance) {
+                 double time_step, RowShare rows) {
   using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
-  const std::int64_t n = std::int64_t(pairs.size());
-  // Touching candidates weigh several distant ones (a distance test against the full law).
-  constexpr std::int64_t kTouchingWeight = 5;
-  const bool counted = pairs.touching_before.size() == pairs.size() + 1;
-  const RowShare share = share_by_work(n, [&](std::int64_t c) {
-    return counted ? c + kTouchingWeight * std::int64_t(pairs.touching_before[c]) : c;
-  }, balance);
+  const RowShare share = contacts_of(pairs, p.size(), rows);
   {
     PairBatch batch;
     for (std::int64_t c = share.begin; c < share.end; ++c) {
@@ -101,17 +104,17 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   }
 }
 
-// Called inside a parallel region, as pair_kernel. The wall search stays per contact; the touching contacts go through WallBatch in groups (the
-// paper's law), or one at a time through ContactLaw for the linear tangential spring.
+// Called as pair_kernel. The wall search stays per contact; the touching contacts go through
+// WallBatch in groups (the paper's law), or one at a time through ContactLaw for the linear
+// tangential spring.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void wall_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& contacts,
-                 const std::vector<Wall>& walls, double time_step) {
+                 const std::vector<Wall>& walls, double time_step, RowShare rows) {
   using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
-  const std::int64_t n = std::int64_t(contacts.size());
+  const RowShare share = contacts_of(contacts, p.size(), rows);
   {
     WallBatch batch;
-#pragma omp for schedule(static) nowait
-    for (std::int64_t c = 0; c < n; ++c) {
+    for (std::int64_t c = share.begin; c < share.end; ++c) {
       const std::uint32_t i = contacts.particle[c];
       const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
       const double overlap = touch ? p.radius[i] - touch->distance : 0.0;
@@ -206,14 +209,18 @@ inline void gather_one(ParticleArrays& p, const ContactList& pairs, const Contac
 
 RowShare ForceComputation::particle_share(const ParticleArrays& p, const ContactList& pairs,
                                           const ContactList& wall_contacts) const {
-  // A particle's gather reads each of its contacts once, and its kicks and sums weigh about two more.
-  constexpr std::int64_t kParticleWeight = 2;
+  // The work of a particle row in a step, in units of a distant candidate's test: its kicks (2),
+  // its own pair candidates (1 each, and 5 more each touching one), the gather's read of every
+  // contact it is in (1 each), and its wall candidates (a closest-point search, 2, and the read).
   const std::int64_t n = std::int64_t(p.size());
   const bool indexed = pairs.by_particle.size() == p.size() + 1 && pairs.by_other.size() == p.size() + 1 &&
                        wall_contacts.by_particle.size() == p.size() + 1;
+  const bool counted = pairs.touching_before.size() == pairs.size() + 1;
   return share_by_work(n, [&](std::int64_t i) {
-    return indexed ? kParticleWeight * i + pairs.by_particle[i] + pairs.by_other[i] + wall_contacts.by_particle[i]
-                   : i;
+    if (!indexed) return i;
+    const std::int64_t own = pairs.by_particle[i];
+    return 2 * i + 2 * own + (counted ? 5 * std::int64_t(pairs.touching_before[own]) : 0) + pairs.by_other[i] +
+           3 * std::int64_t(wall_contacts.by_particle[i]);
   }, &balance_);
 }
 
@@ -225,16 +232,18 @@ int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pair
 
 void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
                                        const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
-  // Each kernel shares out its contacts (omp for ... nowait) and writes only its own list, so a
-  // thread goes on to the walls without waiting; the one barrier is before the gather, which
-  // reads every contact of its particles.
+  // One split of the particle rows for every phase: each thread evaluates the contacts of its
+  // own rows, then gathers and kicks those rows, so what it writes stays in its core's cache
+  // (only a pair across the split's boundary is read from the other core). The kernels write
+  // only their own contacts, so a thread goes on to the walls without waiting; the one barrier
+  // is before the gather, which reads every contact of its particles.
   const double started = omp_get_wtime();
-  pair_kernel_(particle_particle_, p, pairs, time_step, &balance_);
-  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+  const RowShare mine = particle_share(p, pairs, wall_contacts);
+  pair_kernel_(particle_particle_, p, pairs, time_step, mine);
+  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, mine);
   const double kernels_done = omp_get_wtime();
 #pragma omp barrier
   const double gather_started = omp_get_wtime();
-  const RowShare mine = particle_share(p, pairs, wall_contacts);
   for (std::int64_t i = mine.begin; i < mine.end; ++i) {
     gather_one(p, pairs, wall_contacts, gravity_, i);
     if (then_kick) kick_one(p, i, then_kick->half_step, then_kick->rolling_friction);
@@ -256,8 +265,9 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
   // torques join each particle's after its gather.
 #pragma omp parallel num_threads(threads)
   {
-    pair_kernel_(particle_particle_, p, pairs, time_step, nullptr);
-    wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step);
+    const RowShare mine = particle_share(p, pairs, wall_contacts);
+    pair_kernel_(particle_particle_, p, pairs, time_step, mine);
+    wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, mine);
   }
   if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);
   if (wall_rolling_springs_) advance_wall_rolling_springs(particle_wall_, p, wall_contacts, walls, time_step);

@@ -36,17 +36,18 @@ class ForceComputation {
                        const std::vector<Wall>& walls, double time_step, const Kick* then_kick);
   // Re-splits the work from the last step's timings; by one thread, between steps.
   void rebalance(int team) { balance_.update(team); }
-  // The calling thread's share of the particles in the gather, by their contact counts; a step
-  // gives each thread the same share in its kicks, so a particle stays in one core's cache.
+  // The calling thread's share of the particle rows, by their work and the thread's speed: it
+  // kicks them, evaluates their contacts and gathers their forces, so a particle's data stays in
+  // one core's cache through a step.
   RowShare particle_share(const ParticleArrays& particles, const ContactList& pairs,
                           const ContactList& wall_contacts) const;
   // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
   static int team_size(const ParticleArrays& particles, const ContactList& pairs, const ContactList& wall_contacts);
 
-  using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double,
-                              const TeamBalance*);
+  // Each evaluates the contacts of a share of the particle rows.
+  using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double, RowShare);
   using WallKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&,
-                              const std::vector<Wall>&, double);
+                              const std::vector<Wall>&, double, RowShare);
 
  private:
   ContactParameters particle_particle_, particle_wall_;
