@@ -1,6 +1,9 @@
 #include "sim/physics/contact_list.hpp"
 
+#include <cstdint>
 #include <utility>
+
+#include "sim/physics/parallel.hpp"
 
 namespace sandpile {
 
@@ -26,15 +29,30 @@ ContactList ContactList::take_history() {
 
 void ContactList::prepare(const ContactEffects& effects) {
   const std::size_t n = size();
-  tangential_displacement.assign(effects.tangential ? n : 0, Vec3::Zero());
-  rolling_spring.assign(effects.epsd_rolling ? n : 0, Vec3::Zero());
-  rolling_torque.assign(effects.epsd_rolling ? n : 0, Vec3::Zero());
-  rolling_twist.assign(effects.rolling_torsion ? n : 0, 0.0);
-  normal_force.assign(n, Vec3::Zero());
-  tangential_force.assign(n, Vec3::Zero());
-  tangential_moment.assign(n, Vec3::Zero());
-  overlap.assign(n, 0.0);
-  rolling_resistance.assign(n, 0.0);
+  // Sized here, zeroed by the team in blocks (as the kernels will share the list out), so each
+  // core's cache starts with the contacts it will evaluate.
+  tangential_displacement.resize(effects.tangential ? n : 0);
+  rolling_spring.resize(effects.epsd_rolling ? n : 0);
+  rolling_torque.resize(effects.epsd_rolling ? n : 0);
+  rolling_twist.resize(effects.rolling_torsion ? n : 0);
+  normal_force.resize(n);
+  tangential_force.resize(n);
+  tangential_moment.resize(n);
+  overlap.resize(n);
+  rolling_resistance.resize(n);
+  const std::int64_t rows = std::int64_t(n);
+  const bool tangential = effects.tangential, rolling = effects.epsd_rolling, twisting = effects.rolling_torsion;
+#pragma omp parallel for schedule(static) if (rows >= kMinParallelLoop)
+  for (std::int64_t c = 0; c < rows; ++c) {
+    if (tangential) tangential_displacement[c].setZero();
+    if (rolling) rolling_spring[c].setZero(), rolling_torque[c].setZero();
+    if (twisting) rolling_twist[c] = 0.0;
+    normal_force[c].setZero();
+    tangential_force[c].setZero();
+    tangential_moment[c].setZero();
+    overlap[c] = 0.0;
+    rolling_resistance[c] = 0.0;
+  }
 }
 
 void ContactList::index_by_particle(std::size_t particle_count) {

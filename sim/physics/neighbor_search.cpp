@@ -72,9 +72,16 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
       find(std::uint32_t(row), firsts[rank], seconds[rank]);
     }
   }
-  for (int t = 0; t < threads; ++t) {
-    out.particle.insert(out.particle.end(), firsts[t].begin(), firsts[t].end());
-    out.other.insert(out.other.end(), seconds[t].begin(), seconds[t].end());
+  // Joined in block order, each thread copying its own block, so the list's rows start in the
+  // cache of the core that found them (and will evaluate them).
+  std::vector<std::size_t> offset(threads + 1, 0);
+  for (int t = 0; t < threads; ++t) offset[t + 1] = offset[t] + firsts[t].size();
+  out.particle.resize(offset[threads]);
+  out.other.resize(offset[threads]);
+#pragma omp parallel num_threads(threads)
+  for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {  // every block, whatever the team
+    std::copy(firsts[t].begin(), firsts[t].end(), out.particle.begin() + std::int64_t(offset[t]));
+    std::copy(seconds[t].begin(), seconds[t].end(), out.other.begin() + std::int64_t(offset[t]));
   }
 }
 

@@ -1,15 +1,21 @@
 #include "sim/physics/particles.hpp"
 
+#include <cstdint>
 #include <numbers>
+
+#include "sim/physics/parallel.hpp"
 
 namespace sandpile {
 namespace {
 
+// Rows are copied by the team, each thread its block, so each core's cache holds the rows it
+// will step next (a copy by one thread alone would leave the other core to fetch its half).
 template <class T>
 void reorder_one(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out;
-  out.reserve(order.size());
-  for (std::uint32_t k : order) out.push_back(values[k]);
+  std::vector<T> out(order.size());
+  const std::int64_t n = std::int64_t(order.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
+  for (std::int64_t k = 0; k < n; ++k) out[k] = values[order[k]];
   values.swap(out);
 }
 
