@@ -209,19 +209,30 @@ inline void gather_one(ParticleArrays& p, const ContactList& pairs, const Contac
 
 RowShare ForceComputation::particle_share(const ParticleArrays& p, const ContactList& pairs,
                                           const ContactList& wall_contacts) const {
-  // The work of a particle row in a step, in units of a distant candidate's test: its kicks (2),
-  // its own pair candidates (1 each, and 5 more each touching one), the gather's read of every
-  // contact it is in (1 each), and its wall candidates (a closest-point search, 2, and the read).
+  // A particle row's work in the gather and kicks, in units of one contact read: its contacts
+  // as `particle` and as `other`, its wall contacts, and about two more for the kicks and sums.
   const std::int64_t n = std::int64_t(p.size());
   const bool indexed = pairs.by_particle.size() == p.size() + 1 && pairs.by_other.size() == p.size() + 1 &&
                        wall_contacts.by_particle.size() == p.size() + 1;
+  return share_by_work(n, [&](std::int64_t i) {
+    return indexed ? 2 * i + pairs.by_particle[i] + pairs.by_other[i] + wall_contacts.by_particle[i] : i;
+  }, &particle_balance_);
+}
+
+RowShare ForceComputation::kernel_share(const ParticleArrays& p, const ContactList& pairs,
+                                        const ContactList& wall_contacts) const {
+  // A particle row's work in the contact kernels, in units of a distant candidate's test: its own
+  // pair candidates (1 each, and 5 more each touching one) and its wall candidates (3 each: the
+  // closest-point search and the law).
+  const std::int64_t n = std::int64_t(p.size());
+  const bool indexed = pairs.by_particle.size() == p.size() + 1 && wall_contacts.by_particle.size() == p.size() + 1;
   const bool counted = pairs.touching_before.size() == pairs.size() + 1;
   return share_by_work(n, [&](std::int64_t i) {
     if (!indexed) return i;
     const std::int64_t own = pairs.by_particle[i];
-    return 2 * i + 2 * own + (counted ? 5 * std::int64_t(pairs.touching_before[own]) : 0) + pairs.by_other[i] +
+    return own + (counted ? 5 * std::int64_t(pairs.touching_before[own]) : 0) +
            3 * std::int64_t(wall_contacts.by_particle[i]);
-  }, &balance_);
+  }, &kernel_balance_);
 }
 
 int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts) {
@@ -232,25 +243,28 @@ int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pair
 
 void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
                                        const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
-  // One split of the particle rows for every phase: each thread evaluates the contacts of its
-  // own rows, then gathers and kicks those rows, so what it writes stays in its core's cache
-  // (only a pair across the split's boundary is read from the other core). The kernels write
-  // only their own contacts, so a thread goes on to the walls without waiting; the one barrier
-  // is before the gather, which reads every contact of its particles.
+  // Each thread evaluates the contacts of a block of particle rows, then gathers and kicks a
+  // block of rows: two splits, each balanced for its phase (the barrier between them makes each
+  // phase wait for its slowest thread), which cut the rows at nearly the same places, so what a
+  // thread writes mostly stays in its core's cache. The kernels write only their own contacts,
+  // so a thread goes on to the walls without waiting; the one barrier is before the gather,
+  // which reads every contact of its particles.
   const double started = omp_get_wtime();
-  const RowShare mine = particle_share(p, pairs, wall_contacts);
-  pair_kernel_(particle_particle_, p, pairs, time_step, mine);
-  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, mine);
+  const RowShare kernel_rows = kernel_share(p, pairs, wall_contacts);
+  pair_kernel_(particle_particle_, p, pairs, time_step, kernel_rows);
+  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, kernel_rows);
   const double kernels_done = omp_get_wtime();
 #pragma omp barrier
   const double gather_started = omp_get_wtime();
+  const RowShare mine = particle_share(p, pairs, wall_contacts);
   for (std::int64_t i = mine.begin; i < mine.end; ++i) {
     gather_one(p, pairs, wall_contacts, gravity_, i);
     if (then_kick) kick_one(p, i, then_kick->half_step, then_kick->rolling_friction);
   }
-  // The time this thread was busy, the barrier's wait left out.
-  balance_.report(omp_get_thread_num(), omp_get_num_threads(),
-                  (kernels_done - started) + (omp_get_wtime() - gather_started));
+  // The time this thread was busy in each phase, the barrier's wait left out.
+  const int rank = omp_get_thread_num(), team = omp_get_num_threads();
+  kernel_balance_.report(rank, team, kernels_done - started);
+  particle_balance_.report(rank, team, omp_get_wtime() - gather_started);
 }
 
 void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
@@ -265,9 +279,9 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
   // torques join each particle's after its gather.
 #pragma omp parallel num_threads(threads)
   {
-    const RowShare mine = particle_share(p, pairs, wall_contacts);
-    pair_kernel_(particle_particle_, p, pairs, time_step, mine);
-    wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, mine);
+    const RowShare kernel_rows = kernel_share(p, pairs, wall_contacts);
+    pair_kernel_(particle_particle_, p, pairs, time_step, kernel_rows);
+    wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, kernel_rows);
   }
   if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);
   if (wall_rolling_springs_) advance_wall_rolling_springs(particle_wall_, p, wall_contacts, walls, time_step);

@@ -35,12 +35,17 @@ class ForceComputation {
   void compute_in_team(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
                        const std::vector<Wall>& walls, double time_step, const Kick* then_kick);
   // Re-splits the work from the last step's timings; by one thread, between steps.
-  void rebalance(int team) { balance_.update(team); }
-  // The calling thread's share of the particle rows, by their work and the thread's speed: it
-  // kicks them, evaluates their contacts and gathers their forces, so a particle's data stays in
-  // one core's cache through a step.
+  void rebalance(int team) {
+    kernel_balance_.update(team);
+    particle_balance_.update(team);
+  }
+  // The calling thread's share of the particle rows in the gather and kicks, by their work and
+  // the thread's speed there; a step kicks, drifts and gathers the same rows on the same thread.
   RowShare particle_share(const ParticleArrays& particles, const ContactList& pairs,
                           const ContactList& wall_contacts) const;
+  // Its share of the rows whose contacts it evaluates, balanced for the contact kernels.
+  RowShare kernel_share(const ParticleArrays& particles, const ContactList& pairs,
+                        const ContactList& wall_contacts) const;
   // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
   static int team_size(const ParticleArrays& particles, const ContactList& pairs, const ContactList& wall_contacts);
 
@@ -55,7 +60,7 @@ class ForceComputation {
   PairKernel pair_kernel_;  // instantiated for the scene's particle-particle effects
   WallKernel wall_kernel_;  // and for its particle-wall effects
   bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
-  TeamBalance balance_;  // how the pair list and the particles are split over the team
+  TeamBalance kernel_balance_, particle_balance_;  // how the rows are split over the team in each phase
 };
 
 }  // namespace sandpile
