@@ -12,16 +12,9 @@ void kick(ParticleArrays& p, double half_step, bool rolling_friction) {
   for (std::int64_t i = 0; i < n; ++i) kick_one(p, i, half_step, rolling_friction);
 }
 
-bool kick_drift_and_test(ParticleArrays& p, double half_step, double time_step, bool rolling_friction,
-                         const std::vector<Vec3>& reference, double squared_limit) {
-  bool any_moved = false;
-#pragma omp parallel if (std::int64_t(p.size()) >= kMinParallelLoop)
-  kick_drift_and_test_in_team(p, share_by_work(std::int64_t(p.size()), [](std::int64_t k) { return k; }), half_step, time_step, rolling_friction, reference, squared_limit, any_moved);
-  return any_moved;
-}
-
-bool kick_drift_and_test_in_team(ParticleArrays& p, RowShare share, double half_step, double time_step, bool rolling_friction,
-                                 const std::vector<Vec3>& reference, double squared_limit, bool& any_moved) {
+bool kick_drift_and_test_in_team(ParticleArrays& p, RowShare share, double half_step, double time_step,
+                                 bool rolling_friction, const std::vector<Vec3>& reference, double squared_limit,
+                                 bool& any_moved) {
   bool moved = false;
   for (std::int64_t i = share.begin; i < share.end; ++i) {
     kick_one(p, i, half_step, rolling_friction);

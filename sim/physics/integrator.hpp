@@ -22,15 +22,12 @@ inline void kick_one(ParticleArrays& p, std::int64_t i, double half_step, bool r
 
 void kick(ParticleArrays& particles, double half_step, bool rolling_friction);
 
-// kick, then drift (x += dt v), in one pass over the particles (one thread team, one barrier);
-// returns whether some particle has moved farther than sqrt(squared_limit) from `reference`
-// (the Verlet list's rebuild test, done in the same pass). The same operations as kick() and a
-// drift in turn, so the same results to the bit.
-bool kick_drift_and_test(ParticleArrays& particles, double half_step, double time_step, bool rolling_friction,
-                         const std::vector<Vec3>& reference, double squared_limit);
-
-// The same, called by every thread of an enclosing team, each on its share of the particles;
-// each thread gets the answer for all of them. `any_moved` is shared by the team and starts false.
+// kick, then drift (x += dt v), in one pass over the particles; returns whether some particle
+// has moved farther than sqrt(squared_limit) from `reference` (the Verlet list's rebuild test,
+// done in the same pass). The same operations as kick() and a drift in turn, so the same
+// results to the bit. Called by every thread of an enclosing team (or by one thread outside a
+// team), each on its share of the particles; each thread gets the answer for all of them.
+// `any_moved` is shared by the team and starts false.
 bool kick_drift_and_test_in_team(ParticleArrays& particles, RowShare share, double half_step, double time_step,
                                  bool rolling_friction, const std::vector<Vec3>& reference, double squared_limit,
                                  bool& any_moved);
