@@ -82,39 +82,44 @@ int main(int argc, char** argv) {
   app.add_option("--save-bed", bed_out, "write the settled bed to this file");
   CLI11_PARSE(app, argc, argv);
   omp_set_num_threads(threads);
+  try {  // a bad scene or bed file: its message, not an abort
+    Scene scene = load_scene(scene_path);
+    for (Wall& w : scene.walls) w.removed_at = std::numeric_limits<double>::infinity();
+    scene.sink_below_height.reset();
+    const auto particles = initial_particles(scene);
+    const double dt = choose_time_step(scene, particles).time_step;
+    if (!bed_in.empty()) {
+      scene.fill.reset();
+      scene.particles = load_bed(bed_in);
+      settle = 0.0;
+    }
+    Simulation settled(scene, bed_in.empty() ? particles : scene.particles, dt);
+    while (settled.time() < settle) settled.advance();
+    if (!bed_out.empty()) save_bed(settled.particles(), bed_out);
 
-  Scene scene = load_scene(scene_path);
-  for (Wall& w : scene.walls) w.removed_at = std::numeric_limits<double>::infinity();
-  scene.sink_below_height.reset();
-  const auto particles = initial_particles(scene);
-  const double dt = choose_time_step(scene, particles).time_step;
-  if (!bed_in.empty()) {
-    scene.fill.reset();
-    scene.particles = load_bed(bed_in);
-    settle = 0.0;
+    std::cout << "scene " << scene_path << (bed_in.empty() ? "" : ", bed " + bed_in) << ", settled for " << settle << " s: " << settled.particles().size()
+              << " spheres, " << touching(settled.pair_contacts()) << " touching pairs of "
+              << settled.pair_contacts().size() << " candidates, " << touching(settled.wall_contacts())
+              << " wall contacts; dt " << dt << " s; skin " << scene.neighbor_skin << " m; " << steps << " steps, " << threads << " thread(s)\n";
+    std::vector<double> rates;
+    for (int r = 0; r < repeats; ++r) {
+      Simulation sim = settled;
+      const std::uint64_t rebuilds_before = sim.rebuilds();
+      const auto start = std::chrono::steady_clock::now();
+      for (int k = 0; k < steps; ++k) sim.advance();
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      rates.push_back(double(steps) * double(sim.particles().size()) / seconds);
+      if (r == 0) std::cout << "  state fingerprint " << std::hex << fingerprint(sim.particles()) << std::dec << "\n";
+      std::cout << "  run " << r + 1 << ": " << std::fixed << std::setprecision(3) << seconds << " s, "
+                << std::setprecision(0) << rates.back() << " particle-steps/s, "
+                << sim.rebuilds() - rebuilds_before << " rebuilds\n";
+    }
+    std::sort(rates.begin(), rates.end());
+    std::cout << "median " << std::fixed << std::setprecision(0) << rates[rates.size() / 2]
+              << " particle-steps/s\n";
+  } catch (const std::exception& e) {
+    std::cerr << "bench_settled_bed: " << e.what() << "\n";
+    return 1;
   }
-  Simulation settled(scene, bed_in.empty() ? particles : scene.particles, dt);
-  while (settled.time() < settle) settled.advance();
-  if (!bed_out.empty()) save_bed(settled.particles(), bed_out);
-
-  std::cout << "scene " << scene_path << (bed_in.empty() ? "" : ", bed " + bed_in) << ", settled for " << settle << " s: " << settled.particles().size()
-            << " spheres, " << touching(settled.pair_contacts()) << " touching pairs of "
-            << settled.pair_contacts().size() << " candidates, " << touching(settled.wall_contacts())
-            << " wall contacts; dt " << dt << " s; skin " << scene.neighbor_skin << " m; " << steps << " steps, " << threads << " thread(s)\n";
-  std::vector<double> rates;
-  for (int r = 0; r < repeats; ++r) {
-    Simulation sim = settled;
-    const std::uint64_t rebuilds_before = sim.rebuilds();
-    const auto start = std::chrono::steady_clock::now();
-    for (int k = 0; k < steps; ++k) sim.advance();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    rates.push_back(double(steps) * double(sim.particles().size()) / seconds);
-    if (r == 0) std::cout << "  state fingerprint " << std::hex << fingerprint(sim.particles()) << std::dec << "\n";
-    std::cout << "  run " << r + 1 << ": " << std::fixed << std::setprecision(3) << seconds << " s, "
-              << std::setprecision(0) << rates.back() << " particle-steps/s, "
-              << sim.rebuilds() - rebuilds_before << " rebuilds\n";
-  }
-  std::sort(rates.begin(), rates.end());
-  std::cout << "median " << std::fixed << std::setprecision(0) << rates[rates.size() / 2]
-            << " particle-steps/s\n";
+  return 0;
 }
