@@ -32,8 +32,9 @@ struct ContactList {
   // Pairs only: the contacts where row p is `other` are by_other_entries[by_other[p] .. by_other[p+1]).
   std::vector<std::uint32_t> by_other, by_other_entries;
   // Pairs only: how many of the candidates [0, c) touched when the list was built (c = 0 .. size()).
-  // A touching candidate costs several times a distant one, so the kernel shares the list out by
-  // this count (work_share.hpp): the bottom of a heap touches more than its top.
+  // A touching candidate costs several times a distant one, so the split of the rows over a
+  // thread team weighs them by this count (ForceComputation::kernel_share): the bottom of a
+  // heap touches more than its top.
   std::vector<std::uint32_t> touching_before;
 
   std::size_t size() const { return particle.size(); }

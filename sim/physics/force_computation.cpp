@@ -138,6 +138,34 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   }
 }
 
+// Sums particle i's contact forces and moments (its own slots, in a fixed order) with gravity.
+inline void gather_one(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts,
+                       const Vec3& gravity, std::int64_t i) {
+  Vec3 force = p.mass[i] * gravity;
+  Vec3 moment = Vec3::Zero();  // sum of n x F_t; times R_i it is the torque
+  double rolling = 0.0;
+  for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) {
+    force += pairs.normal_force[c] + pairs.tangential_force[c];
+    moment += pairs.tangential_moment[c];
+    rolling += pairs.rolling_resistance[c];
+  }
+  // As body j of a pair: the force is opposite, and the torque R_j n x F_t has the same sign.
+  for (std::uint32_t e = pairs.by_other[i]; e < pairs.by_other[i + 1]; ++e) {
+    const std::uint32_t c = pairs.by_other_entries[e];
+    force -= pairs.normal_force[c] + pairs.tangential_force[c];
+    moment += pairs.tangential_moment[c];
+    rolling += pairs.rolling_resistance[c];
+  }
+  for (std::uint32_t c = wall_contacts.by_particle[i]; c < wall_contacts.by_particle[i + 1]; ++c) {
+    force += wall_contacts.normal_force[c] + wall_contacts.tangential_force[c];
+    moment += wall_contacts.tangential_moment[c];
+    rolling += wall_contacts.rolling_resistance[c];
+  }
+  p.force[i] = force;
+  p.torque[i] = p.radius[i] * moment;
+  p.rolling_resistance[i] = rolling;
+}
+
 template <template <bool, bool, bool, bool> class Table, class Kernel>
 Kernel select(const ContactEffects& e) {
   // The combinations, looked up once per scene; the linear tangential spring only matters with
@@ -174,38 +202,6 @@ ForceComputation::ForceComputation(const Effects& effects,
       wall_kernel_(select<WallTable, WallKernel>(effects.particle_wall)),
       pair_rolling_springs_(effects.particle_particle.epsd_rolling),
       wall_rolling_springs_(effects.particle_wall.epsd_rolling) {}
-
-namespace {
-
-// Sums particle i's contact forces and moments (its own slots, in a fixed order) with gravity.
-inline void gather_one(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts,
-                       const Vec3& gravity, std::int64_t i) {
-  Vec3 force = p.mass[i] * gravity;
-  Vec3 moment = Vec3::Zero();  // sum of n x F_t; times R_i it is the torque
-  double rolling = 0.0;
-  for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) {
-    force += pairs.normal_force[c] + pairs.tangential_force[c];
-    moment += pairs.tangential_moment[c];
-    rolling += pairs.rolling_resistance[c];
-  }
-  // As body j of a pair: the force is opposite, and the torque R_j n x F_t has the same sign.
-  for (std::uint32_t e = pairs.by_other[i]; e < pairs.by_other[i + 1]; ++e) {
-    const std::uint32_t c = pairs.by_other_entries[e];
-    force -= pairs.normal_force[c] + pairs.tangential_force[c];
-    moment += pairs.tangential_moment[c];
-    rolling += pairs.rolling_resistance[c];
-  }
-  for (std::uint32_t c = wall_contacts.by_particle[i]; c < wall_contacts.by_particle[i + 1]; ++c) {
-    force += wall_contacts.normal_force[c] + wall_contacts.tangential_force[c];
-    moment += wall_contacts.tangential_moment[c];
-    rolling += wall_contacts.rolling_resistance[c];
-  }
-  p.force[i] = force;
-  p.torque[i] = p.radius[i] * moment;
-  p.rolling_resistance[i] = rolling;
-}
-
-}  // namespace
 
 RowShare ForceComputation::particle_share(const ParticleArrays& p, const ContactList& pairs,
                                           const ContactList& wall_contacts) const {
