@@ -5,6 +5,7 @@
 #include "sim/physics/contact_history.hpp"
 #include "sim/physics/integrator.hpp"
 #include "sim/physics/neighbor_search.hpp"
+#include "sim/physics/parallel.hpp"
 
 namespace sandpile {
 namespace {
@@ -57,15 +58,14 @@ void Simulation::advance() {
   bool moved = false;
   const int team = ForceComputation::team_size(particles_, pairs_, wall_contacts_);
   forces_.rebalance(team);
-#pragma omp parallel num_threads(team)
-  {
+  in_team(team, [&] {
     const RowShare mine = forces_.particle_share(particles_, pairs_, wall_contacts_);
     const bool moved_here = kick_drift_and_test_in_team(particles_, mine, half, time_step_, rolling_friction_,
                                                         positions_at_rebuild_, half_skin_squared(), moved);
     if (!moved_here && !lists_go) {
       forces_.compute_in_team(particles_, pairs_, wall_contacts_, walls_, time_step_, &second_half);
     }
-  }
+  });
   time_ += time_step_;
   ++step_;
   if (!moved && !lists_go) return;

@@ -23,19 +23,18 @@ void carry_history(const ContactList& old_list, const std::vector<std::uint32_t>
   const bool twisting = !old_list.rolling_twist.empty() && !fresh.rolling_twist.empty();
   if (!tangential && !rolling) return;
   const std::int64_t n = std::int64_t(old_list.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t c = 0; c < n; ++c) {
+  parallel_for(n, [&](std::int64_t c) {
     const Vec3 d = tangential ? old_list.tangential_displacement[c] : Vec3::Zero();
     const Vec3 m = rolling ? old_list.rolling_spring[c] : Vec3::Zero();
     const double t = twisting ? old_list.rolling_twist[c] : 0.0;
-    if (d.isZero(0.0) && m.isZero(0.0) && t == 0.0) continue;
+    if (d.isZero(0.0) && m.isZero(0.0) && t == 0.0) return;
     const std::uint32_t a = row_of_id[old_ids[old_list.particle[c]]];
-    if (a == kGone) continue;
+    if (a == kGone) return;
     std::uint32_t row = a, partner = old_list.other[c];  // walls keep their index
     bool reversed = false;
     if (pairs) {
       const std::uint32_t b = row_of_id[old_ids[old_list.other[c]]];
-      if (b == kGone) continue;
+      if (b == kGone) return;
       reversed = b < a;
       row = reversed ? b : a;
       partner = reversed ? a : b;
@@ -47,7 +46,7 @@ void carry_history(const ContactList& old_list, const std::vector<std::uint32_t>
       if (twisting) fresh.rolling_twist[k] = t;
       break;
     }
-  }
+  });
 }
 
 }  // namespace sandpile

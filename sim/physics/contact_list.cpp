@@ -42,8 +42,7 @@ void ContactList::prepare(const ContactEffects& effects) {
   rolling_resistance.resize(n);
   const std::int64_t rows = std::int64_t(n);
   const bool tangential = effects.tangential, rolling = effects.epsd_rolling, twisting = effects.rolling_torsion;
-#pragma omp parallel for schedule(static) if (rows >= kMinParallelLoop)
-  for (std::int64_t c = 0; c < rows; ++c) {
+  parallel_for(rows, [&](std::int64_t c) {
     if (tangential) tangential_displacement[c].setZero();
     if (rolling) rolling_spring[c].setZero(), rolling_torque[c].setZero();
     if (twisting) rolling_twist[c] = 0.0;
@@ -52,7 +51,7 @@ void ContactList::prepare(const ContactEffects& effects) {
     tangential_moment[c].setZero();
     overlap[c] = 0.0;
     rolling_resistance[c] = 0.0;
-  }
+  });
 }
 
 void ContactList::index_by_particle(std::size_t particle_count) {

@@ -267,23 +267,22 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
                                const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
   const int threads = team_size(p, pairs, wall_contacts);
   if (fits_in_team()) {
-#pragma omp parallel num_threads(threads)
-    compute_in_team(p, pairs, wall_contacts, walls, time_step, then_kick);
+    in_team(threads, [&] { compute_in_team(p, pairs, wall_contacts, walls, time_step, then_kick); });
     return;
   }
   // The EPSD rolling springs: their pass needs every contact's new normal force, and their
   // torques join each particle's after its gather.
-#pragma omp parallel num_threads(threads)
-  {
+  in_team(threads, [&] {
     const RowShare kernel_rows = kernel_share(p, pairs, wall_contacts);
     pair_kernel_(particle_particle_, p, pairs, time_step, kernel_rows);
     wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, kernel_rows);
-  }
+  });
   if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);
   if (wall_rolling_springs_) advance_wall_rolling_springs(particle_wall_, p, wall_contacts, walls, time_step);
-  const std::int64_t n = std::int64_t(p.size());
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::int64_t i = 0; i < n; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
+  in_team(threads, [&] {
+    const RowShare rows = share_by_work(std::int64_t(p.size()), [](std::int64_t i) { return i; });
+    for (std::int64_t i = rows.begin; i < rows.end; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
+  });
   add_rolling_spring_torques(p, pairs, wall_contacts);
   if (then_kick) kick(p, then_kick->half_step, then_kick->rolling_friction);
 }

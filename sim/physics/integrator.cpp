@@ -8,8 +8,7 @@ namespace sandpile {
 
 void kick(ParticleArrays& p, double half_step, bool rolling_friction) {
   const std::int64_t n = std::int64_t(p.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t i = 0; i < n; ++i) kick_one(p, i, half_step, rolling_friction);
+  parallel_for(n, [&](std::int64_t i) { kick_one(p, i, half_step, rolling_friction); });
 }
 
 bool kick_drift_and_test_in_team(ParticleArrays& p, RowShare share, double half_step, double time_step,

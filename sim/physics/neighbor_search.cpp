@@ -65,24 +65,24 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
   const std::int64_t n = std::int64_t(rows);
   const int threads = n >= kMinParallelLoop ? omp_get_max_threads() : 1;
   std::vector<std::vector<std::uint32_t>> firsts(threads), seconds(threads);
-#pragma omp parallel num_threads(threads)
-  {
+  in_team(threads, [&] {
     const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
     for (std::int64_t row = n * rank / team; row < n * (rank + 1) / team; ++row) {
       find(std::uint32_t(row), firsts[rank], seconds[rank]);
     }
-  }
+  });
   // Joined in block order, each thread copying its own block, so the list's rows start in the
   // cache of the core that found them (and will evaluate them).
   std::vector<std::size_t> offset(threads + 1, 0);
   for (int t = 0; t < threads; ++t) offset[t + 1] = offset[t] + firsts[t].size();
   out.particle.resize(offset[threads]);
   out.other.resize(offset[threads]);
-#pragma omp parallel num_threads(threads)
-  for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {  // every block, whatever the team
-    std::copy(firsts[t].begin(), firsts[t].end(), out.particle.begin() + std::int64_t(offset[t]));
-    std::copy(seconds[t].begin(), seconds[t].end(), out.other.begin() + std::int64_t(offset[t]));
-  }
+  in_team(threads, [&] {
+    for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {  // every block, whatever the team
+      std::copy(firsts[t].begin(), firsts[t].end(), out.particle.begin() + std::int64_t(offset[t]));
+      std::copy(seconds[t].begin(), seconds[t].end(), out.other.begin() + std::int64_t(offset[t]));
+    }
+  });
 }
 
 }  // namespace

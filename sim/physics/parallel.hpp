@@ -1,10 +1,41 @@
 #pragma once
+// Thread teams for the step's loops, and the smallest loop worth one.
+#include <omp.h>
+
+#include <cstdint>
+
+namespace sandpile {
+
 // Loops shorter than this run on one thread: waking a team costs more than the work of about a
 // hundred rows, and tiny scenes (the physics tests) would only pay for the barrier. 128 rather than
 // 512 lets the ~420-sphere heap left after the discharge use the team (docs/PERFORMANCE.md,
 // "Optimisations tried").
-#include <cstdint>
-
-namespace sandpile {
 constexpr std::int64_t kMinParallelLoop = 128;
+
+// Runs body() on a team of `threads`, or on the calling thread alone when that is one: libgomp
+// runs a team of one as a team, and each of its barriers and its end then cost a futex call
+// (about 1 µs each here: bench_team_cost). Outside a team, `omp barrier` is a no-op and the
+// thread is number 0 of 1, so body() need not know which way it runs.
+template <class Body>
+void in_team(int threads, Body&& body) {
+  if (threads <= 1) {
+    body();
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  body();
 }
+
+// body(i) for i in [0, n), in contiguous blocks over the team (a static schedule), or on the
+// calling thread alone for a short loop or a single thread (see in_team).
+template <class Body>
+void parallel_for(std::int64_t n, Body&& body) {
+  if (n < kMinParallelLoop || omp_get_max_threads() <= 1) {
+    for (std::int64_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) body(i);
+}
+
+}  // namespace sandpile

@@ -14,8 +14,7 @@ template <class T>
 void reorder_one(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
   std::vector<T> out(order.size());
   const std::int64_t n = std::int64_t(order.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t k = 0; k < n; ++k) out[k] = values[order[k]];
+  parallel_for(n, [&](std::int64_t k) { out[k] = values[order[k]]; });
   values.swap(out);
 }
 

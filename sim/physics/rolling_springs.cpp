@@ -37,12 +37,11 @@ void advance_pair_rolling_springs(const ContactParameters& params, const Particl
                                   double time_step) {
   const epsd_rolling::Parameters rolling = rolling_parameters(params);
   const std::int64_t n = std::int64_t(pairs.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t c = 0; c < n; ++c) {
+  parallel_for(n, [&](std::int64_t c) {
     const double overlap = pairs.overlap[c];
     if (!(overlap > 0.0)) {
       open_contact(pairs, c);
-      continue;
+      return;
     }
     const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
     const double ri = p.radius[i], rj = p.radius[j];
@@ -54,15 +53,14 @@ void advance_pair_rolling_springs(const ContactParameters& params, const Particl
         normal_elastic / overlap,
         epsd_rolling::rolling_inertia(p.inertia[i], p.mass[i], ri, p.inertia[j], p.mass[j], rj)};
     store(pairs, c, epsd_rolling::torque(rolling, state, time_step, pairs.rolling_spring[c], twist_of(pairs, c)));
-  }
+  });
 }
 
 void advance_wall_rolling_springs(const ContactParameters& params, const ParticleArrays& p, ContactList& contacts,
                                   const std::vector<Wall>& walls, double time_step) {
   const epsd_rolling::Parameters rolling = rolling_parameters(params);
   const std::int64_t n = std::int64_t(contacts.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t c = 0; c < n; ++c) {
+  parallel_for(n, [&](std::int64_t c) {
     const double overlap = contacts.overlap[c];
     const std::uint32_t i = contacts.particle[c];
     // The wall kernel found this touch a moment ago; the normal is found again rather than stored
@@ -70,7 +68,7 @@ void advance_wall_rolling_springs(const ContactParameters& params, const Particl
     const auto touch = overlap > 0.0 ? closest_point(walls[contacts.other[c]], p.position[i]) : std::nullopt;
     if (!touch) {
       open_contact(contacts, c);
-      continue;
+      return;
     }
     const double r = p.radius[i];
     const double normal_elastic = hertz::normal_force(params.effective_modulus, r, overlap);
@@ -78,15 +76,14 @@ void advance_wall_rolling_springs(const ContactParameters& params, const Particl
                                            epsd_rolling::rolling_inertia(p.inertia[i], p.mass[i], r)};
     store(contacts, c,
           epsd_rolling::torque(rolling, state, time_step, contacts.rolling_spring[c], twist_of(contacts, c)));
-  }
+  });
 }
 
 void add_rolling_spring_torques(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts) {
   const bool pair_springs = !pairs.rolling_torque.empty(), wall_springs = !wall_contacts.rolling_torque.empty();
   if (!pair_springs && !wall_springs) return;
   const std::int64_t n = std::int64_t(p.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelLoop)
-  for (std::int64_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::int64_t i) {
     Vec3 torque = Vec3::Zero();
     if (pair_springs) {
       for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) torque += pairs.rolling_torque[c];
@@ -100,7 +97,7 @@ void add_rolling_spring_torques(ParticleArrays& p, const ContactList& pairs, con
       }
     }
     p.torque[i] += torque;
-  }
+  });
 }
 
 }  // namespace sandpile
