@@ -1,6 +1,8 @@
 // What thread synchronisation costs on this machine, the floor under a small scene's step on
 // two threads: waking a team for an empty parallel region, one barrier inside a team, and a
-// cache line passed from one core to the other and back. Each is the median over --repeats
+// cache line passed from one core to the other and back; and what libgomp charges a "team" of
+// one thread for a region with one barrier (why sim/physics/parallel.hpp runs one thread without
+// a team). Each is the median over --repeats
 // timings of --rounds operations. Writes one "name: microseconds" line each (performance_study
 // keeps them in data/performance/team_cost.txt for docs/PERFORMANCE.md). Not part of the test run.
 #include <omp.h>
@@ -60,9 +62,19 @@ int main(int argc, char** argv) {
       }
     }
   });
+  // A region and a barrier on a team of one, as `omp parallel num_threads(1)` runs them.
+  const double region_of_one = median_microseconds(repeats, rounds, [&] {
+    for (int r = 0; r < rounds; ++r) {
+#pragma omp parallel num_threads(1)
+      {
+#pragma omp barrier
+      }
+    }
+  });
   std::printf("threads: %d\n", threads);
   std::printf("empty parallel region: %.3g\n", region);
   std::printf("barrier: %.3g\n", barrier);
   std::printf("cross-core round trip: %.3g\n", round_trip);
+  std::printf("region with a barrier, team of one: %.3g\n", region_of_one);
   return 0;
 }
