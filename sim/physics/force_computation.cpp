@@ -84,10 +84,18 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   const RowShare share = contacts_of(pairs, p.size(), rows);
   {
     PairBatch batch;
+    // Sphere i's state, read once per row rather than once per candidate: the stores into the
+    // contact list could alias the particle arrays, so the compiler would load it again each time.
+    std::uint32_t row = std::uint32_t(-1);
+    PairBatch::Sphere sphere_i{};
     for (std::int64_t c = share.begin; c < share.end; ++c) {
       const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
-      const Vec3 delta = p.position[j] - p.position[i];
-      if (surely_apart(delta.squaredNorm(), p.radius[i] + p.radius[j])) {
+      if (i != row) {
+        row = i;
+        sphere_i = PairBatch::Sphere::of(p, i);
+      }
+      const Vec3 delta = p.position[j] - sphere_i.position;
+      if (surely_apart(delta.squaredNorm(), sphere_i.radius + p.radius[j])) {
         const bool touched = pairs.overlap[c] > 0.0 ||
                              (kTangential && !pairs.tangential_displacement[c].isZero(0.0));
         if (touched) clear(pairs, c, 0.0, kTangential);
@@ -97,7 +105,7 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
         evaluate_one<Law, kTangential>(params, p, pairs, c, i, j, delta, time_step);
         continue;
       }
-      batch.add(std::uint32_t(c), i, j, p, delta, kTangential ? &pairs.tangential_displacement[c] : nullptr);
+      batch.add(std::uint32_t(c), sphere_i, j, p, delta, kTangential ? &pairs.tangential_displacement[c] : nullptr);
       if (batch.full()) flush<kDamping, kTangential, kRolling>(batch, params, time_step, pairs);
     }
     if (batch.count > 0) flush<kDamping, kTangential, kRolling>(batch, params, time_step, pairs);

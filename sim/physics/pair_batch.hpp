@@ -19,15 +19,25 @@ struct PairBatch : ContactBatch {
   double vx[kCapacity], vy[kCapacity], vz[kCapacity];  // v_j - v_i
   double wix[kCapacity], wiy[kCapacity], wiz[kCapacity], wjx[kCapacity], wjy[kCapacity], wjz[kCapacity];
 
-  void add(std::uint32_t c, std::uint32_t i, std::uint32_t j, const ParticleArrays& p, const Vec3& delta,
+  // The state of sphere i of a pair, which its row's candidates share.
+  struct Sphere {
+    Vec3 position = Vec3::Zero(), velocity = Vec3::Zero(), spin = Vec3::Zero();
+    double radius = 0.0, mass = 0.0;
+    static Sphere of(const ParticleArrays& p, std::uint32_t i) {
+      return {p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i], p.mass[i]};
+    }
+  };
+
+  // Contact c between sphere i (its state `a`) and row j, centres delta = x_j - x_i apart.
+  void add(std::uint32_t c, const Sphere& a, std::uint32_t j, const ParticleArrays& p, const Vec3& delta,
            const Vec3* history) {
     const int k = count++;
     contact[k] = c;
     dx[k] = delta.x(), dy[k] = delta.y(), dz[k] = delta.z();
-    ri[k] = p.radius[i], rj[k] = p.radius[j], mi[k] = p.mass[i], mj[k] = p.mass[j];
-    const Vec3 v = p.velocity[j] - p.velocity[i];
+    ri[k] = a.radius, rj[k] = p.radius[j], mi[k] = a.mass, mj[k] = p.mass[j];
+    const Vec3 v = p.velocity[j] - a.velocity;
     vx[k] = v.x(), vy[k] = v.y(), vz[k] = v.z();
-    const Vec3 &wi = p.angular_velocity[i], &wj = p.angular_velocity[j];
+    const Vec3 &wi = a.spin, &wj = p.angular_velocity[j];
     wix[k] = wi.x(), wiy[k] = wi.y(), wiz[k] = wi.z(), wjx[k] = wj.x(), wjy[k] = wj.y(), wjz[k] = wj.z();
     if (history) tx[k] = history->x(), ty[k] = history->y(), tz[k] = history->z();
   }
