@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <array>
 #include <vector>
 
+#include "sim/physics/parallel.hpp"
 #include "sim/physics/work_share.hpp"
 
 namespace sandpile {
@@ -104,6 +106,35 @@ TEST(TeamBalance, NoPartFallsBelowATenthOfAnEvenOne) {
   const double part1 = 1.0 - b.start(1, 2);
   EXPECT_GE(part1, 0.05 / 1.05);
   EXPECT_LE(part1, 0.06);
+}
+
+TEST(InTeam, OneThreadRunsTheBodyOnTheCallerWithoutATeam) {
+  int level = -1, runs = 0;
+  in_team(1, [&] {
+    level = omp_get_level();
+    ++runs;
+  });
+  EXPECT_EQ(level, 0);
+  EXPECT_EQ(runs, 1);
+}
+
+TEST(InTeam, InsideAnotherTeamABodyBarrierBindsToItsOwnTeam) {
+  // The two threads of a caller's team run different numbers of one-thread bodies, each with a
+  // barrier. Bound to the caller's team, those barriers would wait for each other's thread and
+  // this test would hang.
+  std::array<int, 2> runs{};
+#pragma omp parallel num_threads(2)
+  {
+    const int me = omp_get_thread_num();
+    for (int k = 0; k < 1 + 2 * me; ++k) {
+      in_team(1, [&] {
+#pragma omp barrier
+        ++runs[me];
+      });
+    }
+  }
+  EXPECT_EQ(runs[0], 1);
+  EXPECT_EQ(runs[1], 3);
 }
 
 }  // namespace

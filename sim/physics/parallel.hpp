@@ -15,10 +15,13 @@ constexpr std::int64_t kMinParallelLoop = 128;
 // Runs body() on a team of `threads`, or on the calling thread alone when that is one: libgomp
 // runs a team of one as a team, and each of its barriers and its end then cost a futex call
 // (about 1 µs each here: bench_team_cost). Outside a team, `omp barrier` is a no-op and the
-// thread is number 0 of 1, so body() need not know which way it runs.
+// thread is number 0 of 1, so body() need not know which way it runs. Inside someone else's
+// team (a caller that runs simulations side by side on its threads) body() gets a team of its
+// own even so: its barriers would otherwise bind to the caller's team and wait for threads
+// that never come.
 template <class Body>
 void in_team(int threads, Body&& body) {
-  if (threads <= 1) {
+  if (threads <= 1 && omp_get_level() == 0) {
     body();
     return;
   }
