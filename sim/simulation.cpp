@@ -47,8 +47,7 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
 void Simulation::request_rebuild() { rebuild_requested_ = true; }
 
 void Simulation::advance() {
-  const double half = 0.5 * time_step_;
-  const ForceComputation::Kick second_half{half, rolling_friction_};
+  const ForceComputation::Kick second_half{&kick_scales_, rolling_friction_};
   // A step that keeps its neighbour lists runs in one thread team: kick, drift and the rebuild
   // test, then (every thread having the test's answer) the forces and the second kick. A step
   // that rebuilds (a sphere moved half the skin, a wall goes, or a rebuild was asked for) leaves
@@ -60,7 +59,7 @@ void Simulation::advance() {
   forces_.rebalance(team);
   in_team(team, [&] {
     const RowShare mine = forces_.particle_share(particles_, pairs_, wall_contacts_);
-    const bool moved_here = kick_drift_and_test_in_team(particles_, mine, half, time_step_, rolling_friction_,
+    const bool moved_here = kick_drift_and_test_in_team(particles_, mine, kick_scales_, time_step_, rolling_friction_,
                                                         positions_at_rebuild_, half_skin_squared(), moved);
     if (!moved_here && !lists_go) {
       forces_.compute_in_team(particles_, pairs_, wall_contacts_, walls_, time_step_, &second_half);
@@ -119,6 +118,7 @@ void Simulation::rebuild() {
   carry_history(old_wall_contacts, old_ids, row_of_id, wall_contacts_, false);
 
   positions_at_rebuild_ = particles_.position;
+  kick_scales_.compute(particles_, 0.5 * time_step_);
   rebuild_requested_ = false;
   ++rebuilds_;
 }

@@ -8,6 +8,7 @@
 #include "sim/physics/contact_list.hpp"
 #include "sim/physics/effects.hpp"
 #include "sim/physics/force_computation.hpp"
+#include "sim/physics/integrator.hpp"
 #include "sim/physics/particles.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/physics/wall.hpp"
@@ -74,6 +75,7 @@ class Simulation {
   ParticleArrays particles_;
   ContactList pairs_, wall_contacts_;
   std::vector<Vec3> positions_at_rebuild_;
+  KickScales kick_scales_;  // of the rows as the last rebuild (or restore) left them
   double time_step_, time_ = 0.0, skin_;
   std::uint64_t step_ = 0, rebuilds_ = 0;
   std::size_t initial_count_ = 0, active_walls_ = 0;

@@ -263,7 +263,7 @@ void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, Co
   const RowShare mine = particle_share(p, pairs, wall_contacts);
   for (std::int64_t i = mine.begin; i < mine.end; ++i) {
     gather_one(p, pairs, wall_contacts, gravity_, i);
-    if (then_kick) kick_one(p, i, then_kick->half_step, then_kick->rolling_friction);
+    if (then_kick) kick_one(p, i, *then_kick->scales, then_kick->rolling_friction);
   }
   // The time this thread was busy in each phase, the barrier's wait left out.
   const int rank = omp_get_thread_num(), team = omp_get_num_threads();
@@ -292,7 +292,7 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
     for (std::int64_t i = rows.begin; i < rows.end; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
   });
   add_rolling_spring_torques(p, pairs, wall_contacts);
-  if (then_kick) kick(p, then_kick->half_step, then_kick->rolling_friction);
+  if (then_kick) kick(p, *then_kick->scales, then_kick->rolling_friction);
 }
 
 }  // namespace sandpile

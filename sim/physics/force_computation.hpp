@@ -7,6 +7,7 @@
 #include "sim/physics/contact/contact_parameters.hpp"
 #include "sim/physics/contact_list.hpp"
 #include "sim/physics/effects.hpp"
+#include "sim/physics/integrator.hpp"
 #include "sim/physics/particles.hpp"
 #include "sim/physics/wall.hpp"
 #include "sim/physics/work_share.hpp"
@@ -19,7 +20,7 @@ class ForceComputation {
                    const ContactParameters& particle_wall, const Vec3& gravity);
   // The half-step kick that follows the forces in velocity Verlet (integrator.hpp).
   struct Kick {
-    double half_step;
+    const KickScales* scales;
     bool rolling_friction;
   };
   // The forces, then (given `then_kick`) the kick, which each particle takes in the gather's
