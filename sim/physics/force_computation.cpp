@@ -30,6 +30,14 @@ void clear(ContactList& contacts, std::size_t c, double overlap, bool has_histor
   if (has_history) contacts.tangential_displacement[c].setZero();  // an opened contact forgets
 }
 
+// Whether contact c touched at the last step, or holds a tangential history (one carried over
+// by a rebuild has a zero overlap until it is evaluated): a contact that is now apart must then
+// be cleared, and one that is not needs no store.
+template <bool kTangential>
+inline bool touched_before(const ContactList& contacts, std::int64_t c) {
+  return contacts.overlap[c] > 0.0 || (kTangential && !contacts.tangential_displacement[c].isZero(0.0));
+}
+
 // A candidate farther apart than this squared distance is certainly not touching (the margin
 // covers the rounding of reach * reach); the law decides every closer one exactly.
 inline bool surely_apart(double squared_distance, double reach) {
@@ -96,9 +104,7 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
       }
       const Vec3 delta = p.position[j] - sphere_i.position;
       if (surely_apart(delta.squaredNorm(), sphere_i.radius + p.radius[j])) {
-        const bool touched = pairs.overlap[c] > 0.0 ||
-                             (kTangential && !pairs.tangential_displacement[c].isZero(0.0));
-        if (touched) clear(pairs, c, 0.0, kTangential);
+        if (touched_before<kTangential>(pairs, c)) clear(pairs, c, 0.0, kTangential);
         continue;
       }
       if constexpr (kLinear) {
@@ -127,7 +133,9 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
       const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
       const double overlap = touch ? p.radius[i] - touch->distance : 0.0;
       if (!touch || overlap <= 0.0) {
-        clear(contacts, c, overlap, kTangential);
+        // Most wall candidates are apart step after step (the side walls of a thin box): a
+        // store only where the contact was touching, or kept a history, at the last step.
+        if (touched_before<kTangential>(contacts, c)) clear(contacts, c, 0.0, kTangential);
         continue;
       }
       const Vec3& normal = touch->normal;
