@@ -173,6 +173,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   summary.threads = options.threads;
   summary.steps = sim.step();
   summary.rebuilds = sim.rebuilds();
+  summary.steps_on_one_thread = sim.steps_on_one_thread();
   summary.time_step = dt;
   summary.simulated_time = sim.time();
   summary.wall_seconds = loop.wall_seconds + seconds_since(start);

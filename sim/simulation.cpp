@@ -1,5 +1,7 @@
 #include "sim/simulation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
 #include "sim/physics/contact_history.hpp"
@@ -55,7 +57,8 @@ void Simulation::advance() {
   const bool lists_go = rebuild_requested_ || !forces_.fits_in_team() ||
                         active_wall_count(time_ + time_step_) != active_walls_;
   bool moved = false;
-  const int team = ForceComputation::team_size(particles_, pairs_, wall_contacts_);
+  const double started = omp_get_wtime();
+  const int team = team_tuner_.team(ForceComputation::team_size(particles_, pairs_, wall_contacts_));
   forces_.rebalance(team);
   in_team(team, [&] {
     const RowShare mine = forces_.particle_share(particles_, pairs_, wall_contacts_);
@@ -67,9 +70,12 @@ void Simulation::advance() {
   });
   time_ += time_step_;
   ++step_;
-  if (!moved && !lists_go) return;
-  remove_expired_walls();
-  compute_forces(moved, &second_half);
+  const bool rebuilt = moved || lists_go;
+  if (rebuilt) {
+    remove_expired_walls();
+    compute_forces(moved, &second_half);
+  }
+  team_tuner_.record(omp_get_wtime() - started, rebuilt);
 }
 
 std::size_t Simulation::active_wall_count(double time) const {

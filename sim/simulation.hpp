@@ -9,6 +9,7 @@
 #include "sim/physics/effects.hpp"
 #include "sim/physics/force_computation.hpp"
 #include "sim/physics/integrator.hpp"
+#include "sim/physics/team_size_tuner.hpp"
 #include "sim/physics/particles.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/physics/wall.hpp"
@@ -41,6 +42,8 @@ class Simulation {
   double time_step() const { return time_step_; }
   std::uint64_t step() const { return step_; }
   std::uint64_t rebuilds() const { return rebuilds_; }
+  // Steps that ran on one thread though the team had more (TeamSizeTuner found one faster).
+  std::uint64_t steps_on_one_thread() const { return team_tuner_.steps_on_one_thread(); }
   std::size_t initial_count() const { return initial_count_; }
   const Effects& effects() const { return effects_; }
   const Scene& scene() const { return scene_; }
@@ -75,6 +78,7 @@ class Simulation {
   ParticleArrays particles_;
   ContactList pairs_, wall_contacts_;
   std::vector<Vec3> positions_at_rebuild_;
+  TeamSizeTuner team_tuner_;  // the whole team or one thread, by measured step time
   KickScales kick_scales_;  // of the rows as the last rebuild (or restore) left them
   double time_step_, time_ = 0.0, skin_;
   std::uint64_t step_ = 0, rebuilds_ = 0;

@@ -16,6 +16,7 @@ void write_summary_json(const RunSummary& s, const std::filesystem::path& path) 
   j["time_step_choice"] = s.time_step_choice;
   j["steps"] = s.steps;
   j["neighbor_rebuilds"] = s.rebuilds;
+  j["steps_on_one_thread"] = s.steps_on_one_thread;
   j["simulated_time"] = s.simulated_time;
   j["wall_seconds"] = s.wall_seconds;
   j["particle_steps_per_second"] = s.particle_steps_per_second;

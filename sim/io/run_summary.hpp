@@ -14,6 +14,7 @@ struct RunSummary {
   int threads = 1;
   std::uint64_t steps = 0;
   std::uint64_t rebuilds = 0;
+  std::uint64_t steps_on_one_thread = 0;  // of this session, where one thread timed faster than the team
   double time_step = 0.0;
   double simulated_time = 0.0;
   double wall_seconds = 0.0;

@@ -32,7 +32,7 @@ class TeamBalance {
   }
   // Called by each thread of a team of `team` after its step's work.
   void report(int t, int team, double busy_seconds) {
-    if (team <= kMaxTeam && t < team) busy_[t] = busy_seconds;
+    if (team == team_ && t < team) busy_[t] = busy_seconds;  // a step on fewer threads says nothing of the split
   }
   // Called by one thread, between steps.
   void update(int team);

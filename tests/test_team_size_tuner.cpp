@@ -1,0 +1,73 @@
+// The choice between the whole thread team and one thread (sim/physics/team_size_tuner.hpp):
+// the faster by measured step time wins a trial, a small or noisy gain does not, and the choice
+// is tried again as the scene changes.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+#include "sim/physics/team_size_tuner.hpp"
+
+namespace sandpile {
+namespace {
+
+// Runs `steps` steps whose time is `whole` seconds on the whole team (of 2) and `one` on one
+// thread; returns how many of them ran on the whole team.
+std::uint64_t run(TeamSizeTuner& tuner, std::uint64_t steps, double whole, double one) {
+  std::uint64_t on_whole = 0;
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    const int team = tuner.team(2);
+    EXPECT_TRUE(team == 1 || team == 2);
+    on_whole += team == 2;
+    tuner.record(team == 2 ? whole : one);
+  }
+  return on_whole;
+}
+
+TEST(TeamSizeTuner, KeepsTheWholeTeamWhereItIsFaster) {
+  TeamSizeTuner tuner;
+  const std::uint64_t steps = 10 * TeamSizeTuner::kPeriod;
+  const std::uint64_t on_whole = run(tuner, steps, 1.0e-5, 1.8e-5);
+  EXPECT_TRUE(tuner.whole_team());
+  // One thread only for the trials: kTrial steps in each period, fewer as the periods grow.
+  EXPECT_GE(on_whole, steps - 11 * TeamSizeTuner::kTrial);
+  EXPECT_LE(on_whole, steps - 3 * TeamSizeTuner::kTrial);
+  EXPECT_EQ(tuner.steps_on_one_thread(), steps - on_whole);
+}
+
+TEST(TeamSizeTuner, TakesOneThreadWhereThatIsFaster) {
+  TeamSizeTuner tuner;
+  const std::uint64_t steps = 10 * TeamSizeTuner::kPeriod;
+  const std::uint64_t on_whole = run(tuner, steps, 5.0e-5, 4.5e-5);  // one thread 10% faster
+  EXPECT_FALSE(tuner.whole_team());
+  // The first trial already decided it: after it, the team runs only in later trials.
+  EXPECT_LE(on_whole, 12 * TeamSizeTuner::kTrial);
+}
+
+TEST(TeamSizeTuner, AGainBelowTheMarginKeepsTheChoice) {
+  TeamSizeTuner tuner;
+  const double whole = 5.0e-5, one = whole * (1.0 - 0.5 * TeamSizeTuner::kMargin);
+  run(tuner, 10 * TeamSizeTuner::kPeriod, whole, one);
+  EXPECT_TRUE(tuner.whole_team());
+}
+
+TEST(TeamSizeTuner, FollowsTheSceneBackToTheWholeTeam) {
+  // A heap that drains to a few hundred spheres goes to one thread; a scene that grows again
+  // (or a core that recovers) brings the team back at a later trial.
+  TeamSizeTuner tuner;
+  run(tuner, 4 * TeamSizeTuner::kPeriod, 5.0e-5, 4.0e-5);
+  ASSERT_FALSE(tuner.whole_team());
+  run(tuner, TeamSizeTuner::kLongestPeriod + 2 * TeamSizeTuner::kTrial, 2.0e-5, 4.0e-5);  // within the longest wait
+  EXPECT_TRUE(tuner.whole_team());
+}
+
+TEST(TeamSizeTuner, ATeamOfOneIsAlwaysOneThread) {
+  TeamSizeTuner tuner;
+  for (int k = 0; k < 1000; ++k) {
+    EXPECT_EQ(tuner.team(1), 1);
+    tuner.record(1e-5);
+  }
+  EXPECT_EQ(tuner.steps_on_one_thread(), 0u);  // nothing more was allowed
+}
+
+}  // namespace
+}  // namespace sandpile
