@@ -58,7 +58,9 @@ void Simulation::advance() {
                         active_wall_count(time_ + time_step_) != active_walls_;
   bool moved = false;
   const double started = omp_get_wtime();
-  const int team = team_tuner_.team(ForceComputation::team_size(particles_, pairs_, wall_contacts_));
+  const int allowed = ForceComputation::team_size(particles_, pairs_, wall_contacts_);
+  const int team = team_tuner_.team(allowed);
+  const ThreadCap cap(team < allowed ? team : omp_get_max_threads());  // a rebuild in this step follows suit
   forces_.rebalance(team);
   in_team(team, [&] {
     const RowShare mine = forces_.particle_share(particles_, pairs_, wall_contacts_);

@@ -60,6 +60,20 @@ TEST(TeamSizeTuner, FollowsTheSceneBackToTheWholeTeam) {
   EXPECT_TRUE(tuner.whole_team());
 }
 
+TEST(TeamSizeTuner, RebuildStepsCountByTheirShare) {
+  // The whole team is faster at plain steps but far slower at rebuilds, one step in ten (as
+  // spheres fall through the box): over the run one thread is faster, 1.58e-5 s a step against
+  // 2.9e-5 s. Rebuilds come every 10th step but not at the same place in each half of a trial.
+  TeamSizeTuner tuner;
+  std::uint64_t step = 0;
+  for (std::uint64_t k = 0; k < 4 * TeamSizeTuner::kPeriod; ++k, ++step) {
+    const int team = tuner.team(2);
+    const bool rebuilt = (step * 7) % 10 == 3;
+    tuner.record(team == 2 ? (rebuilt ? 2.0e-4 : 1.0e-5) : (rebuilt ? 5.0e-5 : 1.2e-5), rebuilt);
+  }
+  EXPECT_FALSE(tuner.whole_team());
+}
+
 TEST(TeamSizeTuner, ATeamOfOneIsAlwaysOneThread) {
   TeamSizeTuner tuner;
   for (int k = 0; k < 1000; ++k) {

@@ -12,6 +12,24 @@ namespace sandpile {
 // "Optimisations tried").
 constexpr std::int64_t kMinParallelLoop = 128;
 
+// Caps omp_get_max_threads() of the calling thread at `threads` while it lives, so every loop of
+// a step (the rebuild's too) follows one choice of team.
+class ThreadCap {
+ public:
+  explicit ThreadCap(int threads) : saved_(omp_get_max_threads()), capped_(threads < saved_) {
+    if (capped_) omp_set_num_threads(threads);
+  }
+  ~ThreadCap() {
+    if (capped_) omp_set_num_threads(saved_);
+  }
+  ThreadCap(const ThreadCap&) = delete;
+  ThreadCap& operator=(const ThreadCap&) = delete;
+
+ private:
+  int saved_;
+  bool capped_;
+};
+
 // Runs body() on a team of `threads`, or on the calling thread alone when that is one: libgomp
 // runs a team of one as a team, and each of its barriers and its end then cost a futex call
 // (about 1 µs each here: bench_team_cost). Outside a team, `omp barrier` is a no-op and the

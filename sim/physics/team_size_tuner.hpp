@@ -31,32 +31,30 @@ class TeamSizeTuner {
     return whole_team_this_step() ? largest_ : 1;
   }
   // After each step: how long it took (seconds of wall time), and whether it rebuilt the
-  // neighbour lists. A trial times only steps that did not: a rebuild costs several steps, and
-  // the few that fall into a trial would swing it more than the choice does.
+  // neighbour lists. A rebuild costs several steps, and how many fall into a trial is chance:
+  // each choice is costed as its mean plain step and its mean rebuild, weighed by the share of
+  // rebuilds both halves of the trial saw together.
   void record(double seconds, bool rebuilt = false) {
     if (largest_ <= 1) return;
     if (!whole_team_this_step()) ++steps_on_one_thread_;
-    if (rebuilt && phase_ != Phase::waiting) return;
     ++steps_;
-    switch (phase_) {
-      case Phase::waiting:
-        if (steps_ >= period_) start(Phase::timing_current);
-        break;
-      case Phase::timing_current:
-        current_seconds_ += seconds;
-        if (steps_ >= kTrial) start(Phase::timing_other);
-        break;
-      case Phase::timing_other:
-        other_seconds_ += seconds;
-        if (steps_ >= kTrial) {
-          const bool switch_over = other_seconds_ < (1.0 - kMargin) * current_seconds_;
-          if (switch_over) whole_team_ = !whole_team_;
-          // A trial costs its slower half: a choice that keeps winning is tried less often.
-          period_ = switch_over ? kPeriod : std::min(2 * period_, kLongestPeriod);
-          start(Phase::waiting);
-        }
-        break;
+    if (phase_ == Phase::waiting) {
+      if (steps_ >= period_) start(Phase::timing_current);
+      return;
     }
+    Timing& t = phase_ == Phase::timing_current ? current_ : other_;
+    (rebuilt ? t.rebuild_seconds : t.plain_seconds) += seconds;
+    ++(rebuilt ? t.rebuilds : t.plain_steps);
+    if (steps_ < kTrial) return;
+    if (phase_ == Phase::timing_current) {
+      start(Phase::timing_other);
+      return;
+    }
+    const bool switch_over = other_.cost(rebuild_share()) < (1.0 - kMargin) * current_.cost(rebuild_share());
+    if (switch_over) whole_team_ = !whole_team_;
+    // A trial costs its slower half: a choice that keeps winning is tried less often.
+    period_ = switch_over ? kPeriod : std::min(2 * period_, kLongestPeriod);
+    start(Phase::waiting);
   }
   bool whole_team() const { return whole_team_; }
   // Steps run on one thread though more were allowed (for the run's summary).
@@ -64,18 +62,32 @@ class TeamSizeTuner {
 
  private:
   enum class Phase { waiting, timing_current, timing_other };
+  struct Timing {
+    double plain_seconds = 0.0, rebuild_seconds = 0.0;
+    std::uint64_t plain_steps = 0, rebuilds = 0;
+    // The mean step with a share `f` of rebuilds (a side that saw none is costed by its plain steps).
+    double cost(double f) const {
+      const double plain = plain_steps > 0 ? plain_seconds / double(plain_steps) : 0.0;
+      const double rebuild = rebuilds > 0 ? rebuild_seconds / double(rebuilds) : plain;
+      return (1.0 - f) * plain + f * rebuild;
+    }
+  };
+  double rebuild_share() const {
+    const std::uint64_t all = current_.plain_steps + current_.rebuilds + other_.plain_steps + other_.rebuilds;
+    return all > 0 ? double(current_.rebuilds + other_.rebuilds) / double(all) : 0.0;
+  }
   bool whole_team_this_step() const { return phase_ == Phase::timing_other ? !whole_team_ : whole_team_; }
   void start(Phase phase) {
     phase_ = phase;
     steps_ = 0;
-    if (phase == Phase::timing_current) current_seconds_ = 0.0, other_seconds_ = 0.0;
+    if (phase == Phase::timing_current) current_ = Timing{}, other_ = Timing{};
   }
 
   int largest_ = 0;
   bool whole_team_ = true;
   Phase phase_ = Phase::timing_current;
   std::uint64_t steps_ = 0, steps_on_one_thread_ = 0, period_ = kPeriod;
-  double current_seconds_ = 0.0, other_seconds_ = 0.0;
+  Timing current_, other_;
 };
 
 }  // namespace sandpile
