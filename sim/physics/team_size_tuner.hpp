@@ -65,11 +65,12 @@ class TeamSizeTuner {
   struct Timing {
     double plain_seconds = 0.0, rebuild_seconds = 0.0;
     std::uint64_t plain_steps = 0, rebuilds = 0;
-    // The mean step with a share `f` of rebuilds (a side that saw none is costed by its plain steps).
+    // The mean step with a share `f` of rebuilds (a side that saw only one kind of step is
+    // costed by that kind alone).
     double cost(double f) const {
       const double plain = plain_steps > 0 ? plain_seconds / double(plain_steps) : 0.0;
       const double rebuild = rebuilds > 0 ? rebuild_seconds / double(rebuilds) : plain;
-      return (1.0 - f) * plain + f * rebuild;
+      return (1.0 - f) * (plain_steps > 0 ? plain : rebuild) + f * rebuild;
     }
   };
   double rebuild_share() const {
