@@ -60,7 +60,7 @@ void Simulation::advance() {
   const double started = omp_get_wtime();
   const int allowed = ForceComputation::team_size(particles_, pairs_, wall_contacts_);
   const int team = team_tuner_.team(allowed);
-  const ThreadCap cap(team < allowed ? team : omp_get_max_threads());  // a rebuild in this step follows suit
+  const ThreadCap cap(team);  // the whole step, a rebuild too, on that team
   forces_.rebalance(team);
   in_team(team, [&] {
     const RowShare mine = forces_.particle_share(particles_, pairs_, wall_contacts_);

@@ -72,10 +72,15 @@ void flush(Batch& batch, const ContactParameters& params, double time_step, Cont
   batch.count = 0;
 }
 
-// The contacts of particle rows `rows`, when the list is indexed by particle (always, after a
-// rebuild); else an even share of the list, so the team still covers every contact once.
+// Whether the list has its index by particle row (always, after a rebuild).
+inline bool indexed(const ContactList& contacts, std::size_t particle_count) {
+  return contacts.by_particle.size() == particle_count + 1;
+}
+
+// The contacts of particle rows `rows`, when the list is indexed by particle; else an even
+// share of the list, so the team still covers every contact once.
 RowShare contacts_of(const ContactList& contacts, std::size_t particle_count, RowShare rows) {
-  if (contacts.by_particle.size() == particle_count + 1) {
+  if (indexed(contacts, particle_count)) {
     return {std::int64_t(contacts.by_particle[rows.begin]), std::int64_t(contacts.by_particle[rows.end])};
   }
   return share_by_work(std::int64_t(contacts.size()), [](std::int64_t c) { return c; });
@@ -224,10 +229,10 @@ RowShare ForceComputation::particle_share(const ParticleArrays& p, const Contact
   // A particle row's work in the gather and kicks, in units of one contact read: its contacts
   // as `particle` and as `other`, its wall contacts, and about two more for the kicks and sums.
   const std::int64_t n = std::int64_t(p.size());
-  const bool indexed = pairs.by_particle.size() == p.size() + 1 && pairs.by_other.size() == p.size() + 1 &&
-                       wall_contacts.by_particle.size() == p.size() + 1;
+  const bool rows_known = indexed(pairs, p.size()) && pairs.by_other.size() == p.size() + 1 &&
+                          indexed(wall_contacts, p.size());
   return share_by_work(n, [&](std::int64_t i) {
-    return indexed ? 2 * i + pairs.by_particle[i] + pairs.by_other[i] + wall_contacts.by_particle[i] : i;
+    return rows_known ? 2 * i + pairs.by_particle[i] + pairs.by_other[i] + wall_contacts.by_particle[i] : i;
   }, &particle_balance_);
 }
 
@@ -237,10 +242,10 @@ RowShare ForceComputation::kernel_share(const ParticleArrays& p, const ContactLi
   // pair candidates (1 each, and 5 more each touching one) and its wall candidates (3 each: the
   // closest-point search and the law).
   const std::int64_t n = std::int64_t(p.size());
-  const bool indexed = pairs.by_particle.size() == p.size() + 1 && wall_contacts.by_particle.size() == p.size() + 1;
+  const bool rows_known = indexed(pairs, p.size()) && indexed(wall_contacts, p.size());
   const bool counted = pairs.touching_before.size() == pairs.size() + 1;
   return share_by_work(n, [&](std::int64_t i) {
-    if (!indexed) return i;
+    if (!rows_known) return i;
     const std::int64_t own = pairs.by_particle[i];
     return own + (counted ? 5 * std::int64_t(pairs.touching_before[own]) : 0) +
            3 * std::int64_t(wall_contacts.by_particle[i]);
