@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "sim/physics/contact/contact_law.hpp"
@@ -156,4 +157,25 @@ TEST(RollingFriction, ReducesSpinWithoutReversingIt) {
   rolling_friction::reduce_spin(w, 1.0);
   EXPECT_EQ(w.norm(), 0.0);  // no direction to oppose: no NaN
   EXPECT_TRUE(w.allFinite());
+}
+
+TEST(RollingFriction, NoDecrementLeavesTheSpinToTheBitAndANaNOneIsNotHidden) {
+  // reduce_spin forms both outcomes and keeps one (so a loop over particles vectorises); the
+  // one it keeps must be what the rule says, down to the sign of a zero.
+  Vec3 w(-0.0, 2.5, -1e-300);
+  rolling_friction::reduce_spin(w, 0.0);
+  EXPECT_TRUE(std::signbit(w.x()));  // -0.0 kept, not turned into +0.0 by a multiplication
+  EXPECT_EQ(w.y(), 2.5);
+  EXPECT_EQ(w.z(), -1e-300);
+  rolling_friction::reduce_spin(w, -1.0);  // a negative decrement never speeds a spin up
+  EXPECT_EQ(w.y(), 2.5);
+
+  Vec3 stopped(-3.0, -4.0, -0.0);
+  rolling_friction::reduce_spin(stopped, 5.0);  // |w| = 5 exactly: stops
+  EXPECT_FALSE(std::signbit(stopped.x()) || std::signbit(stopped.y()) || std::signbit(stopped.z()));
+  EXPECT_EQ(stopped.norm(), 0.0);
+
+  Vec3 broken(1.0, 0.0, 0.0);
+  rolling_friction::reduce_spin(broken, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(std::isnan(broken.x()));  // a NaN torque must reach the run guard, not vanish
 }

@@ -274,9 +274,13 @@ void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, Co
 #pragma omp barrier
   const double gather_started = omp_get_wtime();
   const RowShare mine = particle_share(p, pairs, wall_contacts);
-  for (std::int64_t i = mine.begin; i < mine.end; ++i) {
-    gather_one(p, pairs, wall_contacts, gravity_, i);
-    if (then_kick) kick_one(p, i, *then_kick->scales, then_kick->rolling_friction);
+  // The kick follows the gather a few dozen rows at a time: the rows it reads are still in the
+  // core's first-level cache, and its vectorised loop has rows enough to fill the vectors.
+  constexpr std::int64_t kKickRows = 64;
+  for (std::int64_t start = mine.begin; start < mine.end; start += kKickRows) {
+    const RowShare rows{start, std::min(start + kKickRows, mine.end)};
+    for (std::int64_t i = rows.begin; i < rows.end; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
+    if (then_kick) kick_rows(p, rows, *then_kick->scales, then_kick->rolling_friction);
   }
   // The time this thread was busy in each phase, the barrier's wait left out.
   const int rank = omp_get_thread_num(), team = omp_get_num_threads();

@@ -1,7 +1,9 @@
 #include "sim/physics/integrator.hpp"
 
+#include <algorithm>
 #include <cstdint>
 
+#include "sim/physics/contact/rolling_friction.hpp"
 #include "sim/physics/parallel.hpp"
 
 namespace sandpile {
@@ -16,20 +18,91 @@ void KickScales::compute(const ParticleArrays& p, double half) {
   }
 }
 
+namespace {
+
+// The arrays of one kick, through restrict pointers: the loops below may then keep eight rows
+// in flight (no store into one array can change another), which makes the square root and the
+// divisions of the rolling-friction decrement cheap.
+struct KickArrays {
+  Vec3* __restrict velocity;
+  Vec3* __restrict angular_velocity;
+  const Vec3* __restrict force;
+  const Vec3* __restrict torque;
+  const double* __restrict rolling_resistance;
+  const double* __restrict inertia;
+  const double* __restrict per_mass;
+  const double* __restrict per_inertia;
+  double half_step;
+
+  KickArrays(ParticleArrays& p, const KickScales& s)
+      : velocity(p.velocity.data()), angular_velocity(p.angular_velocity.data()), force(p.force.data()),
+        torque(p.torque.data()), rolling_resistance(p.rolling_resistance.data()), inertia(p.inertia.data()),
+        per_mass(s.per_mass.data()), per_inertia(s.per_inertia.data()), half_step(s.half_step) {}
+
+  template <bool kRolling>
+  void kick(std::int64_t i) const {
+    for (int k = 0; k < 3; ++k) {  // by component: Eigen's scalar-times-vector keeps the loop scalar
+      velocity[i][k] += per_mass[i] * force[i][k];
+      angular_velocity[i][k] += per_inertia[i] * torque[i][k];
+    }
+    if constexpr (kRolling) {
+      rolling_friction::reduce_spin(angular_velocity[i], half_step * rolling_resistance[i] / inertia[i]);
+    }
+  }
+};
+
+template <bool kRolling>
+void kick_rows_with(ParticleArrays& p, RowShare rows, const KickScales& scales) {
+  const KickArrays a(p, scales);
+#pragma omp simd
+  for (std::int64_t i = rows.begin; i < rows.end; ++i) a.kick<kRolling>(i);
+}
+
+template <bool kRolling>
+bool kick_drift_and_test_rows(ParticleArrays& p, RowShare rows, const KickScales& scales, double time_step,
+                              const std::vector<Vec3>& reference, double squared_limit) {
+  const KickArrays a(p, scales);
+  Vec3* __restrict position = p.position.data();
+  const Vec3* __restrict from = reference.data();
+  int moved = 0;  // an int, not a bool: the vectorised loop ORs it across rows
+#pragma omp simd reduction(| : moved)
+  for (std::int64_t i = rows.begin; i < rows.end; ++i) {
+    a.kick<kRolling>(i);
+    double moved_squared = 0.0;  // |x - x_rebuild|^2, summed as squaredNorm() sums
+    for (int k = 0; k < 3; ++k) {
+      position[i][k] += time_step * a.velocity[i][k];
+      const double d = position[i][k] - from[i][k];
+      moved_squared += d * d;
+    }
+    moved |= moved_squared > squared_limit;
+  }
+  return moved != 0;
+}
+
+}  // namespace
+
+void kick_rows(ParticleArrays& p, RowShare rows, const KickScales& scales, bool rolling_friction) {
+  if (rolling_friction) {
+    kick_rows_with<true>(p, rows, scales);
+  } else {
+    kick_rows_with<false>(p, rows, scales);
+  }
+}
+
 void kick(ParticleArrays& p, const KickScales& scales, bool rolling_friction) {
   const std::int64_t n = std::int64_t(p.size());
-  parallel_for(n, [&](std::int64_t i) { kick_one(p, i, scales, rolling_friction); });
+  in_team(n >= kMinParallelLoop ? omp_get_max_threads() : 1, [&] {
+    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
+    kick_rows(p, RowShare{n * rank / team, n * (rank + 1) / team}, scales, rolling_friction);
+  });
 }
 
 bool kick_drift_and_test_in_team(ParticleArrays& p, RowShare share, const KickScales& scales, double time_step,
                                  bool rolling_friction, const std::vector<Vec3>& reference, double squared_limit,
                                  bool& any_moved) {
-  bool moved = false;
-  for (std::int64_t i = share.begin; i < share.end; ++i) {
-    kick_one(p, i, scales, rolling_friction);
-    p.position[i] += time_step * p.velocity[i];
-    moved = moved || (p.position[i] - reference[i]).squaredNorm() > squared_limit;
-  }
+  const bool moved = rolling_friction
+                         ? kick_drift_and_test_rows<true>(p, share, scales, time_step, reference, squared_limit)
+                         : kick_drift_and_test_rows<false>(p, share, scales, time_step, reference, squared_limit);
   if (moved) {
 #pragma omp atomic write
     any_moved = true;

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/physics/contact/rolling_friction.hpp"
 #include "sim/physics/particles.hpp"
 #include "sim/physics/work_share.hpp"
 
@@ -20,15 +19,10 @@ struct KickScales {
   void compute(const ParticleArrays& particles, double half_step);
 };
 
-// The half-step kick of one particle from its force, torque and rolling resistance.
-inline void kick_one(ParticleArrays& p, std::int64_t i, const KickScales& scales, bool rolling_friction) {
-  p.velocity[i] += scales.per_mass[i] * p.force[i];
-  p.angular_velocity[i] += scales.per_inertia[i] * p.torque[i];
-  if (rolling_friction) {
-    rolling_friction::reduce_spin(p.angular_velocity[i],
-                                  scales.half_step * p.rolling_resistance[i] / p.inertia[i]);
-  }
-}
+// The half-step kick of rows [rows.begin, rows.end) from their forces, torques and rolling
+// resistance, in a loop the compiler vectorises; each row's operations are those of a kick
+// one row at a time, so the bits are the same.
+void kick_rows(ParticleArrays& p, RowShare rows, const KickScales& scales, bool rolling_friction);
 
 void kick(ParticleArrays& particles, const KickScales& scales, bool rolling_friction);
 
