@@ -89,30 +89,24 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
 
 void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs) {
   const CellGrid& grid = cells.grid;
+  // The rows of a cell are contiguous after sort_by_cell, and cells that differ only in x are
+  // neighbours in the numbering, so the three cells at x - 1, x, x + 1 of one (y, z) are one run
+  // of rows. Only runs that can hold a row above i are visited: (y, z), (y + 1, z) and the three of
+  // z + 1, in increasing cell order, which makes each row's candidates come out sorted.
+  constexpr std::array<std::array<std::int64_t, 2>, 5> kRunsAbove{{{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}}};
   collect_in_row_order(particles.size(), pairs, [&](std::uint32_t i, std::vector<std::uint32_t>& firsts,
                                                     std::vector<std::uint32_t>& seconds) {
-    const std::size_t first_found = seconds.size();
     const auto c = grid.coordinates(particles.position[i]);
-    for (std::int64_t dz = -1; dz <= 1; ++dz) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-          const std::array<std::int64_t, 3> nc{c[0] + dx, c[1] + dy, c[2] + dz};
-          if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= grid.dims[0] ||
-              nc[1] >= grid.dims[1] || nc[2] >= grid.dims[2]) {
-            continue;
-          }
-          const std::int64_t k = grid.index(nc);
-          // Rows of a cell are contiguous after sort_by_cell.
-          for (std::uint32_t j = std::max(cells.cell_start[k], i + 1); j < cells.cell_start[k + 1]; ++j) {
-            const double reach = particles.radius[i] + particles.radius[j] + skin;
-            if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach) {
-              seconds.push_back(j);
-            }
-          }
-        }
+    const std::int64_t x_low = std::max<std::int64_t>(c[0] - 1, 0), x_high = std::min(c[0] + 1, grid.dims[0] - 1);
+    for (const auto& [dy, dz] : kRunsAbove) {
+      const std::int64_t y = c[1] + dy, z = c[2] + dz;
+      if (y < 0 || y >= grid.dims[1] || z >= grid.dims[2]) continue;
+      const std::uint32_t run_end = cells.cell_start[grid.index({x_high, y, z}) + 1];
+      for (std::uint32_t j = std::max(cells.cell_start[grid.index({x_low, y, z})], i + 1); j < run_end; ++j) {
+        const double reach = particles.radius[i] + particles.radius[j] + skin;
+        if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach) seconds.push_back(j);
       }
     }
-    std::sort(seconds.begin() + first_found, seconds.end());  // a fixed order, whatever the cell layout
     firsts.resize(seconds.size(), i);
   });
 }

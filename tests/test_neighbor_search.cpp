@@ -1,0 +1,95 @@
+// The cell-list pair search (sim/physics/neighbor_search.hpp) against a brute-force search over
+// all pairs: every pair closer than r_i + r_j + skin once, with particle < other, in row order
+// and sorted within a row, on grids that are thin in some direction, coarsened by a stray
+// sphere, or a single cell, and on one thread or two.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "sim/physics/neighbor_search.hpp"
+
+namespace sandpile {
+namespace {
+
+using PairList = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+ParticleArrays random_spheres(int n, const Vec3& box, double r_min, double r_max, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ParticleArrays p;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 x(u(rng) * box.x(), u(rng) * box.y(), u(rng) * box.z());
+    p.add(std::uint32_t(k), x, Vec3::Zero(), Vec3::Zero(), r_min + (r_max - r_min) * u(rng), 2500.0);
+  }
+  return p;
+}
+
+PairList brute_force(const ParticleArrays& p, double skin) {
+  PairList out;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if ((p.position[j] - p.position[i]).squaredNorm() < reach * reach) out.emplace_back(i, j);
+    }
+  }
+  return out;
+}
+
+// Sorts the rows by cell and searches, as a rebuild does; returns the list as (particle, other).
+PairList cell_search(ParticleArrays& p, double skin, int threads) {
+  double largest = 0.0;
+  for (double r : p.radius) largest = std::max(largest, r);
+  const CellIndex cells = sort_by_cell(p, 2.0 * largest + skin, std::vector<bool>(p.size(), true));
+  ContactList pairs;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  find_pair_candidates(p, cells, skin, pairs);
+  omp_set_num_threads(saved);
+  PairList out;
+  for (std::size_t c = 0; c < pairs.size(); ++c) out.emplace_back(pairs.particle[c], pairs.other[c]);
+  return out;
+}
+
+void expect_same_as_brute_force(ParticleArrays p, double skin) {
+  for (int threads : {1, 2}) {
+    ParticleArrays sorted = p;
+    const PairList found = cell_search(sorted, skin, threads);
+    EXPECT_TRUE(std::is_sorted(found.begin(), found.end())) << threads << " thread(s)";
+    EXPECT_EQ(found, brute_force(sorted, skin)) << threads << " thread(s)";
+  }
+}
+
+TEST(PairSearch, FindsEveryNearPairOnceInADenseBox) {
+  const ParticleArrays p = random_spheres(1500, Vec3(0.2, 0.2, 0.2), 0.004, 0.006, 1);
+  ASSERT_GT(brute_force(p, 0.003).size(), 1000u);  // a test with pairs to find
+  expect_same_as_brute_force(p, 0.003);
+}
+
+TEST(PairSearch, ThinSlotAndFlatLayer) {
+  // One or two cells across in y (the discharge slot is three), one cell high in z.
+  expect_same_as_brute_force(random_spheres(800, Vec3(0.3, 0.012, 0.15), 0.004, 0.005, 2), 0.003);
+  expect_same_as_brute_force(random_spheres(800, Vec3(0.3, 0.02, 0.15), 0.004, 0.005, 3), 0.003);
+  expect_same_as_brute_force(random_spheres(600, Vec3(0.4, 0.4, 0.008), 0.004, 0.005, 4), 0.003);
+}
+
+TEST(PairSearch, AStraySphereCoarsensTheGridWithoutLosingPairs) {
+  ParticleArrays p = random_spheres(700, Vec3(0.1, 0.1, 0.1), 0.004, 0.005, 5);
+  p.add(700, Vec3(40.0, -30.0, 25.0), Vec3::Zero(), Vec3::Zero(), 0.005, 2500.0);  // far away
+  expect_same_as_brute_force(p, 0.003);
+}
+
+TEST(PairSearch, OneCellAndTwoSpheres) {
+  expect_same_as_brute_force(random_spheres(30, Vec3(0.01, 0.01, 0.01), 0.004, 0.005, 6), 0.003);
+  ParticleArrays two = random_spheres(2, Vec3(0.0, 0.0, 0.0), 0.005, 0.005, 7);
+  two.position[1] = Vec3(0.0129, 0.0, 0.0);  // 0.0129 < 2 r + skin = 0.013: a candidate
+  expect_same_as_brute_force(two, 0.003);
+  two.position[1] = Vec3(0.0131, 0.0, 0.0);  // just beyond: none
+  expect_same_as_brute_force(two, 0.003);
+}
+
+}  // namespace
+}  // namespace sandpile
