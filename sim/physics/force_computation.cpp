@@ -33,9 +33,10 @@ void clear(ContactList& contacts, std::size_t c, double overlap, bool has_histor
 // Whether contact c touched at the last step, or holds a tangential history (one carried over
 // by a rebuild has a zero overlap until it is evaluated): a contact that is now apart must then
 // be cleared, and one that is not needs no store.
+// Takes the list's overlap and tangential_displacement arrays (kernels hold them in locals).
 template <bool kTangential>
-inline bool touched_before(const ContactList& contacts, std::int64_t c) {
-  return contacts.overlap[c] > 0.0 || (kTangential && !contacts.tangential_displacement[c].isZero(0.0));
+inline bool touched_before(const double* overlap, const Vec3* history, std::int64_t c) {
+  return overlap[c] > 0.0 || (kTangential && !history[c].isZero(0.0));
 }
 
 // A candidate farther apart than this squared distance is certainly not touching (the margin
@@ -101,15 +102,24 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
     // contact list could alias the particle arrays, so the compiler would load it again each time.
     std::uint32_t row = std::uint32_t(-1);
     PairBatch::Sphere sphere_i{};
+    // The arrays of the distant-candidate test, held in locals: the batch's stores (a history
+    // pointer among them) could otherwise alias the vectors' own pointers, which the compiler
+    // would then load again for every candidate.
+    const std::uint32_t* const firsts = pairs.particle.data();
+    const std::uint32_t* const seconds = pairs.other.data();
+    const Vec3* const position = p.position.data();
+    const double* const radius = p.radius.data();
+    const double* const overlap = pairs.overlap.data();
+    const Vec3* const history = pairs.tangential_displacement.data();
     for (std::int64_t c = share.begin; c < share.end; ++c) {
-      const std::uint32_t i = pairs.particle[c], j = pairs.other[c];
+      const std::uint32_t i = firsts[c], j = seconds[c];
       if (i != row) {
         row = i;
         sphere_i = PairBatch::Sphere::of(p, i);
       }
-      const Vec3 delta = p.position[j] - sphere_i.position;
-      if (surely_apart(delta.squaredNorm(), sphere_i.radius + p.radius[j])) {
-        if (touched_before<kTangential>(pairs, c)) clear(pairs, c, 0.0, kTangential);
+      const Vec3 delta = position[j] - sphere_i.position;
+      if (surely_apart(delta.squaredNorm(), sphere_i.radius + radius[j])) {
+        if (touched_before<kTangential>(overlap, history, c)) clear(pairs, c, 0.0, kTangential);
         continue;
       }
       if constexpr (kLinear) {
@@ -140,7 +150,9 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
       if (!touch || overlap <= 0.0) {
         // Most wall candidates are apart step after step (the side walls of a thin box): a
         // store only where the contact was touching, or kept a history, at the last step.
-        if (touched_before<kTangential>(contacts, c)) clear(contacts, c, 0.0, kTangential);
+        if (touched_before<kTangential>(contacts.overlap.data(), contacts.tangential_displacement.data(), c)) {
+          clear(contacts, c, 0.0, kTangential);
+        }
         continue;
       }
       const Vec3& normal = touch->normal;
