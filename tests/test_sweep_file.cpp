@@ -5,18 +5,16 @@
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
-
 #include "cli/sweep/sweep_file.hpp"
 #include "sim/scene/scene_error.hpp"
+#include "temp_files.hpp"
 
 using namespace sandpile;
 
 namespace {
 
 std::filesystem::path write_sweep(const std::string& name, const std::string& body) {
-  // The process id keeps two test runs on one machine apart.
-  const auto path = std::filesystem::temp_directory_path() / ("sandpile_sweep_" + std::to_string(getpid()) + "_" + name);
+  const auto path = sandpile::testing::temp_path("sweep-" + name);  // removed when the test ends
   std::ofstream(path) << "scene = \"" << SANDPILE_SOURCE_DIR << "/data/scenes/zhou2001_base.toml\"\n" << body;
   return path;
 }
