@@ -117,7 +117,11 @@ void run_point(const Sweep& sweep, const SweepPoint& point, const std::filesyste
   try {
     const Scene scene = load_scene_with_overrides(sweep.scene, point.overrides);
     std::ofstream log(dir / "log.txt");
-    const RunSummary s = run_scene(scene, RunOptions{dir, options.threads, 0.0}, log);
+    RunOptions run;
+    run.out_dir = dir;
+    run.threads = options.threads;
+    run.progress_every_seconds = 0.0;  // the sweep prints its own progress
+    const RunSummary s = run_scene(scene, run, log);
     j["threads"] = options.threads;
     j["wall_seconds"] = s.wall_seconds;
     j["steps"] = s.steps;
