@@ -20,9 +20,9 @@ void KickScales::compute(const ParticleArrays& p, double half) {
 
 namespace {
 
-// The arrays of one kick, through restrict pointers: the loops below may then keep eight rows
-// in flight (no store into one array can change another), which makes the square root and the
-// divisions of the rolling-friction decrement cheap.
+// The arrays of one kick, their pointers taken once. The loops below are `omp simd` (each row
+// is independent of the others), so eight rows share each instruction, the square root and the
+// two divisions of the rolling-friction decrement among them.
 struct KickArrays {
   Vec3* __restrict velocity;
   Vec3* __restrict angular_velocity;
