@@ -120,12 +120,22 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
 
   const auto start = Clock::now();
   const std::uint64_t session_first_step = sim.step();
+  // The wall time of this session's writing (snapshots, observables, checkpoints), measured
+  // around each write: what the output costs, without the noise of comparing two whole runs.
+  double output_seconds = 0.0;
+  auto timed = [&](auto&& write) {
+    const auto began = Clock::now();
+    write();
+    output_seconds += seconds_since(began);
+  };
   auto save = [&] {
-    loop.rest_since = rest.since();
-    loop.written = writer.counts();
-    Checkpoint k{scene.source_text, scene.source_path, sim.export_state(), loop};
-    k.loop.wall_seconds = loop.wall_seconds + seconds_since(start);  // earlier sessions and this one
-    write_checkpoint(files.checkpoint(), k);
+    timed([&] {
+      loop.rest_since = rest.since();
+      loop.written = writer.counts();
+      Checkpoint k{scene.source_text, scene.source_path, sim.export_state(), loop};
+      k.loop.wall_seconds = loop.wall_seconds + seconds_since(start);  // earlier sessions and this one
+      write_checkpoint(files.checkpoint(), k);
+    });
   };
   if (sim.step() == 0 && checkpoint_every > 0) save();  // a run killed at any moment can resume
 
@@ -143,9 +153,9 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
     const std::uint64_t s = sim.step();
     if (guard.due(s) || s % frame_every == 0) guard.enforce(sim);  // no bad state reaches run.h5
     if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));
-    if (s % observe_every == 0) writer.write_observables(sim, observe(sim));
+    if (s % observe_every == 0) timed([&] { writer.write_observables(sim, observe(sim)); });
     // A periodic frame this close to the end would nearly repeat the final one.
-    if (s % frame_every == 0 && s + frame_every / 2 < last_step && !at_rest) writer.write_frame(sim);
+    if (s % frame_every == 0 && s + frame_every / 2 < last_step && !at_rest) timed([&] { writer.write_frame(sim); });
     // Not once at rest: the loop ends there, and a resumed run would not know it had.
     if (checkpoint_every > 0 && s % checkpoint_every == 0 && !at_rest && s < last_step) save();
     if (options.progress_every_seconds > 0.0 &&
@@ -177,6 +187,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   summary.time_step = dt;
   summary.simulated_time = sim.time();
   summary.wall_seconds = loop.wall_seconds + seconds_since(start);
+  summary.output_seconds = output_seconds;
   summary.particle_steps_per_second = double(loop.particle_steps) / std::max(summary.wall_seconds, 1e-9);
   summary.initial_particles = sim.initial_count();
   summary.final_particles = sim.particles().size();

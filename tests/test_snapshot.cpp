@@ -108,6 +108,10 @@ TEST(Snapshot, RunWritesH5mdParticlesContactsAndSummary) {
   std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"particle_steps_per_second\""), std::string::npos);
   EXPECT_NE(text.find("\"at_rest\": false"), std::string::npos);
+  // The time spent writing is part of the run's wall time, and this run wrote frames in its loop.
+  EXPECT_GT(summary.output_seconds, 0.0);
+  EXPECT_LE(summary.output_seconds, summary.wall_seconds);
+  EXPECT_NE(text.find("\"output_seconds\""), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

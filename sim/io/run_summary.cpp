@@ -19,6 +19,7 @@ void write_summary_json(const RunSummary& s, const std::filesystem::path& path) 
   j["steps_on_one_thread"] = s.steps_on_one_thread;
   j["simulated_time"] = s.simulated_time;
   j["wall_seconds"] = s.wall_seconds;
+  j["output_seconds"] = s.output_seconds;
   j["particle_steps_per_second"] = s.particle_steps_per_second;
   j["initial_particles"] = s.initial_particles;
   j["final_particles"] = s.final_particles;

@@ -18,6 +18,7 @@ struct RunSummary {
   double time_step = 0.0;
   double simulated_time = 0.0;
   double wall_seconds = 0.0;
+  double output_seconds = 0.0;  // of this session's wall time, spent writing run.h5 and checkpoints
   double particle_steps_per_second = 0.0;
   std::size_t initial_particles = 0;
   std::size_t final_particles = 0;
