@@ -13,19 +13,22 @@
 namespace sandpile::testing {
 
 // Every path temp_path() hands out is removed, with all under it, when the test process ends
-// normally, so repeated test runs leave nothing behind in the temp directory. A forked child
-// leaves with _exit() and removes nothing of its parent's. SANDPILE_KEEP_TEST_FILES=1 keeps
-// them, for a look after a failure.
+// normally, so repeated test runs leave nothing behind in the temp directory. Only the process
+// that made the registry removes anything: a forked child that ends by returning from main
+// (a test that failed inside it) must not delete its parent's files. SANDPILE_KEEP_TEST_FILES=1
+// keeps them, for a look after a failure.
 class TempPathRegistry {
  public:
   void add(const std::filesystem::path& path) { paths_.push_back(path); }
   ~TempPathRegistry() {
-    if (std::getenv("SANDPILE_KEEP_TEST_FILES")) return;
+    const char* keep = std::getenv("SANDPILE_KEEP_TEST_FILES");
+    if (getpid() != owner_ || (keep && std::string(keep) != "0" && std::string(keep) != "")) return;
     std::error_code ignored;  // already removed by the test, or never created
     for (const auto& path : paths_) std::filesystem::remove_all(path, ignored);
   }
 
  private:
+  pid_t owner_ = getpid();
   std::vector<std::filesystem::path> paths_;
 };
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -16,8 +17,16 @@ namespace {
 
 bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
 
+// The same bits, or NaN in both (a NaN's payload is not part of the rule).
+bool same_spin(const Vec3& a, const Vec3& b) {
+  return std::isnan(a.x()) || std::isnan(b.x()) ? std::isnan(a.x()) && std::isnan(b.x()) : same_bits(a, b);
+}
+
 // Rows with every case of the rolling-friction decrement: larger than |w| (the spin stops),
-// smaller (it slows), zero (no contact), and rows that do not spin at all.
+// smaller (it slows), zero (no contact), and rows that do not spin at all. Every 11th row is an
+// edge case after the kick (its torque is zero): a spin of exactly zero under a positive
+// decrement (the vectorised loop forms 1/0 there and must discard it), a spin of signed zeros
+// under no decrement (kept to the bit), and a NaN decrement (w must become NaN).
 ParticleArrays rows_of_every_kind(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -31,6 +40,17 @@ ParticleArrays rows_of_every_kind(int n, unsigned seed) {
     // M dt/2 / I against |w| ~ 50 s^-1: k % 4 == 0 stops the spin, 1 and 2 slow it, 3 none.
     const double stopping = 60.0 * p.inertia[k] / 2.5e-5;
     p.rolling_resistance[k] = k % 4 == 0 ? stopping : (k % 4 == 3 ? 0.0 : 1e-3 * stopping * (k % 4));
+    if (k % 11 == 5) {
+      p.torque[k].setZero();
+      switch ((k / 11) % 3) {
+        case 0: p.angular_velocity[k].setZero(), p.rolling_resistance[k] = stopping; break;
+        case 1:  // -0 + (s * -0) stays -0 through the kick
+          p.angular_velocity[k] = Vec3(-0.0, 0.0, -0.0), p.torque[k] = Vec3(-0.0, -0.0, -0.0);
+          p.rolling_resistance[k] = 0.0;
+          break;
+        default: p.rolling_resistance[k] = std::numeric_limits<double>::quiet_NaN(); break;
+      }
+    }
   }
   return p;
 }
@@ -59,15 +79,17 @@ TEST(Integrator, KickRowsMatchesTheRowAtATimeRuleToTheBit) {
       KickScales scales;
       scales.compute(vectorised, half_step);
       kick_rows(vectorised, RowShare{0, n}, scales, rolling);
-      int stopped = 0;
+      int stopped = 0, nan = 0;
       for (int i = 0; i < n; ++i) {
         reference_kick(expected, i, half_step, rolling);
         EXPECT_TRUE(same_bits(vectorised.velocity[i], expected.velocity[i])) << "row " << i << " of " << n;
-        EXPECT_TRUE(same_bits(vectorised.angular_velocity[i], expected.angular_velocity[i]))
+        EXPECT_TRUE(same_spin(vectorised.angular_velocity[i], expected.angular_velocity[i]))
             << "row " << i << " of " << n << (rolling ? " with" : " without") << " rolling friction";
         stopped += expected.angular_velocity[i].isZero(0.0) ? 1 : 0;
+        nan += std::isnan(expected.angular_velocity[i].x()) ? 1 : 0;
       }
       if (rolling && n >= 8) EXPECT_GT(stopped, 0) << "a test with spins that stop";
+      if (rolling && n >= 130) EXPECT_GT(nan, 0) << "a test with a NaN decrement";
     }
   }
 }
@@ -95,7 +117,7 @@ TEST(Integrator, KickDriftAndTestMatchesKickThenDriftAndFindsTheOneRowThatMoved)
     for (int i = 0; i < n; ++i) {
       EXPECT_TRUE(same_bits(vectorised.position[i], expected.position[i])) << "row " << i;
       EXPECT_TRUE(same_bits(vectorised.velocity[i], expected.velocity[i])) << "row " << i;
-      EXPECT_TRUE(same_bits(vectorised.angular_velocity[i], expected.angular_velocity[i])) << "row " << i;
+      EXPECT_TRUE(same_spin(vectorised.angular_velocity[i], expected.angular_velocity[i])) << "row " << i;
     }
   }
 }

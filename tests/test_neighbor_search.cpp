@@ -74,6 +74,11 @@ TEST(PairSearch, ThinSlotAndFlatLayer) {
   expect_same_as_brute_force(random_spheres(800, Vec3(0.3, 0.012, 0.15), 0.004, 0.005, 2), 0.003);
   expect_same_as_brute_force(random_spheres(800, Vec3(0.3, 0.02, 0.15), 0.004, 0.005, 3), 0.003);
   expect_same_as_brute_force(random_spheres(600, Vec3(0.4, 0.4, 0.008), 0.004, 0.005, 4), 0.003);
+  // One cell across in x with several in y and z (the runs are then single cells), two in x and
+  // z, and one in x with a slot's few in y.
+  expect_same_as_brute_force(random_spheres(700, Vec3(0.012, 0.3, 0.15), 0.004, 0.005, 8), 0.003);
+  expect_same_as_brute_force(random_spheres(300, Vec3(0.02, 0.05, 0.02), 0.004, 0.005, 9), 0.003);
+  expect_same_as_brute_force(random_spheres(300, Vec3(0.012, 0.05, 0.05), 0.004, 0.005, 10), 0.003);
 }
 
 TEST(PairSearch, AStraySphereCoarsensTheGridWithoutLosingPairs) {

@@ -91,7 +91,11 @@ void kick_rows(ParticleArrays& p, RowShare rows, const KickScales& scales, bool 
 
 void kick(ParticleArrays& p, const KickScales& scales, bool rolling_friction) {
   const std::int64_t n = std::int64_t(p.size());
-  in_team(n >= kMinParallelLoop ? omp_get_max_threads() : 1, [&] {
+  if (n < kMinParallelLoop || omp_get_max_threads() <= 1) {  // as parallel_for: no team, not even inside another's
+    kick_rows(p, RowShare{0, n}, scales, rolling_friction);
+    return;
+  }
+  in_team(omp_get_max_threads(), [&] {
     const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
     kick_rows(p, RowShare{n * rank / team, n * (rank + 1) / team}, scales, rolling_friction);
   });
