@@ -143,6 +143,8 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
   const RowShare share = contacts_of(contacts, p.size(), rows);
   {
     WallBatch batch;
+    const double* const overlaps = contacts.overlap.data();  // in locals, as in pair_kernel
+    const Vec3* const histories = contacts.tangential_displacement.data();
     for (std::int64_t c = share.begin; c < share.end; ++c) {
       const std::uint32_t i = contacts.particle[c];
       const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
@@ -150,9 +152,7 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
       if (!touch || overlap <= 0.0) {
         // Most wall candidates are apart step after step (the side walls of a thin box): a
         // store only where the contact was touching, or kept a history, at the last step.
-        if (touched_before<kTangential>(contacts.overlap.data(), contacts.tangential_displacement.data(), c)) {
-          clear(contacts, c, 0.0, kTangential);
-        }
+        if (touched_before<kTangential>(overlaps, histories, c)) clear(contacts, c, 0.0, kTangential);
         continue;
       }
       const Vec3& normal = touch->normal;

@@ -1,6 +1,5 @@
 #include "sim/physics/integrator.hpp"
 
-#include <algorithm>
 #include <cstdint>
 
 #include "sim/physics/contact/rolling_friction.hpp"
@@ -24,14 +23,14 @@ namespace {
 // is independent of the others), so eight rows share each instruction, the square root and the
 // two divisions of the rolling-friction decrement among them.
 struct KickArrays {
-  Vec3* __restrict velocity;
-  Vec3* __restrict angular_velocity;
-  const Vec3* __restrict force;
-  const Vec3* __restrict torque;
-  const double* __restrict rolling_resistance;
-  const double* __restrict inertia;
-  const double* __restrict per_mass;
-  const double* __restrict per_inertia;
+  Vec3* velocity;
+  Vec3* angular_velocity;
+  const Vec3* force;
+  const Vec3* torque;
+  const double* rolling_resistance;
+  const double* inertia;
+  const double* per_mass;
+  const double* per_inertia;
   double half_step;
 
   KickArrays(ParticleArrays& p, const KickScales& s)
@@ -62,8 +61,8 @@ template <bool kRolling>
 bool kick_drift_and_test_rows(ParticleArrays& p, RowShare rows, const KickScales& scales, double time_step,
                               const std::vector<Vec3>& reference, double squared_limit) {
   const KickArrays a(p, scales);
-  Vec3* __restrict position = p.position.data();
-  const Vec3* __restrict from = reference.data();
+  Vec3* const position = p.position.data();
+  const Vec3* const from = reference.data();
   int moved = 0;  // an int, not a bool: the vectorised loop ORs it across rows
 #pragma omp simd reduction(| : moved)
   for (std::int64_t i = rows.begin; i < rows.end; ++i) {
@@ -90,14 +89,8 @@ void kick_rows(ParticleArrays& p, RowShare rows, const KickScales& scales, bool 
 }
 
 void kick(ParticleArrays& p, const KickScales& scales, bool rolling_friction) {
-  const std::int64_t n = std::int64_t(p.size());
-  if (n < kMinParallelLoop || omp_get_max_threads() <= 1) {  // as parallel_for: no team, not even inside another's
-    kick_rows(p, RowShare{0, n}, scales, rolling_friction);
-    return;
-  }
-  in_team(omp_get_max_threads(), [&] {
-    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
-    kick_rows(p, RowShare{n * rank / team, n * (rank + 1) / team}, scales, rolling_friction);
+  parallel_blocks(std::int64_t(p.size()), [&](std::int64_t begin, std::int64_t end) {
+    kick_rows(p, RowShare{begin, end}, scales, rolling_friction);
   });
 }
 

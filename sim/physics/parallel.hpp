@@ -47,6 +47,22 @@ void in_team(int threads, Body&& body) {
   body();
 }
 
+// body(begin, end) once for each thread of the team, on contiguous blocks that tile [0, n) in
+// order, or body(0, n) on the calling thread alone for a short loop or a single thread (as
+// parallel_for): for loops that work on a block at once (a vectorised kick).
+template <class Body>
+void parallel_blocks(std::int64_t n, Body&& body) {
+  if (n < kMinParallelLoop || omp_get_max_threads() <= 1) {
+    body(std::int64_t(0), n);
+    return;
+  }
+#pragma omp parallel
+  {
+    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
+    body(n * rank / team, n * (rank + 1) / team);
+  }
+}
+
 // body(i) for i in [0, n), in contiguous blocks over the team (a static schedule), or on the
 // calling thread alone for a short loop or a single thread (see in_team).
 template <class Body>
