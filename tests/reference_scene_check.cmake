@@ -1,6 +1,7 @@
 # Runs the CI-size reference scene through the CLI and checks its summary: the run stopped because
 # it came to rest, and its plate count and angle of repose lie in the band that several seeds of the
-# same scene gave (data/reference_ci/band.csv, written by scripts/derive-ci-band).
+# same scene gave (data/reference_ci/band.csv, written by scripts/derive-ci-band), the angle measured
+# with the method the band names.
 cmake_policy(VERSION 3.20)  # script mode starts with old policies: quoted arguments, IN_LIST
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
@@ -20,15 +21,29 @@ endif()
 if(NOT EXISTS ${OUT}/run.h5)
   message(FATAL_ERROR "no run.h5")
 endif()
-execute_process(COMMAND ${SANDPILE} angle ${OUT}/run.h5 RESULT_VARIABLE result OUTPUT_VARIABLE angle_json ERROR_VARIABLE errors)
+# The band names the angle method its seeds were measured with; the run is measured with the same.
+file(STRINGS ${BAND} band_rows)
+set(method "")
+foreach(row ${band_rows})
+  string(REPLACE "," ";" fields "${row}")
+  list(GET fields 0 quantity)
+  list(LENGTH fields field_count)
+  if(quantity STREQUAL "angle_degrees" AND field_count GREATER 6)
+    list(GET fields 6 method)
+  endif()
+endforeach()
+if(method STREQUAL "" OR method STREQUAL "-")
+  message(FATAL_ERROR "${BAND}: the angle_degrees row must name its angle_method (column 7), the one the seeds were measured with")
+endif()
+execute_process(COMMAND ${SANDPILE} angle --method ${method} ${OUT}/run.h5
+                RESULT_VARIABLE result OUTPUT_VARIABLE angle_json ERROR_VARIABLE errors)
 if(NOT result EQUAL 0)
-  message(FATAL_ERROR "sandpile angle failed (${result}): ${errors}")
+  message(FATAL_ERROR "sandpile angle --method ${method} failed (${result}): ${errors}")
 endif()
 string(JSON angle GET "${angle_json}" result angle_degrees)
 if(NOT angle MATCHES "^[0-9.eE+-]+$")  # null when no slope could be fitted; LESS would be false
-  message(FATAL_ERROR "no angle of repose: ${angle_json}")
+  message(FATAL_ERROR "no angle of repose (${method}): ${angle_json}")
 endif()
-file(STRINGS ${BAND} band_rows)
 foreach(row ${band_rows})
   string(REPLACE "," ";" fields "${row}")
   list(GET fields 0 quantity)
