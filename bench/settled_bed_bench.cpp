@@ -4,6 +4,9 @@
 // timed from the same settled state --repeats times. Prints each rate and the median.
 // --save-bed writes the settled spheres (x y z vx vy vz wx wy wz d per line) and --bed starts from
 // such a file instead of settling, so profilers and the peer codes see the same bed quickly.
+// --copies K times K copies of the bed at once instead, one per thread and each on that thread
+// alone, and counts the particle-steps of all: work that shares nothing, so what K cores give
+// at best, the ceiling that --threads K (one bed shared by K threads) is measured against.
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
@@ -14,6 +17,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <vector>
 
 #include "sim/physics/time_step.hpp"
 #include "sim/scene/random_fill.hpp"
@@ -70,17 +74,25 @@ std::vector<ParticleSpec> load_bed(const std::string& path) {
 int main(int argc, char** argv) {
   CLI::App app{"settled-bed benchmark: particle-steps/s of a static bed with lasting contacts"};
   std::string scene_path = "data/scenes/zhou2001_base.toml";
-  int steps = 20000, repeats = 3, threads = 1;
+  int steps = 20000, repeats = 3, threads = 1, copies = 1;
   double settle = 1.0;
   app.add_option("--scene", scene_path)->capture_default_str();
   app.add_option("--settle", settle, "simulated seconds of settling before timing")->capture_default_str();
   app.add_option("--steps", steps)->capture_default_str();
   app.add_option("--repeats", repeats)->capture_default_str();
-  app.add_option("--threads", threads)->capture_default_str();
+  app.add_option("--threads", threads)->capture_default_str()->check(CLI::Range(1, 1024));
+  app.add_option("--copies", copies, "time this many copies of the bed at once, one thread each (with --threads 1)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
   std::string bed_in, bed_out;
   app.add_option("--bed", bed_in, "start from this bed file instead of settling");
   app.add_option("--save-bed", bed_out, "write the settled bed to this file");
   CLI11_PARSE(app, argc, argv);
+  if (copies > 1 && threads > 1) {
+    std::cerr << "bench_settled_bed: --copies " << copies << " runs each copy on one thread; it needs --threads 1, not "
+              << threads << "\n";
+    return 1;
+  }
   omp_set_num_threads(threads);
   try {  // a bad scene or bed file: its message, not an abort
     Scene scene = load_scene(scene_path);
@@ -100,15 +112,32 @@ int main(int argc, char** argv) {
     std::cout << "scene " << scene_path << (bed_in.empty() ? "" : ", bed " + bed_in) << ", settled for " << settle << " s: " << settled.particles().size()
               << " spheres, " << touching(settled.pair_contacts()) << " touching pairs of "
               << settled.pair_contacts().size() << " candidates, " << touching(settled.wall_contacts())
-              << " wall contacts; dt " << dt << " s; skin " << scene.neighbor_skin << " m; " << steps << " steps, " << threads << " thread(s)\n";
+              << " wall contacts; dt " << dt << " s; skin " << scene.neighbor_skin << " m; " << steps << " steps, " << threads << " thread(s)"
+              << (copies > 1 ? ", " + std::to_string(copies) + " copies at once" : std::string()) << "\n";
     std::vector<double> rates;
     for (int r = 0; r < repeats; ++r) {
-      Simulation sim = settled;
+      std::vector<Simulation> sims(std::size_t(copies), settled);
+      const Simulation& sim = sims.front();
       const std::uint64_t rebuilds_before = sim.rebuilds();
       const auto start = std::chrono::steady_clock::now();
-      for (int k = 0; k < steps; ++k) sim.advance();
+      if (copies == 1) {
+        for (int k = 0; k < steps; ++k) sims.front().advance();
+      } else {
+        // Each copy on one thread of this team; inside, omp_get_max_threads() is 1 (set above),
+        // so a copy wakes no team of its own. A team smaller than asked still runs every copy.
+#pragma omp parallel num_threads(copies)
+        for (int c = omp_get_thread_num(); c < copies; c += omp_get_num_threads()) {
+          for (int k = 0; k < steps; ++k) sims[std::size_t(c)].advance();
+        }
+      }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      rates.push_back(double(steps) * double(sim.particles().size()) / seconds);
+      rates.push_back(double(copies) * double(steps) * double(sim.particles().size()) / seconds);
+      // The copies start alike and share nothing, so they must end alike to the bit.
+      for (const Simulation& other : sims) {
+        if (fingerprint(other.particles()) != fingerprint(sim.particles())) {
+          throw std::runtime_error("the copies of the bed ended in different states: they are not independent");
+        }
+      }
       if (r == 0) std::cout << "  state fingerprint " << std::hex << fingerprint(sim.particles()) << std::dec << "\n";
       std::cout << "  run " << r + 1 << ": " << std::fixed << std::setprecision(3) << seconds << " s, "
                 << std::setprecision(0) << rates.back() << " particle-steps/s, "
