@@ -3,6 +3,7 @@
 add_library(sandpile_analysis
   alpha_surface.cpp
   contact_dump_reader.cpp
+  deck_geometry.cpp
   dump_reader.cpp
   force_network.cpp
   heap_forces.cpp

@@ -5,10 +5,10 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/deck_geometry.hpp"
 #include "analysis/lammps_data_file.hpp"
 #include "analysis/particle_import.hpp"
 #include "sim/physics/time_step.hpp"
@@ -27,72 +27,7 @@ std::string number(double x) {
   return s.str();
 }
 
-// The axis a unit vector lies along (0, 1, 2), or -1 when it is not axis-aligned.
-int axis_of(const Vec3& v) {
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(std::abs(v[k]) - 1.0) < 1e-12) return k;
-  }
-  return -1;
-}
-
 const char* kAxis[3] = {"x", "y", "z"};
-
-// A rectangle as an axis-aligned box [lo, hi] in the plane's two axes, at `level` along `normal_axis`.
-struct PlateBox {
-  int normal_axis = 2;
-  double sign = 1.0;  // +1: the face looks along +axis
-  double level = 0.0;
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // the normal axis component is unused
-};
-
-PlateBox plate_box(const Wall& w) {
-  const int n = axis_of(w.normal);
-  if (n < 0 || axis_of(w.axis_a) < 0 || axis_of(w.axis_b) < 0) {
-    throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned rectangles can be written as LAMMPS region blocks");
-  }
-  PlateBox b;
-  b.normal_axis = n;
-  b.sign = w.normal[n] > 0 ? 1.0 : -1.0;
-  b.level = w.point[n];
-  const Vec3 far = w.point + w.edge_a + w.edge_b;
-  b.lo = w.point.cwiseMin(far);
-  b.hi = w.point.cwiseMax(far);
-  return b;
-}
-
-// Two coplanar plates that share a whole edge are one plate while both exist (the seam is not an
-// edge, as in sandpile: sim/physics/wall.hpp).
-bool merge_into(PlateBox& a, const PlateBox& b) {
-  if (a.normal_axis != b.normal_axis || a.sign != b.sign || std::abs(a.level - b.level) > 1e-12) return false;
-  const double tolerance = 1e-9 * std::max((a.hi - a.lo).norm(), (b.hi - b.lo).norm());
-  for (int k = 0; k < 3; ++k) {
-    if (k == a.normal_axis) continue;
-    const int other = 3 - k - a.normal_axis;
-    const bool same_span = std::abs(a.lo[other] - b.lo[other]) < tolerance && std::abs(a.hi[other] - b.hi[other]) < tolerance;
-    const bool touching = std::abs(a.hi[k] - b.lo[k]) < tolerance || std::abs(b.hi[k] - a.lo[k]) < tolerance;
-    if (same_span && touching) {
-      a.lo[k] = std::min(a.lo[k], b.lo[k]);
-      a.hi[k] = std::max(a.hi[k], b.hi[k]);
-      return true;
-    }
-  }
-  return false;
-}
-
-std::vector<PlateBox> merged(std::vector<PlateBox> plates) {
-  for (bool again = true; again;) {
-    again = false;
-    for (std::size_t i = 0; i < plates.size() && !again; ++i) {
-      for (std::size_t j = i + 1; j < plates.size() && !again; ++j) {
-        if (merge_into(plates[i], plates[j])) {
-          plates.erase(plates.begin() + long(j));
-          again = true;
-        }
-      }
-    }
-  }
-  return plates;
-}
 
 // The granular model arguments of one pairing (pair_coeff or wall fix).
 std::string model_arguments(const Scene& scene, const ContactCoefficients& c, double youngs_modulus,
@@ -197,7 +132,6 @@ LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& di
       model_arguments(scene, scene.particle_wall, scene.material.youngs_modulus / (1.0 + nu), r, mass, inertia);
 
   const std::int64_t every = std::max<std::int64_t>(1, std::llround(scene.output_interval / dt.time_step));
-  const std::int64_t last = std::int64_t(std::ceil(scene.end_time / dt.time_step - 1e-9));
 
   std::ofstream in(deck.input);
   if (!in) throw std::runtime_error(deck.input.string() + ": cannot write");
@@ -221,10 +155,6 @@ LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& di
   }
   // Planes stay until removed; rectangles are re-created per phase so that coplanar neighbours
   // (plate and closed gate) act as one plate.
-  std::set<double> cues;
-  for (const Wall& w : scene.walls) {
-    if (std::isfinite(w.removed_at) && w.removed_at < scene.end_time) cues.insert(w.removed_at);
-  }
   for (std::size_t k = 0; k < scene.walls.size(); ++k) {
     const Wall& w = scene.walls[k];
     if (w.shape != WallShape::plane) continue;
@@ -242,26 +172,17 @@ LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& di
         "c_contact_forces[6]\n"
      << "thermo " << every << "\nthermo_style custom step time atoms ke\n";
 
-  std::vector<double> phase_starts{0.0};
-  phase_starts.insert(phase_starts.end(), cues.begin(), cues.end());
-  int previous_plates = 0;
-  for (std::size_t phase = 0; phase < phase_starts.size(); ++phase) {
-    const double start = phase_starts[phase];
-    for (int p = 0; p < previous_plates; ++p) in << "unfix plate_" << phase - 1 << "_" << p << "\n";
-    for (std::size_t k = 0; k < scene.walls.size(); ++k) {
-      const Wall& w = scene.walls[k];
-      if (w.shape == WallShape::plane && std::isfinite(w.removed_at) && w.removed_at == start) {
-        in << "unfix wall_" << k << "  # " << w.name << " removed at t = " << number(start) << " s\n";
-      }
+  const std::vector<DeckPhase> phases = deck_phases(scene, dt.time_step);
+  for (std::size_t phase = 0; phase < phases.size(); ++phase) {
+    if (phase > 0) {
+      for (std::size_t p = 0; p < phases[phase - 1].plates.size(); ++p) in << "unfix plate_" << phase - 1 << "_" << p << "\n";
     }
-    std::vector<PlateBox> plates;
-    for (const Wall& w : scene.walls) {
-      if (w.shape == WallShape::rectangle && w.removed_at > start) plates.push_back(plate_box(w));
+    for (std::size_t k : phases[phase].planes_removed) {
+      in << "unfix wall_" << k << "  # " << scene.walls[k].name << " removed at t = " << number(phases[phase].start) << " s\n";
     }
-    plates = merged(plates);
-    in << "# phase " << phase << ": from t = " << number(start) << " s\n";
-    for (std::size_t p = 0; p < plates.size(); ++p) {
-      const PlateBox& b = plates[p];
+    in << "# phase " << phase << ": from t = " << number(phases[phase].start) << " s\n";
+    for (std::size_t p = 0; p < phases[phase].plates.size(); ++p) {
+      const PlateBox& b = phases[phase].plates[p];
       // A block a hundredth of a diameter thick behind the face; particles meet it from outside.
       Vec3 lo = b.lo, hi = b.hi;
       const double thickness = 0.01 * smallest;
@@ -272,10 +193,7 @@ LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& di
          << number(hi.y()) << " " << number(lo.z()) << " " << number(hi.z()) << " side out units box\n"
          << "fix " << name << " all wall/gran/region granular " << wall_model << " region " << name << "\n";
     }
-    previous_plates = int(plates.size());
-    const double end = phase + 1 < phase_starts.size() ? phase_starts[phase + 1] : scene.end_time;
-    const std::int64_t until = phase + 1 < phase_starts.size() ? std::llround(end / dt.time_step) : last;
-    in << "run " << until << " upto\n";
+    in << "run " << phases[phase].run_upto << " upto\n";
   }
 
   const auto& pp = scene.particle_particle;

@@ -1,0 +1,94 @@
+#include "analysis/deck_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace sandpile {
+namespace {
+
+bool merge_into(PlateBox& a, const PlateBox& b) {
+  if (a.normal_axis != b.normal_axis || a.sign != b.sign || std::abs(a.level - b.level) > 1e-12) return false;
+  const double tolerance = 1e-9 * std::max((a.hi - a.lo).norm(), (b.hi - b.lo).norm());
+  for (int k = 0; k < 3; ++k) {
+    if (k == a.normal_axis) continue;
+    const int other = 3 - k - a.normal_axis;
+    const bool same_span = std::abs(a.lo[other] - b.lo[other]) < tolerance && std::abs(a.hi[other] - b.hi[other]) < tolerance;
+    const bool touching = std::abs(a.hi[k] - b.lo[k]) < tolerance || std::abs(b.hi[k] - a.lo[k]) < tolerance;
+    if (same_span && touching) {
+      a.lo[k] = std::min(a.lo[k], b.lo[k]);
+      a.hi[k] = std::max(a.hi[k], b.hi[k]);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+int axis_of(const Vec3& v) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(std::abs(v[k]) - 1.0) < 1e-12) return k;
+  }
+  return -1;
+}
+
+PlateBox plate_box(const Wall& w) {
+  const int n = axis_of(w.normal);
+  if (n < 0 || axis_of(w.axis_a) < 0 || axis_of(w.axis_b) < 0) {
+    throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned rectangles can be written as plates of a LAMMPS or LIGGGHTS deck");
+  }
+  PlateBox b;
+  b.normal_axis = n;
+  b.sign = w.normal[n] > 0 ? 1.0 : -1.0;
+  b.level = w.point[n];
+  const Vec3 far = w.point + w.edge_a + w.edge_b;
+  b.lo = w.point.cwiseMin(far);
+  b.hi = w.point.cwiseMax(far);
+  return b;
+}
+
+std::vector<PlateBox> merged(std::vector<PlateBox> plates) {
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t i = 0; i < plates.size() && !again; ++i) {
+      for (std::size_t j = i + 1; j < plates.size() && !again; ++j) {
+        if (merge_into(plates[i], plates[j])) {
+          plates.erase(plates.begin() + long(j));
+          again = true;
+        }
+      }
+    }
+  }
+  return plates;
+}
+
+std::vector<DeckPhase> deck_phases(const Scene& scene, double time_step) {
+  std::set<double> cues;
+  for (const Wall& w : scene.walls) {
+    if (std::isfinite(w.removed_at) && w.removed_at < scene.end_time) cues.insert(w.removed_at);
+  }
+  std::vector<double> starts{0.0};
+  starts.insert(starts.end(), cues.begin(), cues.end());
+  const std::int64_t last = std::int64_t(std::ceil(scene.end_time / time_step - 1e-9));
+  std::vector<DeckPhase> phases;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    DeckPhase phase;
+    phase.start = starts[k];
+    std::vector<PlateBox> plates;
+    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+      const Wall& wall = scene.walls[w];
+      if (wall.shape == WallShape::plane && std::isfinite(wall.removed_at) && wall.removed_at == phase.start) {
+        phase.planes_removed.push_back(w);
+      }
+      if (wall.shape == WallShape::rectangle && wall.removed_at > phase.start) plates.push_back(plate_box(wall));
+    }
+    phase.plates = merged(plates);
+    phase.run_upto = k + 1 < starts.size() ? std::llround(starts[k + 1] / time_step) : last;
+    phases.push_back(phase);
+  }
+  return phases;
+}
+
+}  // namespace sandpile

@@ -1,0 +1,45 @@
+#pragma once
+// What the LAMMPS and LIGGGHTS decks of a scene share (analysis/lammps_deck.hpp,
+// analysis/liggghts_deck.hpp): its walls as axis-aligned planes and plates, and the phases of a
+// run between the cues at which walls (the gates) are removed. Neither code removes a wall
+// mid-run, so a deck runs phase by phase and re-creates the plates at each cue.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/scene/scene.hpp"
+
+namespace sandpile {
+
+// The axis a unit vector lies along (0, 1, 2), or -1 when it is not axis-aligned.
+int axis_of(const Vec3& v);
+
+// A rectangle as an axis-aligned box [lo, hi] in the plane's two axes, at `level` along `normal_axis`.
+struct PlateBox {
+  int normal_axis = 2;
+  double sign = 1.0;  // +1: the face looks along +axis
+  double level = 0.0;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // the normal axis component is unused
+};
+
+// Throws std::runtime_error naming the wall when it is not an axis-aligned rectangle.
+PlateBox plate_box(const Wall& w);
+
+// Two coplanar plates that share a whole edge are one plate while both exist (the seam is not an
+// edge, as in sandpile: sim/physics/wall.hpp); merged() joins every such pair.
+std::vector<PlateBox> merged(std::vector<PlateBox> plates);
+
+// One stretch of a run between cues: from `start` (s) the planes removed at it are gone and
+// `plates` (merged) stand; it runs up to step `run_upto`.
+struct DeckPhase {
+  double start = 0.0;
+  std::vector<std::size_t> planes_removed;  // indices into scene.walls
+  std::vector<PlateBox> plates;
+  std::int64_t run_upto = 0;
+};
+
+// The phases of the scene's run at `time_step`: the first from t = 0, one more from each cue
+// before the end time; the last runs up to the step of scene.end_time.
+std::vector<DeckPhase> deck_phases(const Scene& scene, double time_step);
+
+}  // namespace sandpile
