@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
+
+#include "analysis/particle_import.hpp"
+#include "sim/physics/time_step.hpp"
+#include "sim/scene/random_fill.hpp"
 
 namespace sandpile {
 namespace {
@@ -26,6 +31,37 @@ bool merge_into(PlateBox& a, const PlateBox& b) {
 }
 
 }  // namespace
+
+DeckStart deck_start(const Scene& given) {
+  Scene scene = given;
+  load_imported_particles(scene);
+  const std::vector<ParticleSpec> particles = initial_particles(scene);
+  if (particles.empty()) throw std::runtime_error(scene.source_path + ": no particles to export");
+  DeckStart start;
+  start.time_step = choose_time_step(scene, particles).time_step;
+  Frame& initial = start.spheres;
+  initial.source = scene.source_path;
+  start.smallest_diameter = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    initial.id.push_back(std::int64_t(k) + 1);
+    initial.position.push_back(particles[k].position);
+    initial.velocity.push_back(particles[k].velocity);
+    initial.angular_velocity.push_back(particles[k].angular_velocity);
+    initial.radius.push_back(0.5 * particles[k].diameter);
+    start.smallest_diameter = std::min(start.smallest_diameter, particles[k].diameter);
+  }
+  DumpBox& box = start.box;
+  box = box_around(initial);
+  for (const Wall& w : scene.walls) {
+    box.lo = box.lo.cwiseMin(w.point);
+    box.hi = box.hi.cwiseMax(w.point);
+    if (w.shape == WallShape::rectangle) {
+      box.lo = box.lo.cwiseMin(w.point + w.edge_a + w.edge_b);
+      box.hi = box.hi.cwiseMax(w.point + w.edge_a + w.edge_b);
+    }
+  }
+  return start;
+}
 
 int axis_of(const Vec3& v) {
   for (int k = 0; k < 3; ++k) {

@@ -7,9 +7,24 @@
 #include <string>
 #include <vector>
 
+#include "analysis/frame.hpp"
+#include "analysis/liggghts_writer.hpp"
 #include "sim/scene/scene.hpp"
 
 namespace sandpile {
+
+// A scene's initial spheres as a deck's data file holds them (ids from 1, as both codes number
+// atoms), a box around them and every wall, the smallest diameter (the contact coefficients are
+// those of two of the smallest spheres) and the time step sandpile would run them at.
+struct DeckStart {
+  Frame spheres;
+  DumpBox box;
+  double smallest_diameter = 0.0;
+  double time_step = 0.0;
+};
+
+// Loads imported particles first; throws std::runtime_error when the scene has no sphere.
+DeckStart deck_start(const Scene& scene);
 
 // The axis a unit vector lies along (0, 1, 2), or -1 when it is not axis-aligned.
 int axis_of(const Vec3& v);

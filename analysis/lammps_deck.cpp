@@ -3,16 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
 #include "analysis/deck_geometry.hpp"
 #include "analysis/lammps_data_file.hpp"
-#include "analysis/particle_import.hpp"
-#include "sim/physics/time_step.hpp"
-#include "sim/scene/random_fill.hpp"
 
 namespace sandpile {
 namespace {
@@ -80,37 +76,16 @@ double lammps_tsuji_restitution_for(double alpha) {
   return 0.5 * (low + high);
 }
 
-LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& dir) {
-  Scene scene = given;
-  load_imported_particles(scene);
-  const std::vector<ParticleSpec> particles = initial_particles(scene);
-  if (particles.empty()) throw std::runtime_error(scene.source_path + ": no particles to export");
-  const TimeStepChoice dt = choose_time_step(scene, particles);
+LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& dir) {
+  const DeckStart start = deck_start(scene);
+  const Frame& initial = start.spheres;
+  const DumpBox& box = start.box;
+  const double smallest = start.smallest_diameter;
+  const double time_step = start.time_step;
   LammpsDeck deck;
   deck.input = dir / "in.sandpile";
   deck.data = dir / "data.initial.lammps";
 
-  // The initial spheres; LAMMPS ids start at 1.
-  Frame initial;
-  initial.source = scene.source_path;
-  double smallest = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < particles.size(); ++k) {
-    initial.id.push_back(std::int64_t(k) + 1);
-    initial.position.push_back(particles[k].position);
-    initial.velocity.push_back(particles[k].velocity);
-    initial.angular_velocity.push_back(particles[k].angular_velocity);
-    initial.radius.push_back(0.5 * particles[k].diameter);
-    smallest = std::min(smallest, particles[k].diameter);
-  }
-  DumpBox box = box_around(initial);
-  for (const Wall& w : scene.walls) {
-    box.lo = box.lo.cwiseMin(w.point);
-    box.hi = box.hi.cwiseMax(w.point);
-    if (w.shape == WallShape::rectangle) {
-      box.lo = box.lo.cwiseMin(w.point + w.edge_a + w.edge_b);
-      box.hi = box.hi.cwiseMax(w.point + w.edge_a + w.edge_b);
-    }
-  }
   {
     std::ofstream data(deck.data);
     if (!data) throw std::runtime_error(deck.data.string() + ": cannot write");
@@ -131,7 +106,7 @@ LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& di
   const std::string wall_model =
       model_arguments(scene, scene.particle_wall, scene.material.youngs_modulus / (1.0 + nu), r, mass, inertia);
 
-  const std::int64_t every = std::max<std::int64_t>(1, std::llround(scene.output_interval / dt.time_step));
+  const std::int64_t every = std::max<std::int64_t>(1, std::llround(scene.output_interval / time_step));
 
   std::ofstream in(deck.input);
   if (!in) throw std::runtime_error(deck.input.string() + ": cannot write");
@@ -142,7 +117,7 @@ LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& di
      << "read_data " << deck.data.filename().string() << "\n"
      << "neighbor " << number(scene.neighbor_skin) << " bin\nneigh_modify delay 0\n"
      << "pair_style granular\npair_coeff * * " << pair_model << "\n"
-     << "timestep " << number(dt.time_step) << "\n"
+     << "timestep " << number(time_step) << "\n"
      << "fix integrate all nve/sphere\n";
   if (scene.gravity.norm() > 0.0) {
     const Vec3 g = scene.gravity;
@@ -172,7 +147,7 @@ LammpsDeck write_lammps_deck(const Scene& given, const std::filesystem::path& di
         "c_contact_forces[6]\n"
      << "thermo " << every << "\nthermo_style custom step time atoms ke\n";
 
-  const std::vector<DeckPhase> phases = deck_phases(scene, dt.time_step);
+  const std::vector<DeckPhase> phases = deck_phases(scene, time_step);
   for (std::size_t phase = 0; phase < phases.size(); ++phase) {
     if (phase > 0) {
       for (std::size_t p = 0; p < phases[phase - 1].plates.size(); ++p) in << "unfix plate_" << phase - 1 << "_" << p << "\n";
