@@ -9,6 +9,7 @@ add_library(sandpile_analysis
   heap_forces.cpp
   lammps_deck.cpp
   lammps_data_file.cpp
+  liggghts_deck.cpp
   liggghts_writer.cpp
   line_source.cpp
   particle_import.cpp

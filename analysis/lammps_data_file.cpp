@@ -55,9 +55,9 @@ void put(std::ostream& out, const Vec3& v) { out << " " << v.x() << " " << v.y()
 }  // namespace
 
 void write_lammps_data(std::ostream& out, const Frame& frame, double density, const DumpBox& box,
-                       const std::string& title) {
+                       const std::string& title, int atom_types) {
   out.precision(std::numeric_limits<double>::max_digits10);
-  out << title << "\n\n" << frame.size() << " atoms\n1 atom types\n\n";
+  out << title << "\n\n" << frame.size() << " atoms\n" << atom_types << " atom types\n\n";
   const char* axis[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) out << box.lo[k] << " " << box.hi[k] << " " << axis[k] << "lo " << axis[k] << "hi\n";
   out << "\nAtoms # sphere\n\n";

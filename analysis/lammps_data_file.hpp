@@ -11,9 +11,10 @@
 
 namespace sandpile {
 
-// One atom type; every sphere gets `density` (kg/m^3). `title` is the file's first line.
+// Every sphere is of type 1 and gets `density` (kg/m^3); the header declares `atom_types` types
+// (LIGGGHTS gives its walls a type of their own). `title` is the file's first line.
 void write_lammps_data(std::ostream& out, const Frame& frame, double density, const DumpBox& box,
-                       const std::string& title);
+                       const std::string& title, int atom_types = 1);
 
 // Reads positions, radii (diameter / 2), velocities and spins (zero without a Velocities
 // section). Throws std::runtime_error naming the file, the line and what was expected.

@@ -9,6 +9,7 @@
 
 #include "analysis/lammps_data_file.hpp"
 #include "analysis/lammps_deck.hpp"
+#include "analysis/liggghts_deck.hpp"
 #include "analysis/liggghts_writer.hpp"
 #include "analysis/run_file_reader.hpp"
 #include "cli/commands.hpp"
@@ -24,6 +25,7 @@ struct ExportArguments {
   bool all_frames = false;
   std::optional<double> density;  // kg/m^3; default: the scene's
   bool lammps_input = false;
+  bool liggghts_input = false;
 };
 
 std::ofstream open_for_writing(const std::filesystem::path& path) {
@@ -62,11 +64,20 @@ void export_frame(const Frame& frame, const std::filesystem::path& dir, const Du
   }
 }
 
-void write_deck(const Scene& scene, const std::filesystem::path& dir) {
-  const LammpsDeck deck = write_lammps_deck(scene, dir);
-  std::cout << "wrote " << deck.input.string() << " and " << deck.data.string() << "\n"
-            << "run it: cd " << dir.string() << " && mpirun -np 4 lmp -in " << deck.input.filename().string() << "\n";
-  for (const std::string& note : deck.differences) std::cout << "model difference: " << note << "\n";
+void write_decks(const Scene& scene, const std::filesystem::path& dir, bool lammps, bool liggghts) {
+  if (lammps) {
+    const LammpsDeck deck = write_lammps_deck(scene, dir);
+    std::cout << "wrote " << deck.input.string() << " and " << deck.data.string() << "\n"
+              << "run it: cd " << dir.string() << " && mpirun -np 4 lmp -in " << deck.input.filename().string() << "\n";
+    for (const std::string& note : deck.differences) std::cout << "model difference (LAMMPS): " << note << "\n";
+  }
+  if (liggghts) {
+    const LiggghtsDeck deck = write_liggghts_deck(scene, dir);
+    std::cout << "wrote " << deck.input.string() << ", " << deck.data.string() << " and " << deck.meshes.size()
+              << " STL meshes\n"
+              << "run it: cd " << dir.string() << " && mpirun -np 4 liggghts -in " << deck.input.filename().string() << "\n";
+    for (const std::string& note : deck.differences) std::cout << "model difference (LIGGGHTS): " << note << "\n";
+  }
 }
 
 }  // namespace
@@ -75,21 +86,28 @@ void add_export_command(CLI::App& app) {
   auto args = std::make_shared<ExportArguments>();
   CLI::App* command = app.add_subcommand(
       "export", "write a frame as LIGGGHTS dumps (particles, pair and wall contacts) and a LAMMPS data file; "
-                "--lammps-input adds a LAMMPS deck of the scene (the input may then be the scene file itself)");
-  args->source.add_options(*command);  // the input may also be a scene file (with --lammps-input)
+                "--lammps-input / --liggghts-input add a LAMMPS / LIGGGHTS deck of the scene (the input may then be the "
+                "scene file itself)");
+  args->source.add_options(*command);  // the input may also be a scene file (with a deck's flag)
   command->add_option("--out", args->out, "output directory (created)")->required();
   command->add_flag("--all-frames", args->all_frames, "every frame, not only --frame (LAMMPS data file: the last)");
   command->add_option("--density", args->density, "particle density for the data file, kg/m^3 (default: the scene's)");
   command->add_flag("--lammps-input", args->lammps_input,
                     "also write in.sandpile, a LAMMPS deck of the scene (needs run.h5 or --scene) with its data file");
+  command->add_flag("--liggghts-input", args->liggghts_input,
+                    "also write in.liggghts, a LIGGGHTS deck of the scene (needs run.h5 or --scene) with its data "
+                    "file and STL meshes");
   command->callback([args] {
     run_reporting_errors([&] {
       const std::filesystem::path dir = args->out;
       std::filesystem::create_directories(dir);
       // A scene file itself: its deck and initial state only (there is no frame yet).
       if (args->source.input().ends_with(".toml")) {
-        if (!args->lammps_input) throw std::runtime_error(args->source.input() + ": a scene has no frames to export; add --lammps-input for its LAMMPS deck");
-        write_deck(load_scene(args->source.input()), dir);
+        if (!args->lammps_input && !args->liggghts_input) {
+          throw std::runtime_error(args->source.input() +
+                                   ": a scene has no frames to export; add --lammps-input or --liggghts-input for a deck of it");
+        }
+        write_decks(load_scene(args->source.input()), dir, args->lammps_input, args->liggghts_input);
         return;
       }
       const std::optional<Scene> scene = scene_of(args->source);
@@ -110,9 +128,12 @@ void add_export_command(CLI::App& app) {
       std::cout << "read back: sandpile angle " << (dir / "particles.*.liggghts").string()
                 << " --contacts " << (dir / "pairs.*.local").string()
                 << " --liggghts-contacts pos,id,force_normal,force_tangential ...\n";
-      if (args->lammps_input) {
-        if (!scene) throw std::runtime_error("--lammps-input needs the scene: give run.h5 or --scene SCENE.toml");
-        write_deck(*scene, dir);
+      if (args->lammps_input || args->liggghts_input) {
+        if (!scene) {
+          throw std::runtime_error(std::string(args->lammps_input ? "--lammps-input" : "--liggghts-input") +
+                                   " needs the scene: give run.h5 or --scene SCENE.toml");
+        }
+        write_decks(*scene, dir, args->lammps_input, args->liggghts_input);
       }
     });
   });

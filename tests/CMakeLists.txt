@@ -118,6 +118,8 @@ sandpile_test(test_checkpoint)
 # LIGGGHTS/LAMMPS interoperability: export round trips, .gz dumps, import, the LAMMPS deck.
 sandpile_test(test_interop)
 target_link_libraries(test_interop PRIVATE sandpile_analysis ZLIB::ZLIB)
+sandpile_test(test_liggghts_deck)
+target_link_libraries(test_liggghts_deck PRIVATE sandpile_analysis)
 
 # `sandpile export` of LIGGGHTS's own files, read back by `sandpile history` unchanged.
 add_test(NAME export_of_liggghts_dumps
@@ -132,6 +134,12 @@ add_test(NAME lammps_runs_exported_deck
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/lammps_deck -P ${CMAKE_CURRENT_SOURCE_DIR}/lammps_check.cmake)
 set_tests_properties(lammps_runs_exported_deck PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
                      SKIP_REGULAR_EXPRESSION "LAMMPS not installed")
+add_test(NAME liggghts_runs_exported_deck
+         COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/lammps/tiny_discharge.toml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/liggghts_deck -P ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_check.cmake)
+set_tests_properties(liggghts_runs_exported_deck PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
+                     SKIP_REGULAR_EXPRESSION "LIGGGHTS not installed")
 
 # docs/PYTHON.md's h5py snippet, and MDAnalysis's H5MD reader, on the CI scene's run.h5.
 find_program(DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -1,0 +1,202 @@
+#include "analysis/liggghts_deck.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/deck_geometry.hpp"
+#include "analysis/lammps_data_file.hpp"
+
+namespace sandpile {
+namespace {
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+const char* kAxis[3] = {"x", "y", "z"};
+
+// An ASCII STL of an axis-aligned rectangle: two triangles whose normal is `normal_axis` times
+// `sign`, at `level` along it, spanning [lo, hi] in the other two axes.
+void write_rectangle_stl(const std::filesystem::path& file, const std::string& name, int normal_axis, double sign,
+                         double level, const Vec3& lo, const Vec3& hi) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  out.precision(17);
+  const int a = (normal_axis + 1) % 3, b = (normal_axis + 2) % 3;  // a x b is +normal_axis
+  auto corner = [&](double u, double v) {
+    Vec3 p = Vec3::Zero();
+    p[normal_axis] = level;
+    p[a] = u;
+    p[b] = v;
+    return p;
+  };
+  Vec3 normal = Vec3::Zero();
+  normal[normal_axis] = sign;
+  // Counter-clockwise seen from the side the normal points to.
+  std::vector<Vec3> quad{corner(lo[a], lo[b]), corner(hi[a], lo[b]), corner(hi[a], hi[b]), corner(lo[a], hi[b])};
+  if (sign < 0) std::swap(quad[1], quad[3]);
+  out << "solid " << name << "\n";
+  for (const auto& triangle : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
+    out << "  facet normal " << normal.x() << " " << normal.y() << " " << normal.z() << "\n    outer loop\n";
+    for (int k : triangle) out << "      vertex " << quad[k].x() << " " << quad[k].y() << " " << quad[k].z() << "\n";
+    out << "    endloop\n  endfacet\n";
+  }
+  out << "endsolid " << name << "\n";
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+void refuse_what_liggghts_cannot_take(const Scene& scene) {
+  for (const ContactCoefficients* c : {&scene.particle_particle, &scene.particle_wall}) {
+    if (c->epsd_rolling && c->rolling_friction > 0.0) {
+      throw std::runtime_error(scene.source_path + ": [contact] rolling_model = \"epsd\": the LIGGGHTS deck writes only "
+                               "the constant rolling torque (rolling_friction cdt); export --lammps-input writes a spring");
+    }
+  }
+}
+
+}  // namespace
+
+double liggghts_restitution_for(double damping) {
+  const double beta = damping / std::sqrt(10.0 / 9.0);
+  if (!(damping >= 0.0) || beta >= 1.0) {
+    throw std::runtime_error("a damping of c = " + number(damping) +
+                             " is beyond LIGGGHTS's hertz damping, whose c = sqrt(10/9) |beta| stays below sqrt(10/9) = 1.054");
+  }
+  if (damping == 0.0) return 1.0;
+  return std::exp(-std::numbers::pi * beta / std::sqrt(1.0 - beta * beta));
+}
+
+LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path& dir) {
+  refuse_what_liggghts_cannot_take(scene);
+  const DeckStart start = deck_start(scene);
+  const double smallest = start.smallest_diameter, time_step = start.time_step;
+  LiggghtsDeck deck;
+  deck.input = dir / "in.liggghts";
+  deck.data = dir / "data.initial.liggghts";
+  {
+    std::ofstream data(deck.data);
+    if (!data) throw std::runtime_error(deck.data.string() + ": cannot write");
+    // Two atom types: the spheres are type 1, every wall type 2 (the second material).
+    write_lammps_data(data, start.spheres, scene.material.density, start.box,
+                      "LIGGGHTS data file (atom_style granular): the initial spheres of " + scene.source_path +
+                          " (sandpile id + 1)",
+                      2);
+  }
+  const auto& pp = scene.particle_particle;
+  const auto& pw = scene.particle_wall;
+  const double e_pp = liggghts_restitution_for(pp.damping), e_pw = liggghts_restitution_for(pw.damping);
+  // cdt's torque is coefficientRollingFriction x R* x F_n; ours is mu_r F_n, so the coefficient is
+  // mu_r / R*, for two of the smallest spheres (R* = r / 2) and one against a wall (R* = r).
+  const double r = 0.5 * smallest;
+  const bool rolling = pp.rolling_friction > 0.0 || pw.rolling_friction > 0.0;
+  const std::string model =
+      std::string("model hertz tangential history") + (rolling ? " rolling_friction cdt" : "");
+  auto table = [](double particle, double wall) {
+    return number(particle) + " " + number(wall) + " " + number(wall) + " " + number(wall);
+  };
+  const double E = scene.material.youngs_modulus, nu = scene.material.poisson_ratio;
+  const std::int64_t every = std::max<std::int64_t>(1, std::llround(scene.output_interval / time_step));
+
+  std::ofstream in(deck.input);
+  if (!in) throw std::runtime_error(deck.input.string() + ": cannot write");
+  in << "# LIGGGHTS deck of " << scene.source_path << ", written by `sandpile export --liggghts-input`.\n"
+     << "# Run: mpirun -np 4 liggghts -in in.liggghts. How its contact model differs from sandpile's:\n"
+     << "# docs/MODEL.md, \"Model differences in the LIGGGHTS deck\". Tested with LIGGGHTS 3.8.0.\n"
+     << "atom_style granular\natom_modify map array\nboundary m m m\nnewton off\ncommunicate single vel yes\nunits si\n"
+     // LIGGGHTS refuses a Young's modulus below 5e6 Pa without it (the paper's is 2.16e6).
+     << "soft_particles yes\n"
+     << "read_data " << deck.data.filename().string() << "\n"
+     << "neighbor " << number(scene.neighbor_skin) << " bin\nneigh_modify delay 0\n"
+     << "fix m1 all property/global youngsModulus peratomtype " << number(E) << " " << number(E) << "\n"
+     << "fix m2 all property/global poissonsRatio peratomtype " << number(nu) << " " << number(nu) << "\n"
+     << "fix m3 all property/global coefficientRestitution peratomtypepair 2 " << table(e_pp, e_pw) << "\n"
+     << "fix m4 all property/global coefficientFriction peratomtypepair 2 "
+     << table(pp.sliding_friction, pw.sliding_friction) << "\n";
+  if (rolling) {
+    in << "fix m5 all property/global coefficientRollingFriction peratomtypepair 2 "
+       << table(pp.rolling_friction / (0.5 * r), pw.rolling_friction / r) << "\n";
+  }
+  in << "pair_style gran " << model << " limitForce on\npair_coeff * *\n"
+     << "timestep " << number(time_step) << "\n"
+     << "fix integrate all nve/sphere\n";
+  if (scene.gravity.norm() > 0.0) {
+    const Vec3 g = scene.gravity.normalized();
+    in << "fix gravity all gravity " << number(scene.gravity.norm()) << " vector " << number(g.x()) << " "
+       << number(g.y()) << " " << number(g.z()) << "\n";
+  }
+  const std::string wall_fix = "wall/gran " + model;
+  for (std::size_t k = 0; k < scene.walls.size(); ++k) {
+    const Wall& w = scene.walls[k];
+    if (w.shape != WallShape::plane) continue;
+    const int a = axis_of(w.normal);
+    if (a < 0) throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned planes can be written as LIGGGHTS walls");
+    in << "fix wall_" << k << " all " << wall_fix << " primitive type 2 " << kAxis[a] << "plane " << number(w.point[a])
+       << " limitForce on  # " << w.name << "\n";
+  }
+  if (scene.sink_below_height) {
+    // A sphere whose centre crosses the sink plane going down is deleted (sandpile drops it at
+    // its next neighbour-list rebuild).
+    const std::filesystem::path sink = dir / "sink.stl";
+    Vec3 lo = start.box.lo - Vec3::Constant(smallest), hi = start.box.hi + Vec3::Constant(smallest);
+    write_rectangle_stl(sink, "sink", 2, -1.0, *scene.sink_below_height, lo, hi);
+    deck.meshes.push_back(sink);
+    in << "fix sink_mesh all mesh/surface file " << sink.filename().string() << " type 2\n"
+       << "fix sink all massflow/mesh mesh sink_mesh vec_side 0 0 -1 count once delete_atoms yes\n";
+  }
+  in << "compute pairs all pair/gran/local pos id force_normal force_tangential\n"
+     << "dump particles all custom " << every << " particles.*.liggghts id type x y z vx vy vz omegax omegay omegaz radius\n"
+     << "dump pairs all local " << every << " pairs.*.local";
+  // pos: 6 columns, id: 3 (two ids and a periodic flag), force_normal and force_tangential: 3 each.
+  for (int k = 1; k <= 15; ++k) in << " c_pairs[" << k << "]";
+  in << "\nthermo " << every << "\nthermo_style custom step atoms ke\n";
+
+  const std::vector<DeckPhase> phases = deck_phases(scene, time_step);
+  for (std::size_t phase = 0; phase < phases.size(); ++phase) {
+    const std::string plates = "plates_" + std::to_string(phase);
+    if (phase > 0 && !phases[phase - 1].plates.empty()) {
+      in << "unfix plates_" << phase - 1 << "\n";
+      for (std::size_t p = 0; p < phases[phase - 1].plates.size(); ++p) in << "unfix plate_" << phase - 1 << "_" << p << "\n";
+    }
+    for (std::size_t k : phases[phase].planes_removed) {
+      in << "unfix wall_" << k << "  # " << scene.walls[k].name << " removed at t = " << number(phases[phase].start) << " s\n";
+    }
+    in << "# phase " << phase << ": from t = " << number(phases[phase].start) << " s\n";
+    std::string meshes;
+    for (std::size_t p = 0; p < phases[phase].plates.size(); ++p) {
+      const PlateBox& b = phases[phase].plates[p];
+      const std::string name = "plate_" + std::to_string(phase) + "_" + std::to_string(p);
+      const std::filesystem::path stl = dir / (name + ".stl");
+      write_rectangle_stl(stl, name, b.normal_axis, b.sign, b.level, b.lo, b.hi);
+      deck.meshes.push_back(stl);
+      in << "fix " << name << " all mesh/surface file " << stl.filename().string() << " type 2\n";
+      meshes += " " + name;
+    }
+    if (!meshes.empty()) {
+      in << "fix " << plates << " all " << wall_fix << " mesh n_meshes " << phases[phase].plates.size() << " meshes"
+         << meshes << " limitForce on\n";
+    }
+    in << "run " << phases[phase].run_upto << " upto\n";
+  }
+
+  deck.differences = {
+      "normal: LIGGGHTS's hertz at coefficientRestitution " + number(e_pp) + " (walls " + number(e_pw) +
+          "), the damping of our c = " + number(pp.damping) + " (walls " + number(pw.damping) +
+          "); limitForce on keeps the normal force from pulling",
+      "tangential: LIGGGHTS's history spring with Mindlin's stiffness up to the Coulomb cap (no (1 - x)^(3/2) "
+      "softening), and its own tangential damping",
+      "rolling: cdt, a torque coefficient x R* x F_n against the relative rolling of the two spheres, with the "
+      "coefficient mu_r / R* for two of the smallest spheres (sandpile: mu_r F_cn against each sphere's own spin)",
+      "wall contact history restarts at each cue (the plates' mesh fixes are re-created)",
+      "the sink deletes a sphere as its centre crosses it (sandpile: at its next neighbour-list rebuild)"};
+  return deck;
+}
+
+}  // namespace sandpile

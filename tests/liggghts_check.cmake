@@ -1,0 +1,80 @@
+# The LIGGGHTS deck end to end: `sandpile export --liggghts-input` on the tiny discharge scene,
+# Debian's LIGGGHTS running it on two MPI ranks (its STL plates, the gates removed on cue, the
+# sink deleting what falls), and sandpile reading LIGGGHTS's particle and contact dumps back.
+# Skipped (SKIP_REGULAR_EXPRESSION "LIGGGHTS not installed") where liggghts or mpirun is missing.
+find_program(LIGGGHTS liggghts)
+find_program(MPIRUN mpirun)
+if(NOT LIGGGHTS OR NOT MPIRUN)
+  message("LIGGGHTS not installed (apt-get install --no-install-recommends liggghts): skipped")
+  return()
+endif()
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${SANDPILE} export ${SCENE} --liggghts-input --out ${OUT}
+                RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
+message("${output}${errors}")
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "sandpile export failed (${result})")
+endif()
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+set(ENV{OMP_NUM_THREADS} 1)
+execute_process(COMMAND ${MPIRUN} -np 2 --oversubscribe ${LIGGGHTS} -in in.liggghts -log liggghts.log
+                WORKING_DIRECTORY ${OUT} RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
+if(NOT result EQUAL 0)
+  message("${output}${errors}")
+  message(FATAL_ERROR "LIGGGHTS failed on the exported deck (${result})")
+endif()
+file(GLOB dumps ${OUT}/particles.*.liggghts)
+file(GLOB contacts ${OUT}/pairs.*.local)
+list(LENGTH dumps frames)
+list(LENGTH contacts contact_frames)
+# 0.8 s written every 0.1 s: frames at 0, 0.1, ..., 0.8.
+if(NOT frames EQUAL 9 OR NOT contact_frames EQUAL 9)
+  message(FATAL_ERROR "expected 9 particle and 9 contact dumps from LIGGGHTS, got ${frames} and ${contact_frames}")
+endif()
+execute_process(COMMAND ${SANDPILE} history ${dumps} --contacts ${contacts}
+                        --liggghts-contacts pos,id,force_normal,force_tangential --scene ${SCENE} --density 2500
+                        --rolling-friction 5e-5
+                RESULT_VARIABLE result OUTPUT_VARIABLE history ERROR_VARIABLE errors)
+message("${history}${errors}")
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "sandpile history failed on LIGGGHTS's dumps (${result})")
+endif()
+# Rows: time,step,spheres on the plate,tangential force,... While the gates are closed (frames at
+# 0 to 0.3 s) the fill rests on plate and gates; once they open (0.3 s) spheres leave through the
+# outlets and the sink deletes them: the count falls, but a heap stays, and it carries contact forces.
+string(STRIP "${history}" history)
+string(REPLACE "\n" ";" rows "${history}")
+set(closed 0)
+foreach(k 1 2 3 4)
+  list(GET rows ${k} row)
+  string(REPLACE "," ";" fields "${row}")
+  list(GET fields 2 count)
+  if(count GREATER closed)
+    set(closed ${count})
+  endif()
+endforeach()
+list(GET rows -1 last_row)
+string(REPLACE "," ";" last_fields "${last_row}")
+list(GET last_fields 2 last_count)
+list(GET last_fields 3 last_tangential)
+if(closed LESS 10)
+  message(FATAL_ERROR "with the gates closed only ${closed} spheres were above the plate")
+endif()
+if(last_count EQUAL 0 OR NOT last_count LESS closed)
+  message(FATAL_ERROR "at 0.8 s ${last_count} spheres on the plate (${closed} before the gates opened): "
+                      "the gates did not open, or the plate let everything through")
+endif()
+if(NOT last_tangential GREATER 0)
+  message(FATAL_ERROR "the heap at 0.8 s carries no tangential force in LIGGGHTS's contact dump (${last_tangential})")
+endif()
+# The sink: LIGGGHTS deleted the spheres that fell through, as sandpile does.
+list(SORT dumps COMPARE NATURAL)
+list(GET dumps -1 last_dump)
+file(STRINGS ${last_dump} atom_lines REGEX "^[0-9]+ 1 ")
+list(LENGTH atom_lines kept)
+if(NOT kept LESS 60)
+  message(FATAL_ERROR "LIGGGHTS still holds all ${kept} spheres at 0.8 s: the sink deleted none")
+endif()
+message("LIGGGHTS: ${closed} spheres above the plate with the gates closed, ${last_count} at 0.8 s, ${kept} of 60 kept")
