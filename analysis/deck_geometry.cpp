@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "analysis/particle_import.hpp"
@@ -31,6 +32,13 @@ bool merge_into(PlateBox& a, const PlateBox& b) {
 }
 
 }  // namespace
+
+std::string deck_number(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
 
 DeckStart deck_start(const Scene& given) {
   Scene scene = given;

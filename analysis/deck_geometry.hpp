@@ -26,6 +26,12 @@ struct DeckStart {
 // Loads imported particles first; throws std::runtime_error when the scene has no sphere.
 DeckStart deck_start(const Scene& scene);
 
+// A number as the decks write it: 10 significant digits.
+std::string deck_number(double x);
+
+// "x", "y", "z" by axis index, as the codes name planes (xplane, ...).
+inline constexpr const char* kDeckAxis[3] = {"x", "y", "z"};
+
 // The axis a unit vector lies along (0, 1, 2), or -1 when it is not axis-aligned.
 int axis_of(const Vec3& v);
 

@@ -16,29 +16,21 @@ namespace {
 // Our damping c sqrt(6 m* E* a) is Tsuji's alpha sqrt(m* k_n) with k_n = 4/3 E* a: alpha = c sqrt(9/2).
 constexpr double kAlphaPerDamping = 2.1213203435596424;
 
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
-
-const char* kAxis[3] = {"x", "y", "z"};
-
 // The granular model arguments of one pairing (pair_coeff or wall fix).
 std::string model_arguments(const Scene& scene, const ContactCoefficients& c, double youngs_modulus,
                             double reduced_radius, double reduced_mass, double inertia) {
   const double nu = scene.material.poisson_ratio;
   std::ostringstream s;
-  s << "hertz/material " << number(youngs_modulus) << " ";
+  s << "hertz/material " << deck_number(youngs_modulus) << " ";
   if (c.damping > 0.0) {
-    s << number(lammps_tsuji_restitution_for(kAlphaPerDamping * c.damping)) << " " << number(nu) << " damping tsuji";
+    s << deck_number(lammps_tsuji_restitution_for(kAlphaPerDamping * c.damping)) << " " << deck_number(nu)
+      << " damping tsuji";
   } else {
-    s << "0 " << number(nu) << " damping velocity";
+    s << "0 " << deck_number(nu) << " damping velocity";
   }
   // Tangential damping: ours at x = 0 is sqrt(8 (1 - nu) / (3 (2 - nu))) times the normal one.
   const double tangential_damping = c.damping > 0.0 ? std::sqrt(8.0 * (1.0 - nu) / (3.0 * (2.0 - nu))) : 0.0;
-  s << " tangential mindlin NULL " << number(tangential_damping) << " " << number(c.sliding_friction);
+  s << " tangential mindlin NULL " << deck_number(tangential_damping) << " " << deck_number(c.sliding_friction);
   if (c.rolling_friction > 0.0) {
     // The rolling spring's cap mu_roll F_n times the lever R* is our torque mu_r F_cn. Its
     // stiffness is the tangential one, k_t a, at the overlap a sphere's weight makes; critically
@@ -48,7 +40,8 @@ std::string model_arguments(const Scene& scene, const ContactCoefficients& c, do
     const double overlap = std::pow(weight / ((4.0 / 3.0) * effective * std::sqrt(reduced_radius)), 2.0 / 3.0);
     const double k_roll = 2.0 * scene.material.youngs_modulus / ((1.0 + nu) * (2.0 - nu)) * std::sqrt(reduced_radius * overlap);
     const double gamma_roll = 2.0 * std::sqrt(k_roll * inertia) / reduced_radius;
-    s << " rolling sds " << number(k_roll) << " " << number(gamma_roll) << " " << number(c.rolling_friction / reduced_radius);
+    s << " rolling sds " << deck_number(k_roll) << " " << deck_number(gamma_roll) << " "
+      << deck_number(c.rolling_friction / reduced_radius);
   }
   s << " limit_damping";
   return s.str();
@@ -65,7 +58,7 @@ double lammps_tsuji_alpha(double e) {
 
 double lammps_tsuji_restitution_for(double alpha) {
   if (alpha > lammps_tsuji_alpha(0.0)) {
-    throw std::runtime_error("a damping of alpha = " + number(alpha) + " (c = " + number(alpha / kAlphaPerDamping) +
+    throw std::runtime_error("a damping of alpha = " + deck_number(alpha) + " (c = " + deck_number(alpha / kAlphaPerDamping) +
                              ") is beyond LAMMPS's Tsuji damping, whose largest alpha is 1.2728 (c = 0.600)");
   }
   double low = 0.0, high = 1.0;  // alpha(low) >= alpha >= alpha(high)
@@ -115,17 +108,17 @@ LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& di
      << "# docs/MODEL.md, \"Model differences in the LAMMPS deck\". Tested with LAMMPS 29 Sep 2021.\n"
      << "units si\natom_style sphere\natom_modify map array\nboundary m m m\nnewton off\ncomm_modify vel yes\n"
      << "read_data " << deck.data.filename().string() << "\n"
-     << "neighbor " << number(scene.neighbor_skin) << " bin\nneigh_modify delay 0\n"
+     << "neighbor " << deck_number(scene.neighbor_skin) << " bin\nneigh_modify delay 0\n"
      << "pair_style granular\npair_coeff * * " << pair_model << "\n"
-     << "timestep " << number(time_step) << "\n"
+     << "timestep " << deck_number(time_step) << "\n"
      << "fix integrate all nve/sphere\n";
   if (scene.gravity.norm() > 0.0) {
     const Vec3 g = scene.gravity;
-    in << "fix gravity all gravity " << number(g.norm()) << " vector " << number(g.x()) << " " << number(g.y()) << " "
-       << number(g.z()) << "\n";
+    in << "fix gravity all gravity " << deck_number(g.norm()) << " vector " << deck_number(g.x()) << " "
+       << deck_number(g.y()) << " " << deck_number(g.z()) << "\n";
   }
   if (scene.sink_below_height) {
-    in << "region sink block INF INF INF INF INF " << number(*scene.sink_below_height) << " units box\n"
+    in << "region sink block INF INF INF INF INF " << deck_number(*scene.sink_below_height) << " units box\n"
        << "fix sink all evaporate 100 1000000000 sink 4242\n";
   }
   // Planes stay until removed; rectangles are re-created per phase so that coplanar neighbours
@@ -135,8 +128,8 @@ LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& di
     if (w.shape != WallShape::plane) continue;
     const int a = axis_of(w.normal);
     if (a < 0) throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned planes can be written as LAMMPS walls");
-    const std::string level = number(w.point[a]);
-    in << "fix wall_" << k << " all wall/gran granular " << wall_model << " " << kAxis[a] << "plane "
+    const std::string level = deck_number(w.point[a]);
+    in << "fix wall_" << k << " all wall/gran granular " << wall_model << " " << kDeckAxis[a] << "plane "
        << (w.normal[a] > 0 ? level + " NULL" : "NULL " + level) << "  # " << w.name << "\n";
   }
   in << "compute contact_ids all property/local patom1 patom2 cutoff radius\n"
@@ -153,9 +146,9 @@ LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& di
       for (std::size_t p = 0; p < phases[phase - 1].plates.size(); ++p) in << "unfix plate_" << phase - 1 << "_" << p << "\n";
     }
     for (std::size_t k : phases[phase].planes_removed) {
-      in << "unfix wall_" << k << "  # " << scene.walls[k].name << " removed at t = " << number(phases[phase].start) << " s\n";
+      in << "unfix wall_" << k << "  # " << scene.walls[k].name << " removed at t = " << deck_number(phases[phase].start) << " s\n";
     }
-    in << "# phase " << phase << ": from t = " << number(phases[phase].start) << " s\n";
+    in << "# phase " << phase << ": from t = " << deck_number(phases[phase].start) << " s\n";
     for (std::size_t p = 0; p < phases[phase].plates.size(); ++p) {
       const PlateBox& b = phases[phase].plates[p];
       // A block a hundredth of a diameter thick behind the face; particles meet it from outside.
@@ -164,8 +157,8 @@ LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& di
       if (b.sign > 0) lo[b.normal_axis] = b.level - thickness, hi[b.normal_axis] = b.level;
       else lo[b.normal_axis] = b.level, hi[b.normal_axis] = b.level + thickness;
       const std::string name = "plate_" + std::to_string(phase) + "_" + std::to_string(p);
-      in << "region " << name << " block " << number(lo.x()) << " " << number(hi.x()) << " " << number(lo.y()) << " "
-         << number(hi.y()) << " " << number(lo.z()) << " " << number(hi.z()) << " side out units box\n"
+      in << "region " << name << " block " << deck_number(lo.x()) << " " << deck_number(hi.x()) << " " << deck_number(lo.y()) << " "
+         << deck_number(hi.y()) << " " << deck_number(lo.z()) << " " << deck_number(hi.z()) << " side out units box\n"
          << "fix " << name << " all wall/gran/region granular " << wall_model << " region " << name << "\n";
     }
     in << "run " << phases[phase].run_upto << " upto\n";
@@ -173,8 +166,8 @@ LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& di
 
   const auto& pp = scene.particle_particle;
   deck.differences = {
-      "Tsuji damping at LAMMPS's e for alpha = " + number(kAlphaPerDamping * pp.damping) +
-          ": the same normal damping as c = " + number(pp.damping),
+      "Tsuji damping at LAMMPS's e for alpha = " + deck_number(kAlphaPerDamping * pp.damping) +
+          ": the same normal damping as c = " + deck_number(pp.damping),
       "tangential: linear Mindlin stiffness up to the Coulomb cap (no (1 - x)^(3/2) softening), cap on the total "
       "normal force",
       pp.epsd_rolling

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "analysis/deck_geometry.hpp"
@@ -13,15 +12,6 @@
 
 namespace sandpile {
 namespace {
-
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
-
-const char* kAxis[3] = {"x", "y", "z"};
 
 // An ASCII STL of an axis-aligned rectangle: two triangles whose normal is `normal_axis` times
 // `sign`, at `level` along it, spanning [lo, hi] in the other two axes.
@@ -67,7 +57,7 @@ void refuse_what_liggghts_cannot_take(const Scene& scene) {
 double liggghts_restitution_for(double damping) {
   const double beta = damping / std::sqrt(10.0 / 9.0);
   if (!(damping >= 0.0) || beta >= 1.0) {
-    throw std::runtime_error("a damping of c = " + number(damping) +
+    throw std::runtime_error("a damping of c = " + deck_number(damping) +
                              " is beyond LIGGGHTS's hertz damping, whose c = sqrt(10/9) |beta| stays below sqrt(10/9) = 1.054");
   }
   if (damping == 0.0) return 1.0;
@@ -100,7 +90,7 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
   const std::string model =
       std::string("model hertz tangential history") + (rolling ? " rolling_friction cdt" : "");
   auto table = [](double particle, double wall) {
-    return number(particle) + " " + number(wall) + " " + number(wall) + " " + number(wall);
+    return deck_number(particle) + " " + deck_number(wall) + " " + deck_number(wall) + " " + deck_number(wall);
   };
   const double E = scene.material.youngs_modulus, nu = scene.material.poisson_ratio;
   const std::int64_t every = std::max<std::int64_t>(1, std::llround(scene.output_interval / time_step));
@@ -114,9 +104,9 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
      // LIGGGHTS refuses a Young's modulus below 5e6 Pa without it (the paper's is 2.16e6).
      << "soft_particles yes\n"
      << "read_data " << deck.data.filename().string() << "\n"
-     << "neighbor " << number(scene.neighbor_skin) << " bin\nneigh_modify delay 0\n"
-     << "fix m1 all property/global youngsModulus peratomtype " << number(E) << " " << number(E) << "\n"
-     << "fix m2 all property/global poissonsRatio peratomtype " << number(nu) << " " << number(nu) << "\n"
+     << "neighbor " << deck_number(scene.neighbor_skin) << " bin\nneigh_modify delay 0\n"
+     << "fix m1 all property/global youngsModulus peratomtype " << deck_number(E) << " " << deck_number(E) << "\n"
+     << "fix m2 all property/global poissonsRatio peratomtype " << deck_number(nu) << " " << deck_number(nu) << "\n"
      << "fix m3 all property/global coefficientRestitution peratomtypepair 2 " << table(e_pp, e_pw) << "\n"
      << "fix m4 all property/global coefficientFriction peratomtypepair 2 "
      << table(pp.sliding_friction, pw.sliding_friction) << "\n";
@@ -125,12 +115,12 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
        << table(pp.rolling_friction / (0.5 * r), pw.rolling_friction / r) << "\n";
   }
   in << "pair_style gran " << model << " limitForce on\npair_coeff * *\n"
-     << "timestep " << number(time_step) << "\n"
+     << "timestep " << deck_number(time_step) << "\n"
      << "fix integrate all nve/sphere\n";
   if (scene.gravity.norm() > 0.0) {
     const Vec3 g = scene.gravity.normalized();
-    in << "fix gravity all gravity " << number(scene.gravity.norm()) << " vector " << number(g.x()) << " "
-       << number(g.y()) << " " << number(g.z()) << "\n";
+    in << "fix gravity all gravity " << deck_number(scene.gravity.norm()) << " vector " << deck_number(g.x()) << " "
+       << deck_number(g.y()) << " " << deck_number(g.z()) << "\n";
   }
   const std::string wall_fix = "wall/gran " + model;
   for (std::size_t k = 0; k < scene.walls.size(); ++k) {
@@ -138,7 +128,7 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
     if (w.shape != WallShape::plane) continue;
     const int a = axis_of(w.normal);
     if (a < 0) throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned planes can be written as LIGGGHTS walls");
-    in << "fix wall_" << k << " all " << wall_fix << " primitive type 2 " << kAxis[a] << "plane " << number(w.point[a])
+    in << "fix wall_" << k << " all " << wall_fix << " primitive type 2 " << kDeckAxis[a] << "plane " << deck_number(w.point[a])
        << " limitForce on  # " << w.name << "\n";
   }
   if (scene.sink_below_height) {
@@ -166,9 +156,9 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
       for (std::size_t p = 0; p < phases[phase - 1].plates.size(); ++p) in << "unfix plate_" << phase - 1 << "_" << p << "\n";
     }
     for (std::size_t k : phases[phase].planes_removed) {
-      in << "unfix wall_" << k << "  # " << scene.walls[k].name << " removed at t = " << number(phases[phase].start) << " s\n";
+      in << "unfix wall_" << k << "  # " << scene.walls[k].name << " removed at t = " << deck_number(phases[phase].start) << " s\n";
     }
-    in << "# phase " << phase << ": from t = " << number(phases[phase].start) << " s\n";
+    in << "# phase " << phase << ": from t = " << deck_number(phases[phase].start) << " s\n";
     std::string meshes;
     for (std::size_t p = 0; p < phases[phase].plates.size(); ++p) {
       const PlateBox& b = phases[phase].plates[p];
@@ -187,8 +177,8 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
   }
 
   deck.differences = {
-      "normal: LIGGGHTS's hertz at coefficientRestitution " + number(e_pp) + " (walls " + number(e_pw) +
-          "), the damping of our c = " + number(pp.damping) + " (walls " + number(pw.damping) +
+      "normal: LIGGGHTS's hertz at coefficientRestitution " + deck_number(e_pp) + " (walls " + deck_number(e_pw) +
+          "), the damping of our c = " + deck_number(pp.damping) + " (walls " + deck_number(pw.damping) +
           "); limitForce on keeps the normal force from pulling",
       "tangential: LIGGGHTS's history spring with Mindlin's stiffness up to the Coulomb cap (no (1 - x)^(3/2) "
       "softening), and its own tangential damping",

@@ -40,31 +40,10 @@ message("${history}${errors}")
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "sandpile history failed on LAMMPS's dumps (${result})")
 endif()
-# Rows: time,step,spheres on the plate (above it, within its x extent),... While the gates are
-# closed (frames at 0 to 0.3 s) the fill rests on plate and gates; once they open (0.3 s) spheres
-# leave through the outlets: the count falls, but a heap stays.
-string(STRIP "${history}" history)
-string(REPLACE "\n" ";" rows "${history}")
-set(closed 0)
-foreach(k 1 2 3 4)
-  list(GET rows ${k} row)
-  string(REPLACE "," ";" fields "${row}")
-  list(GET fields 2 count)
-  if(count GREATER closed)
-    set(closed ${count})
-  endif()
-endforeach()
-list(GET rows -1 last_row)
-string(REPLACE "," ";" last_fields "${last_row}")
-list(GET last_fields 2 last_count)
-if(closed LESS 10)
-  message(FATAL_ERROR "with the gates closed only ${closed} spheres were above the plate")
-endif()
-if(last_count EQUAL 0 OR NOT last_count LESS closed)
-  message(FATAL_ERROR "at 0.8 s ${last_count} spheres on the plate (${closed} before the gates opened): "
-                      "the gates did not open, or the plate let everything through")
-endif()
-message("LAMMPS: ${closed} spheres above the plate with the gates closed, ${last_count} at 0.8 s")
+include(${CMAKE_CURRENT_LIST_DIR}/heap_history_check.cmake)
+check_heap_history("${history}")
+list(GET LAST_FIELDS 2 last_count)
+message("LAMMPS: ${CLOSED} spheres above the plate with the gates closed, ${last_count} at 0.8 s")
 
 # And back: LAMMPS's last frame as the initial state of a sandpile run ([particles] from), the
 # gates already open. Every sphere LAMMPS kept must start the run.
