@@ -15,7 +15,8 @@ namespace sandpile {
 namespace {
 
 bool merge_into(PlateBox& a, const PlateBox& b) {
-  if (a.normal_axis != b.normal_axis || a.sign != b.sign || std::abs(a.level - b.level) > 1e-12) return false;
+  // Facing either way, as sandpile's coplanar test (|n . n'| = 1): the first plate's side is kept.
+  if (a.normal_axis != b.normal_axis || std::abs(a.level - b.level) > 1e-12) return false;
   const double tolerance = 1e-9 * std::max((a.hi - a.lo).norm(), (b.hi - b.lo).norm());
   for (int k = 0; k < 3; ++k) {
     if (k == a.normal_axis) continue;
@@ -111,7 +112,7 @@ std::vector<PlateBox> merged(std::vector<PlateBox> plates) {
 std::vector<DeckPhase> deck_phases(const Scene& scene, double time_step) {
   std::set<double> cues;
   for (const Wall& w : scene.walls) {
-    if (std::isfinite(w.removed_at) && w.removed_at < scene.end_time) cues.insert(w.removed_at);
+    if (std::isfinite(w.removed_at) && stands_at_start(w) && w.removed_at < scene.end_time) cues.insert(w.removed_at);
   }
   std::vector<double> starts{0.0};
   starts.insert(starts.end(), cues.begin(), cues.end());
@@ -123,7 +124,7 @@ std::vector<DeckPhase> deck_phases(const Scene& scene, double time_step) {
     std::vector<PlateBox> plates;
     for (std::size_t w = 0; w < scene.walls.size(); ++w) {
       const Wall& wall = scene.walls[w];
-      if (wall.shape == WallShape::plane && std::isfinite(wall.removed_at) && wall.removed_at == phase.start) {
+      if (wall.shape == WallShape::plane && k > 0 && wall.removed_at == phase.start) {
         phase.planes_removed.push_back(w);
       }
       if (wall.shape == WallShape::rectangle && wall.removed_at > phase.start) plates.push_back(plate_box(wall));

@@ -50,6 +50,9 @@ PlateBox plate_box(const Wall& w);
 // edge, as in sandpile: sim/physics/wall.hpp); merged() joins every such pair.
 std::vector<PlateBox> merged(std::vector<PlateBox> plates);
 
+// Whether a wall stands when the run starts: one removed at t <= 0 is never written.
+inline bool stands_at_start(const Wall& w) { return w.removed_at > 0.0; }
+
 // One stretch of a run between cues: from `start` (s) the planes removed at it are gone and
 // `plates` (merged) stand; it runs up to step `run_upto`.
 struct DeckPhase {
@@ -60,7 +63,7 @@ struct DeckPhase {
 };
 
 // The phases of the scene's run at `time_step`: the first from t = 0, one more from each cue
-// before the end time; the last runs up to the step of scene.end_time.
+// after it and before the end time; the last runs up to the step of scene.end_time.
 std::vector<DeckPhase> deck_phases(const Scene& scene, double time_step);
 
 }  // namespace sandpile

@@ -125,7 +125,7 @@ LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& di
   // (plate and closed gate) act as one plate.
   for (std::size_t k = 0; k < scene.walls.size(); ++k) {
     const Wall& w = scene.walls[k];
-    if (w.shape != WallShape::plane) continue;
+    if (w.shape != WallShape::plane || !stands_at_start(w)) continue;
     const int a = axis_of(w.normal);
     if (a < 0) throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned planes can be written as LAMMPS walls");
     const std::string level = deck_number(w.point[a]);

@@ -43,22 +43,54 @@ void write_rectangle_stl(const std::filesystem::path& file, const std::string& n
   if (!out) throw std::runtime_error(file.string() + ": cannot write");
 }
 
+// The smallest coefficientRestitution LIGGGHTS 3.8 takes (it requires 0.05 < e <= 1), and the
+// damping c it stands for: the largest a deck can write.
+constexpr double kLowestRestitution = 0.05;
+double largest_damping() {
+  const double log_e = std::log(kLowestRestitution);
+  return std::sqrt(10.0 / 9.0) * std::abs(log_e) / std::hypot(log_e, std::numbers::pi);
+}
+
+// Every check before any file is written, so a refused scene leaves no half-written deck.
 void refuse_what_liggghts_cannot_take(const Scene& scene) {
-  for (const ContactCoefficients* c : {&scene.particle_particle, &scene.particle_wall}) {
+  const std::string& file = scene.source_path;
+  const std::pair<const char*, const ContactCoefficients*> pairings[2] = {
+      {"[contact.particle_particle]", &scene.particle_particle}, {"[contact.particle_wall]", &scene.particle_wall}};
+  for (const auto& [table, c] : pairings) {
     if (c->epsd_rolling && c->rolling_friction > 0.0) {
-      throw std::runtime_error(scene.source_path + ": [contact] rolling_model = \"epsd\": the LIGGGHTS deck writes only "
-                               "the constant rolling torque (rolling_friction cdt); export --lammps-input writes a spring");
+      throw std::runtime_error(file + ": [contact] rolling_model = \"" + (c->rolling_torsion ? "epsd_torsion" : "epsd") +
+                               "\": the LIGGGHTS deck writes only the constant rolling torque (rolling_friction cdt); "
+                               "export --lammps-input writes a spring");
+    }
+    if (!(c->damping >= 0.0 && c->damping < largest_damping())) {
+      const std::string given = c->restitution ? "restitution = " + deck_number(*c->restitution) + ", which is damping c = "
+                                               : "damping = ";
+      throw std::runtime_error(file + ": " + table + " " + given + deck_number(c->damping) +
+                               ": LIGGGHTS cannot express it (its coefficientRestitution must be above " +
+                               deck_number(kLowestRestitution) + ", which is c below " + deck_number(largest_damping()) + ")");
     }
   }
+  const double nu = scene.material.poisson_ratio;
+  if (!(nu >= 0.0 && nu <= 0.5)) {
+    throw std::runtime_error(file + ": [material] poisson_ratio = " + deck_number(nu) +
+                             ": LIGGGHTS takes a poissonsRatio in [0, 0.5] only");
+  }
+  for (const Wall& w : scene.walls) {
+    if (w.shape == WallShape::plane && axis_of(w.normal) < 0) {
+      throw std::runtime_error(file + ": wall \"" + w.name + "\": only axis-aligned planes can be written as LIGGGHTS walls");
+    }
+  }
+  deck_phases(scene, 1.0);  // throws for a rectangle that is not axis-aligned
 }
 
 }  // namespace
 
 double liggghts_restitution_for(double damping) {
   const double beta = damping / std::sqrt(10.0 / 9.0);
-  if (!(damping >= 0.0) || beta >= 1.0) {
-    throw std::runtime_error("a damping of c = " + deck_number(damping) +
-                             " is beyond LIGGGHTS's hertz damping, whose c = sqrt(10/9) |beta| stays below sqrt(10/9) = 1.054");
+  if (!(damping >= 0.0 && damping < largest_damping())) {
+    throw std::runtime_error("a damping of c = " + deck_number(damping) + " is beyond LIGGGHTS 3.8: its coefficientRestitution "
+                             "must be above " + deck_number(kLowestRestitution) + ", which is c below " +
+                             deck_number(largest_damping()));
   }
   if (damping == 0.0) return 1.0;
   return std::exp(-std::numbers::pi * beta / std::sqrt(1.0 - beta * beta));
@@ -125,17 +157,18 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
   const std::string wall_fix = "wall/gran " + model;
   for (std::size_t k = 0; k < scene.walls.size(); ++k) {
     const Wall& w = scene.walls[k];
-    if (w.shape != WallShape::plane) continue;
-    const int a = axis_of(w.normal);
-    if (a < 0) throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned planes can be written as LIGGGHTS walls");
+    if (w.shape != WallShape::plane || !stands_at_start(w)) continue;
+    const int a = axis_of(w.normal);  // axis-aligned: refuse_what_liggghts_cannot_take() checked
     in << "fix wall_" << k << " all " << wall_fix << " primitive type 2 " << kDeckAxis[a] << "plane " << deck_number(w.point[a])
        << " limitForce on  # " << w.name << "\n";
   }
   if (scene.sink_below_height) {
     // A sphere whose centre crosses the sink plane going down is deleted (sandpile drops it at
-    // its next neighbour-list rebuild).
+    // its next neighbour-list rebuild). Sandpile's sink has no edge: this one reaches ten times
+    // the initial box's size beyond it, for spheres that spread where no side wall stops them.
     const std::filesystem::path sink = dir / "sink.stl";
-    Vec3 lo = start.box.lo - Vec3::Constant(smallest), hi = start.box.hi + Vec3::Constant(smallest);
+    const Vec3 reach = 10.0 * (start.box.hi - start.box.lo) + Vec3::Constant(smallest);
+    const Vec3 lo = start.box.lo - reach, hi = start.box.hi + reach;
     write_rectangle_stl(sink, "sink", 2, -1.0, *scene.sink_below_height, lo, hi);
     deck.meshes.push_back(sink);
     in << "fix sink_mesh all mesh/surface file " << sink.filename().string() << " type 2\n"
@@ -176,16 +209,28 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
     in << "run " << phases[phase].run_upto << " upto\n";
   }
 
-  deck.differences = {
-      "normal: LIGGGHTS's hertz at coefficientRestitution " + deck_number(e_pp) + " (walls " + deck_number(e_pw) +
-          "), the damping of our c = " + deck_number(pp.damping) + " (walls " + deck_number(pw.damping) +
-          "); limitForce on keeps the normal force from pulling",
-      "tangential: LIGGGHTS's history spring with Mindlin's stiffness up to the Coulomb cap (no (1 - x)^(3/2) "
-      "softening), and its own tangential damping",
-      "rolling: cdt, a torque coefficient x R* x F_n against the relative rolling of the two spheres, with the "
-      "coefficient mu_r / R* for two of the smallest spheres (sandpile: mu_r F_cn against each sphere's own spin)",
-      "wall contact history restarts at each cue (the plates' mesh fixes are re-created)",
-      "the sink deletes a sphere as its centre crosses it (sandpile: at its next neighbour-list rebuild)"};
+  // Only the differences this scene meets.
+  deck.differences.push_back("normal: LIGGGHTS's hertz at coefficientRestitution " + deck_number(e_pp) + " (walls " +
+                             deck_number(e_pw) + "), the damping of our c = " + deck_number(pp.damping) + " (walls " +
+                             deck_number(pw.damping) + "); limitForce on keeps the normal force from pulling");
+  if (pp.sliding_friction > 0.0 || pw.sliding_friction > 0.0) {
+    deck.differences.push_back(
+        std::string("tangential: LIGGGHTS's history spring with Mindlin's initial stiffness") +
+        (pp.linear_tangential ? "" : ", linear up to the Coulomb cap (no (1 - x)^(3/2) softening)") +
+        "; the cap is mu_s times the total normal force, its damping included (sandpile: the elastic part), and "
+        "LIGGGHTS's own tangential damping, dropped while the contact slides");
+  }
+  if (rolling) {
+    deck.differences.push_back("rolling: cdt, a torque coefficient x R* x F_n against the relative rolling of the two "
+                               "spheres, with the coefficient mu_r / R* for two of the smallest spheres (sandpile: "
+                               "mu_r F_cn against each sphere's own spin)");
+  }
+  if (phases.size() > 1) {
+    deck.differences.push_back("wall contact history restarts at each cue (the plates' mesh fixes are re-created)");
+  }
+  if (scene.sink_below_height) {
+    deck.differences.push_back("the sink deletes a sphere as its centre crosses it (sandpile: at its next neighbour-list rebuild)");
+  }
   return deck;
 }
 

@@ -21,13 +21,14 @@ struct LiggghtsDeck {
 };
 
 // LIGGGHTS 3.8's hertz damping is ours with c = sqrt(10/9) |beta(e)|, beta(e) = ln e / sqrt(ln^2 e
-// + pi^2) (docs/MODEL.md, "Relation to LIGGGHTS's coefficientRestitution"): the e for a c, which
-// exists for c < sqrt(10/9) only (throws std::runtime_error beyond).
+// + pi^2) (docs/MODEL.md, "Relation to LIGGGHTS's coefficientRestitution"): the e for a c. LIGGGHTS
+// takes e > 0.05 only, so c must be below the c of e = 0.05 (throws std::runtime_error beyond).
 double liggghts_restitution_for(double damping);
 
-// Writes the deck, its data file and its meshes into `dir`. Throws std::runtime_error for what
-// the deck cannot express (a wall that is not axis-aligned, a damping beyond LIGGGHTS's range, a
-// rolling model other than the constant torque).
+// Writes the deck, its data file and its meshes into `dir`. Throws std::runtime_error, naming the
+// scene file and its key, for what LIGGGHTS cannot take (a wall that is not axis-aligned, a damping
+// beyond its coefficientRestitution, a Poisson ratio outside [0, 0.5], a rolling model other than
+// the constant torque), before any file is written.
 LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path& dir);
 
 }  // namespace sandpile

@@ -94,6 +94,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   omp_set_num_threads(threads);
+  if (copies > omp_get_num_procs()) {
+    std::cerr << "bench_settled_bed: warning: " << copies << " copies on " << omp_get_num_procs()
+              << " cores: they share cores, so the rate is not what " << copies << " cores give\n";
+  }
   try {  // a bad scene or bed file: its message, not an abort
     Scene scene = load_scene(scene_path);
     for (Wall& w : scene.walls) w.removed_at = std::numeric_limits<double>::infinity();
@@ -124,10 +128,20 @@ int main(int argc, char** argv) {
         for (int k = 0; k < steps; ++k) sims.front().advance();
       } else {
         // Each copy on one thread of this team; inside, omp_get_max_threads() is 1 (set above),
-        // so a copy wakes no team of its own. A team smaller than asked still runs every copy.
+        // so a copy wakes no team of its own. A smaller team (OMP_THREAD_LIMIT) would run copies
+        // one after another and time something else: refused below.
+        int team = 0;
 #pragma omp parallel num_threads(copies)
-        for (int c = omp_get_thread_num(); c < copies; c += omp_get_num_threads()) {
-          for (int k = 0; k < steps; ++k) sims[std::size_t(c)].advance();
+        {
+#pragma omp single
+          team = omp_get_num_threads();
+          for (int c = omp_get_thread_num(); c < copies; c += omp_get_num_threads()) {
+            for (int k = 0; k < steps; ++k) sims[std::size_t(c)].advance();
+          }
+        }
+        if (team < copies) {
+          throw std::runtime_error("--copies " + std::to_string(copies) + ": OpenMP gave " + std::to_string(team) +
+                                   " threads, so the copies did not run at once (OMP_THREAD_LIMIT?)");
         }
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

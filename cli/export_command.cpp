@@ -111,6 +111,10 @@ void add_export_command(CLI::App& app) {
         return;
       }
       const std::optional<Scene> scene = scene_of(args->source);
+      if ((args->lammps_input || args->liggghts_input) && !scene) {  // refused before any frame is written
+        throw std::runtime_error(std::string(args->lammps_input ? "--lammps-input" : "--liggghts-input") +
+                                 " needs the scene: give run.h5 or --scene SCENE.toml");
+      }
       const std::optional<double> density =
           args->density ? args->density : scene ? std::optional<double>(scene->material.density) : std::nullopt;
       if (!density) {
@@ -128,13 +132,7 @@ void add_export_command(CLI::App& app) {
       std::cout << "read back: sandpile angle " << (dir / "particles.*.liggghts").string()
                 << " --contacts " << (dir / "pairs.*.local").string()
                 << " --liggghts-contacts pos,id,force_normal,force_tangential ...\n";
-      if (args->lammps_input || args->liggghts_input) {
-        if (!scene) {
-          throw std::runtime_error(std::string(args->lammps_input ? "--lammps-input" : "--liggghts-input") +
-                                   " needs the scene: give run.h5 or --scene SCENE.toml");
-        }
-        write_decks(*scene, dir, args->lammps_input, args->liggghts_input);
-      }
+      if (args->lammps_input || args->liggghts_input) write_decks(*scene, dir, args->lammps_input, args->liggghts_input);
     });
   });
 }

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "analysis/deck_geometry.hpp"
 #include "analysis/lammps_data_file.hpp"
 #include "analysis/liggghts_deck.hpp"
 #include "sim/scene/random_fill.hpp"
@@ -29,11 +30,29 @@ std::string read_text(const std::filesystem::path& path) {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+Scene ci_scene() { return load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_ci.toml"); }
+
+// The message write_liggghts_deck refuses `scene` with; the directory must stay empty.
+std::string refusal(const Scene& scene, const std::string& name) {
+  const auto dir = temp_path(name);
+  std::filesystem::create_directories(dir);
+  std::string message;
+  try {
+    write_liggghts_deck(scene, dir);
+    ADD_FAILURE() << name << ": the deck was written";
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << name << ": a refused deck left files behind";
+  std::filesystem::remove_all(dir);
+  return message;
+}
+
 }  // namespace
 
 TEST(LiggghtsDeck, RestitutionGivesBackTheDampingThroughLiggghtsBeta) {
   // LIGGGHTS's beta(e) = ln e / sqrt(ln^2 e + pi^2); its hertz damping is ours at c = sqrt(10/9) |beta|.
-  for (double c : {0.05, 0.2, 0.4, 0.8, 1.0}) {
+  for (double c : {0.05, 0.2, 0.4, 0.7}) {
     const double e = liggghts_restitution_for(c);
     const double beta = std::log(e) / std::sqrt(std::log(e) * std::log(e) + std::numbers::pi * std::numbers::pi);
     EXPECT_NEAR(std::sqrt(10.0 / 9.0) * std::abs(beta), c, 1e-12) << "c = " << c;
@@ -41,12 +60,16 @@ TEST(LiggghtsDeck, RestitutionGivesBackTheDampingThroughLiggghtsBeta) {
     EXPECT_LT(e, 1.0);
   }
   EXPECT_EQ(liggghts_restitution_for(0.0), 1.0);
-  EXPECT_THROW(liggghts_restitution_for(1.06), std::runtime_error);  // above sqrt(10/9) = 1.0541
+  // LIGGGHTS 3.8 takes coefficientRestitution > 0.05 only: the c of e = 0.05 is the largest.
+  const double log_e = std::log(0.05);
+  const double largest = std::sqrt(10.0 / 9.0) * std::abs(log_e) / std::sqrt(log_e * log_e + std::numbers::pi * std::numbers::pi);
+  EXPECT_GT(liggghts_restitution_for(0.999 * largest), 0.05);
+  EXPECT_THROW(liggghts_restitution_for(1.001 * largest), std::runtime_error);
   EXPECT_THROW(liggghts_restitution_for(-0.1), std::runtime_error);
 }
 
 TEST(LiggghtsDeck, CiSceneBecomesADeckWithItsWallsPlatesSinkAndDumps) {
-  const Scene scene = load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_ci.toml");
+  const Scene scene = ci_scene();
   const auto dir = temp_path("liggghts_deck");
   std::filesystem::create_directories(dir);
   const LiggghtsDeck deck = write_liggghts_deck(scene, dir);
@@ -82,16 +105,51 @@ TEST(LiggghtsDeck, CiSceneBecomesADeckWithItsWallsPlatesSinkAndDumps) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(LiggghtsDeck, RefusesTheEpsdRollingModelItCannotWrite) {
-  Scene scene = load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_ci.toml");
-  scene.particle_particle.epsd_rolling = true;
-  const auto dir = temp_path("liggghts_epsd");
+TEST(LiggghtsDeck, RefusesWhatLiggghtsCannotTakeNamingTheKeyBeforeWritingAnything) {
+  Scene epsd = ci_scene();
+  epsd.particle_particle.epsd_rolling = epsd.particle_particle.rolling_torsion = true;
+  EXPECT_TRUE(contains(refusal(epsd, "liggghts_epsd"), "rolling_model = \"epsd_torsion\"")) << refusal(epsd, "again");
+
+  Scene damped = ci_scene();
+  damped.particle_wall.damping = 0.73;  // e_L = 0.049 in LIGGGHTS's map: below its 0.05
+  const std::string damping = refusal(damped, "liggghts_damping");
+  EXPECT_TRUE(contains(damping, "zhou2001_ci.toml: [contact.particle_wall] damping = 0.73")) << damping;
+
+  Scene poisson = ci_scene();
+  poisson.material.poisson_ratio = 0.6;  // sandpile takes it (with a warning), LIGGGHTS does not
+  const std::string nu = refusal(poisson, "liggghts_poisson");
+  EXPECT_TRUE(contains(nu, "zhou2001_ci.toml: [material] poisson_ratio = 0.6")) << nu;
+
+  Scene tilted = ci_scene();
+  tilted.walls.push_back(Wall::plane("tilted", Vec3::Zero(), Vec3(1.0, 0.0, 1.0).normalized()));
+  EXPECT_TRUE(contains(refusal(tilted, "liggghts_tilted"), "wall \"tilted\"")) << refusal(tilted, "again");
+}
+
+TEST(LiggghtsDeck, AWallRemovedAtTheStartIsNeverWritten) {
+  Scene scene = ci_scene();
+  ASSERT_EQ(scene.walls[1].name, "left side");
+  scene.walls[1].removed_at = 0.0;
+  const auto dir = temp_path("liggghts_removed_at_start");
   std::filesystem::create_directories(dir);
-  try {
-    write_liggghts_deck(scene, dir);
-    ADD_FAILURE() << "an EPSD scene was written";
-  } catch (const std::runtime_error& e) {
-    EXPECT_TRUE(contains(e.what(), "rolling_model = \"epsd\"")) << e.what();
-  }
+  const std::string in = read_text(write_liggghts_deck(scene, dir).input);
+  EXPECT_FALSE(contains(in, "# left side")) << in;
+  EXPECT_FALSE(contains(in, "wall_1")) << in;  // neither written nor unfixed
+  EXPECT_TRUE(contains(in, "# right side")) << in;
   std::filesystem::remove_all(dir);
+}
+
+TEST(DeckGeometry, CoplanarPlatesFacingOppositeWaysAreOnePlate) {
+  // sandpile joins coplanar rectangles whatever their edge order (|n . n'| = 1): so do the decks.
+  PlateBox up, down;
+  up.level = down.level = 0.2;
+  down.sign = -1.0;
+  up.lo = Vec3(-0.15, 0.0, 0.0), up.hi = Vec3(0.15, 0.04, 0.0);
+  down.lo = Vec3(0.15, 0.0, 0.0), down.hi = Vec3(0.2, 0.04, 0.0);
+  const std::vector<PlateBox> one = merged({up, down});
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].lo.x(), -0.15);
+  EXPECT_EQ(one[0].hi.x(), 0.2);
+  PlateBox apart = down;
+  apart.level = 0.3;  // parallel, not coplanar
+  EXPECT_EQ(merged({up, apart}).size(), 2u);
 }
