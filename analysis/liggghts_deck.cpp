@@ -115,7 +115,7 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
   const auto& pp = scene.particle_particle;
   const auto& pw = scene.particle_wall;
   const double e_pp = liggghts_restitution_for(pp.damping), e_pw = liggghts_restitution_for(pw.damping);
-  // cdt's torque is coefficientRollingFriction x R* x F_n; ours is mu_r F_n, so the coefficient is
+  // cdt's torque is coefficientRollingFriction x R* x F_n; ours is mu_r F_cn, so the coefficient is
   // mu_r / R*, for two of the smallest spheres (R* = r / 2) and one against a wall (R* = r).
   const double r = 0.5 * smallest;
   const bool rolling = pp.rolling_friction > 0.0 || pw.rolling_friction > 0.0;
