@@ -2,29 +2,8 @@
 # Debian's LIGGGHTS running it on two MPI ranks (its STL plates, the gates removed on cue, the
 # sink deleting what falls), and sandpile reading LIGGGHTS's particle and contact dumps back.
 # Skipped (SKIP_REGULAR_EXPRESSION "LIGGGHTS not installed") where liggghts or mpirun is missing.
-find_program(LIGGGHTS liggghts)
-find_program(MPIRUN mpirun)
-if(NOT LIGGGHTS OR NOT MPIRUN)
-  message("LIGGGHTS not installed (apt-get install --no-install-recommends liggghts): skipped")
-  return()
-endif()
-file(REMOVE_RECURSE ${OUT})
-file(MAKE_DIRECTORY ${OUT})
-execute_process(COMMAND ${SANDPILE} export ${SCENE} --liggghts-input --out ${OUT}
-                RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
-message("${output}${errors}")
-if(NOT result EQUAL 0)
-  message(FATAL_ERROR "sandpile export failed (${result})")
-endif()
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
-set(ENV{OMP_NUM_THREADS} 1)
-execute_process(COMMAND ${MPIRUN} -np 2 --oversubscribe ${LIGGGHTS} -in in.liggghts -log liggghts.log
-                WORKING_DIRECTORY ${OUT} RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
-if(NOT result EQUAL 0)
-  message("${output}${errors}")
-  message(FATAL_ERROR "LIGGGHTS failed on the exported deck (${result})")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/peer_deck_check.cmake)
+run_exported_deck(LIGGGHTS liggghts --liggghts-input liggghts in.liggghts)
 file(GLOB dumps ${OUT}/particles.*.liggghts)
 file(GLOB contacts ${OUT}/pairs.*.local)
 list(LENGTH dumps frames)
@@ -41,8 +20,7 @@ message("${history}${errors}")
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "sandpile history failed on LIGGGHTS's dumps (${result})")
 endif()
-# The heap history (heap_history_check.cmake), and the heap at the end carries contact forces.
-include(${CMAKE_CURRENT_LIST_DIR}/heap_history_check.cmake)
+# The heap history (peer_deck_check.cmake), and the heap at the end carries contact forces.
 check_heap_history("${history}")
 list(GET LAST_FIELDS 2 last_count)
 list(GET LAST_FIELDS 3 last_tangential)
