@@ -80,7 +80,7 @@ void refuse_what_liggghts_cannot_take(const Scene& scene) {
       throw std::runtime_error(file + ": wall \"" + w.name + "\": only axis-aligned planes can be written as LIGGGHTS walls");
     }
   }
-  deck_phases(scene, 1.0);  // throws for a rectangle that is not axis-aligned
+  // A rectangle that is not axis-aligned: deck_phases() refuses it, also before any file is written.
 }
 
 }  // namespace
@@ -100,6 +100,7 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
   refuse_what_liggghts_cannot_take(scene);
   const DeckStart start = deck_start(scene);
   const double smallest = start.smallest_diameter, time_step = start.time_step;
+  const std::vector<DeckPhase> phases = deck_phases(scene, time_step);
   LiggghtsDeck deck;
   deck.input = dir / "in.liggghts";
   deck.data = dir / "data.initial.liggghts";
@@ -181,7 +182,6 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
   for (int k = 1; k <= 15; ++k) in << " c_pairs[" << k << "]";
   in << "\nthermo " << every << "\nthermo_style custom step atoms ke\n";
 
-  const std::vector<DeckPhase> phases = deck_phases(scene, time_step);
   for (std::size_t phase = 0; phase < phases.size(); ++phase) {
     const std::string plates = "plates_" + std::to_string(phase);
     if (phase > 0 && !phases[phase - 1].plates.empty()) {

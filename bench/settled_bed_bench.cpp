@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
       const Simulation& sim = sims.front();
       const std::uint64_t rebuilds_before = sim.rebuilds();
       const auto start = std::chrono::steady_clock::now();
-      if (copies == 1) {
+      if (copies == 1) {  // outside any region, so its own team (--threads) can form
         for (int k = 0; k < steps; ++k) sims.front().advance();
       } else {
         // Each copy on one thread of this team; inside, omp_get_max_threads() is 1 (set above),
