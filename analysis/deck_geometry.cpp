@@ -94,6 +94,18 @@ PlateBox plate_box(const Wall& w) {
   return b;
 }
 
+void refuse_walls_decks_cannot_hold(const Scene& scene, const std::string& code) {
+  for (const Wall& w : scene.walls) {
+    if (!stands_at_start(w)) continue;
+    const bool plane = w.shape == WallShape::plane;
+    const bool aligned = axis_of(w.normal) >= 0 && (plane || (axis_of(w.axis_a) >= 0 && axis_of(w.axis_b) >= 0));
+    if (!aligned) {
+      throw std::runtime_error(scene.source_path + ": wall \"" + w.name + "\": only axis-aligned " +
+                               (plane ? "planes" : "rectangles") + " can be written as " + code + " walls");
+    }
+  }
+}
+
 std::vector<PlateBox> merged(std::vector<PlateBox> plates) {
   for (bool again = true; again;) {
     again = false;

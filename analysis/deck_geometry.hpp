@@ -46,6 +46,10 @@ struct PlateBox {
 // Throws std::runtime_error naming the wall when it is not an axis-aligned rectangle.
 PlateBox plate_box(const Wall& w);
 
+// Throws std::runtime_error, naming the scene file and the wall, for a wall standing at the start
+// that the decks cannot write: a plane or rectangle that is not axis-aligned. `code` names the deck.
+void refuse_walls_decks_cannot_hold(const Scene& scene, const std::string& code);
+
 // Two coplanar plates that share a whole edge are one plate while both exist (the seam is not an
 // edge, as in sandpile: sim/physics/wall.hpp); merged() joins every such pair.
 std::vector<PlateBox> merged(std::vector<PlateBox> plates);

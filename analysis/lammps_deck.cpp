@@ -69,7 +69,24 @@ double lammps_tsuji_restitution_for(double alpha) {
   return 0.5 * (low + high);
 }
 
+void check_lammps_deck(const Scene& scene) {
+  const std::string& file = scene.source_path;
+  const std::pair<const char*, const ContactCoefficients*> pairings[2] = {
+      {"[contact.particle_particle]", &scene.particle_particle}, {"[contact.particle_wall]", &scene.particle_wall}};
+  for (const auto& [table, c] : pairings) {
+    if (!(c->damping >= 0.0 && kAlphaPerDamping * c->damping <= lammps_tsuji_alpha(0.0))) {
+      const std::string given = c->restitution ? "restitution = " + deck_number(*c->restitution) + ", which is damping c = "
+                                               : "damping = ";
+      throw std::runtime_error(file + ": " + table + " " + given + deck_number(c->damping) +
+                               ": LAMMPS's Tsuji damping cannot express it (its largest alpha is 1.2728, which is c = " +
+                               deck_number(lammps_tsuji_alpha(0.0) / kAlphaPerDamping) + ")");
+    }
+  }
+  refuse_walls_decks_cannot_hold(scene, "LAMMPS");
+}
+
 LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& dir) {
+  check_lammps_deck(scene);  // before any file is written, so a refused scene leaves none behind
   const DeckStart start = deck_start(scene);
   const Frame& initial = start.spheres;
   const DumpBox& box = start.box;
@@ -126,8 +143,7 @@ LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& di
   for (std::size_t k = 0; k < scene.walls.size(); ++k) {
     const Wall& w = scene.walls[k];
     if (w.shape != WallShape::plane || !stands_at_start(w)) continue;
-    const int a = axis_of(w.normal);
-    if (a < 0) throw std::runtime_error("wall \"" + w.name + "\": only axis-aligned planes can be written as LAMMPS walls");
+    const int a = axis_of(w.normal);  // axis-aligned: check_lammps_deck
     const std::string level = deck_number(w.point[a]);
     in << "fix wall_" << k << " all wall/gran granular " << wall_model << " " << kDeckAxis[a] << "plane "
        << (w.normal[a] > 0 ? level + " NULL" : "NULL " + level) << "  # " << w.name << "\n";

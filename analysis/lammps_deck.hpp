@@ -23,8 +23,11 @@ struct LammpsDeck {
 double lammps_tsuji_alpha(double restitution);
 double lammps_tsuji_restitution_for(double alpha);
 
-// Writes the deck and its data file into `dir`. Throws std::runtime_error for what the deck
-// cannot express (a damping beyond LAMMPS's Tsuji range, a wall that is not axis-aligned).
+// Throws std::runtime_error, naming the scene file and key, for what the deck cannot express (a
+// damping beyond LAMMPS's Tsuji range, a wall that is not axis-aligned).
+void check_lammps_deck(const Scene& scene);
+// Writes the deck and its data file into `dir`, once check_lammps_deck has passed (it throws
+// before any file is written).
 LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& dir);
 
 }  // namespace sandpile

@@ -51,8 +51,9 @@ double largest_damping() {
   return std::sqrt(10.0 / 9.0) * std::abs(log_e) / std::hypot(log_e, std::numbers::pi);
 }
 
-// Every check before any file is written, so a refused scene leaves no half-written deck.
-void refuse_what_liggghts_cannot_take(const Scene& scene) {
+}  // namespace
+
+void check_liggghts_deck(const Scene& scene) {
   const std::string& file = scene.source_path;
   const std::pair<const char*, const ContactCoefficients*> pairings[2] = {
       {"[contact.particle_particle]", &scene.particle_particle}, {"[contact.particle_wall]", &scene.particle_wall}};
@@ -75,15 +76,8 @@ void refuse_what_liggghts_cannot_take(const Scene& scene) {
     throw std::runtime_error(file + ": [material] poisson_ratio = " + deck_number(nu) +
                              ": LIGGGHTS takes a poissonsRatio in [0, 0.5] only");
   }
-  for (const Wall& w : scene.walls) {
-    if (w.shape == WallShape::plane && axis_of(w.normal) < 0) {
-      throw std::runtime_error(file + ": wall \"" + w.name + "\": only axis-aligned planes can be written as LIGGGHTS walls");
-    }
-  }
-  // A rectangle that is not axis-aligned: deck_phases() refuses it, also before any file is written.
+  refuse_walls_decks_cannot_hold(scene, "LIGGGHTS");
 }
-
-}  // namespace
 
 double liggghts_restitution_for(double damping) {
   const double beta = damping / std::sqrt(10.0 / 9.0);
@@ -97,7 +91,7 @@ double liggghts_restitution_for(double damping) {
 }
 
 LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path& dir) {
-  refuse_what_liggghts_cannot_take(scene);
+  check_liggghts_deck(scene);  // before any file is written, so a refused scene leaves none behind
   const DeckStart start = deck_start(scene);
   const double smallest = start.smallest_diameter, time_step = start.time_step;
   const std::vector<DeckPhase> phases = deck_phases(scene, time_step);
@@ -159,7 +153,7 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
   for (std::size_t k = 0; k < scene.walls.size(); ++k) {
     const Wall& w = scene.walls[k];
     if (w.shape != WallShape::plane || !stands_at_start(w)) continue;
-    const int a = axis_of(w.normal);  // axis-aligned: refuse_what_liggghts_cannot_take() checked
+    const int a = axis_of(w.normal);  // axis-aligned: check_liggghts_deck() checked
     in << "fix wall_" << k << " all " << wall_fix << " primitive type 2 " << kDeckAxis[a] << "plane " << deck_number(w.point[a])
        << " limitForce on  # " << w.name << "\n";
   }

@@ -25,10 +25,12 @@ struct LiggghtsDeck {
 // takes e > 0.05 only, so c must be below the c of e = 0.05 (throws std::runtime_error beyond).
 double liggghts_restitution_for(double damping);
 
-// Writes the deck, its data file and its meshes into `dir`. Throws std::runtime_error, naming the
-// scene file and its key, for what LIGGGHTS cannot take (a wall that is not axis-aligned, a damping
-// beyond its coefficientRestitution, a Poisson ratio outside [0, 0.5], a rolling model other than
-// the constant torque), before any file is written.
+// Throws std::runtime_error, naming the scene file and its key, for what LIGGGHTS cannot take (a
+// wall that is not axis-aligned, a damping beyond its coefficientRestitution, a Poisson ratio
+// outside [0, 0.5], a rolling model other than the constant torque).
+void check_liggghts_deck(const Scene& scene);
+// Writes the deck, its data file and its meshes into `dir`, once check_liggghts_deck has passed (it
+// throws before any file is written).
 LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path& dir);
 
 }  // namespace sandpile

@@ -64,6 +64,12 @@ void export_frame(const Frame& frame, const std::filesystem::path& dir, const Du
   }
 }
 
+// What either deck cannot express, refused before anything is written.
+void check_decks(const Scene& scene, bool lammps, bool liggghts) {
+  if (lammps) check_lammps_deck(scene);
+  if (liggghts) check_liggghts_deck(scene);
+}
+
 void write_decks(const Scene& scene, const std::filesystem::path& dir, bool lammps, bool liggghts) {
   if (lammps) {
     const LammpsDeck deck = write_lammps_deck(scene, dir);
@@ -100,21 +106,26 @@ void add_export_command(CLI::App& app) {
   command->callback([args] {
     run_reporting_errors([&] {
       const std::filesystem::path dir = args->out;
-      std::filesystem::create_directories(dir);
       // A scene file itself: its deck and initial state only (there is no frame yet).
       if (args->source.input().ends_with(".toml")) {
         if (!args->lammps_input && !args->liggghts_input) {
           throw std::runtime_error(args->source.input() +
                                    ": a scene has no frames to export; add --lammps-input or --liggghts-input for a deck of it");
         }
-        write_decks(load_scene(args->source.input()), dir, args->lammps_input, args->liggghts_input);
+        const Scene scene = load_scene(args->source.input());
+        check_decks(scene, args->lammps_input, args->liggghts_input);
+        std::filesystem::create_directories(dir);
+        write_decks(scene, dir, args->lammps_input, args->liggghts_input);
         return;
       }
       const std::optional<Scene> scene = scene_of(args->source);
-      if ((args->lammps_input || args->liggghts_input) && !scene) {  // refused before any frame is written
+      // Refused before any frame (or either deck) is written.
+      if ((args->lammps_input || args->liggghts_input) && !scene) {
         throw std::runtime_error(std::string(args->lammps_input ? "--lammps-input" : "--liggghts-input") +
                                  " needs the scene: give run.h5 or --scene SCENE.toml");
       }
+      if (scene) check_decks(*scene, args->lammps_input, args->liggghts_input);
+      std::filesystem::create_directories(dir);
       const std::optional<double> density =
           args->density ? args->density : scene ? std::optional<double>(scene->material.density) : std::nullopt;
       if (!density) {

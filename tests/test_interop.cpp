@@ -5,6 +5,8 @@
 
 #include <zlib.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -290,6 +292,43 @@ TEST(LammpsDeck, TsujiDampingInvertsAndRefusesWhatItCannotExpress) {
     EXPECT_NEAR(lammps_tsuji_alpha(lammps_tsuji_restitution_for(alpha)), alpha, 1e-12);
   }
   EXPECT_THROW(lammps_tsuji_restitution_for(1.3), std::runtime_error);
+}
+
+// A scene the deck cannot express is refused naming the scene file and key, and leaves no file.
+TEST(LammpsDeck, RefusesWhatLammpsCannotTakeNamingTheKeyBeforeWritingAnything) {
+  const auto refusal = [](const Scene& scene, const std::string& name) {
+    const auto dir = temp_path(name);
+    std::filesystem::create_directories(dir);
+    std::string message;
+    try {
+      write_lammps_deck(scene, dir);
+      ADD_FAILURE() << name << ": the deck was written";
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+    EXPECT_TRUE(std::filesystem::is_empty(dir)) << name << ": a refused deck left files behind";
+    std::filesystem::remove_all(dir);
+    return message;
+  };
+  const Scene ci = load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_ci.toml");
+  Scene damped = ci;
+  damped.particle_wall.damping = 0.61;  // alpha = 0.61 sqrt(9/2) = 1.294, beyond Tsuji's alpha(e = 0) = 1.2728
+  const std::string damping = refusal(damped, "lammps_damping");
+  EXPECT_NE(damping.find("zhou2001_ci.toml: [contact.particle_wall] damping = 0.61"), std::string::npos) << damping;
+  Scene tilted = ci;
+  tilted.walls.push_back(Wall::plane("tilted", Vec3::Zero(), Vec3(1.0, 0.0, 1.0).normalized()));
+  const std::string plane = refusal(tilted, "lammps_tilted");
+  EXPECT_NE(plane.find("zhou2001_ci.toml: wall \"tilted\": only axis-aligned planes"), std::string::npos) << plane;
+  Scene slanted = ci;
+  Wall& plate = *std::find_if(slanted.walls.begin(), slanted.walls.end(), [](const Wall& w) { return w.shape == WallShape::rectangle; });
+  plate.normal = Vec3(0.0, 0.6, 0.8);
+  const std::string rectangle = refusal(slanted, "lammps_slanted");
+  EXPECT_NE(rectangle.find("zhou2001_ci.toml: wall \"" + plate.name + "\": only axis-aligned rectangles"), std::string::npos)
+      << rectangle;
+  // At the limit itself, c = 1.2728 / sqrt(9/2), the deck is written.
+  Scene limit = ci;
+  limit.particle_wall.damping = lammps_tsuji_alpha(0.0) / std::sqrt(4.5);
+  EXPECT_NO_THROW(check_lammps_deck(limit));
 }
 
 TEST(LammpsDeck, CiSceneBecomesADeckWithItsWallsGatesAndDumps) {
