@@ -140,6 +140,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   if (sim.step() == 0 && checkpoint_every > 0) save();  // a run killed at any moment can resume
 
   auto last_progress = start;
+  std::vector<TimelineEntry> timeline;
   bool at_rest = false;
   int interrupted_by = 0;
   while (sim.step() < last_step && !at_rest) {
@@ -152,6 +153,10 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
     loop.particle_steps += sim.particles().size();
     const std::uint64_t s = sim.step();
     if (guard.due(s) || s % frame_every == 0) guard.enforce(sim);  // no bad state reaches run.h5
+    if (s % frame_every == 0) {
+      timeline.push_back({sim.time(), loop.wall_seconds + seconds_since(start), sim.particles().size(),
+                          sim.steps_on_one_thread()});
+    }
     if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));
     if (s % observe_every == 0) timed([&] { writer.write_observables(sim, observe(sim)); });
     // A periodic frame this close to the end would nearly repeat the final one.
@@ -191,6 +196,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   summary.particle_steps_per_second = double(loop.particle_steps) / std::max(summary.wall_seconds, 1e-9);
   summary.initial_particles = sim.initial_count();
   summary.final_particles = sim.particles().size();
+  summary.timeline = std::move(timeline);
   if (session_first_step > 0) summary.resumed_from_step = session_first_step;
   if (interrupted_by != 0) {
     writer.close();

@@ -112,6 +112,16 @@ TEST(Snapshot, RunWritesH5mdParticlesContactsAndSummary) {
   EXPECT_GT(summary.output_seconds, 0.0);
   EXPECT_LE(summary.output_seconds, summary.wall_seconds);
   EXPECT_NE(text.find("\"output_seconds\""), std::string::npos);
+  // The timeline: one entry at each output time the loop passed (0.05 .. 0.2; the last frame, at
+  // the end, is written after the loop), in order, and its wall clock within the run's.
+  ASSERT_EQ(summary.timeline.size(), 5u) << text;
+  for (std::size_t k = 0; k < summary.timeline.size(); ++k) {
+    EXPECT_NEAR(summary.timeline[k].time, 0.05 * double(k + 1), summary.time_step);
+    EXPECT_EQ(summary.timeline[k].particles, 2u);
+    if (k > 0) EXPECT_GE(summary.timeline[k].wall_seconds, summary.timeline[k - 1].wall_seconds);
+  }
+  EXPECT_LE(summary.timeline.back().wall_seconds, summary.wall_seconds);
+  EXPECT_NE(text.find("\"timeline\": ["), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

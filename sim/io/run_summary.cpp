@@ -29,6 +29,12 @@ void write_summary_json(const RunSummary& s, const std::filesystem::path& path) 
   j["at_rest"] = s.at_rest;
   j["rest_time"] = s.rest_time ? nlohmann::ordered_json(*s.rest_time) : nlohmann::ordered_json(nullptr);
   if (s.resumed_from_step) j["resumed_from_step"] = *s.resumed_from_step;
+  nlohmann::ordered_json timeline = nlohmann::ordered_json::array();
+  for (const TimelineEntry& e : s.timeline) {
+    timeline.push_back({{"time", e.time}, {"wall_seconds", e.wall_seconds}, {"particles", e.particles},
+                        {"steps_on_one_thread", e.steps_on_one_thread}});
+  }
+  j["timeline"] = std::move(timeline);
   // Written beside and renamed over: a reader never sees half a summary.
   const std::filesystem::path partial = path.string() + ".partial";
   {

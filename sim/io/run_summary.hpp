@@ -4,8 +4,17 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sandpile {
+
+// Where a run's wall time went: one entry each output interval of simulated time.
+struct TimelineEntry {
+  double time = 0.0;          // simulated (s)
+  double wall_seconds = 0.0;  // since the run began, earlier sessions of a resumed run included
+  std::size_t particles = 0;
+  std::uint64_t steps_on_one_thread = 0;  // of this session so far
+};
 
 struct RunSummary {
   std::string scene_path;
@@ -28,6 +37,7 @@ struct RunSummary {
   std::optional<double> rest_time;  // when the watched particles became (and stayed) slow
   double final_kinetic_energy = 0.0;
   std::optional<std::uint64_t> resumed_from_step;  // set when the run was continued from a checkpoint
+  std::vector<TimelineEntry> timeline;  // of the last session
   int interrupted_by_signal = 0;  // SIGINT/SIGTERM stopped the run at a checkpoint (no summary.json then)
 };
 
