@@ -154,7 +154,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
     const std::uint64_t s = sim.step();
     if (guard.due(s) || s % frame_every == 0) guard.enforce(sim);  // no bad state reaches run.h5
     if (s % frame_every == 0) {
-      timeline.push_back({sim.time(), loop.wall_seconds + seconds_since(start), sim.particles().size(),
+      timeline.push_back({sim.time(), s, loop.wall_seconds + seconds_since(start), sim.particles().size(),
                           sim.steps_on_one_thread()});
     }
     if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));

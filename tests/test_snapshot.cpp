@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -117,6 +118,7 @@ TEST(Snapshot, RunWritesH5mdParticlesContactsAndSummary) {
   ASSERT_EQ(summary.timeline.size(), 5u) << text;
   for (std::size_t k = 0; k < summary.timeline.size(); ++k) {
     EXPECT_NEAR(summary.timeline[k].time, 0.05 * double(k + 1), summary.time_step);
+    EXPECT_EQ(summary.timeline[k].step, std::uint64_t(std::llround(summary.timeline[k].time / summary.time_step)));
     EXPECT_EQ(summary.timeline[k].particles, 2u);
     if (k > 0) EXPECT_GE(summary.timeline[k].wall_seconds, summary.timeline[k - 1].wall_seconds);
   }

@@ -31,7 +31,7 @@ void write_summary_json(const RunSummary& s, const std::filesystem::path& path) 
   if (s.resumed_from_step) j["resumed_from_step"] = *s.resumed_from_step;
   nlohmann::ordered_json timeline = nlohmann::ordered_json::array();
   for (const TimelineEntry& e : s.timeline) {
-    timeline.push_back({{"time", e.time}, {"wall_seconds", e.wall_seconds}, {"particles", e.particles},
+    timeline.push_back({{"time", e.time}, {"step", e.step}, {"wall_seconds", e.wall_seconds}, {"particles", e.particles},
                         {"steps_on_one_thread", e.steps_on_one_thread}});
   }
   j["timeline"] = std::move(timeline);

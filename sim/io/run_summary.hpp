@@ -11,6 +11,7 @@ namespace sandpile {
 // Where a run's wall time went: one entry each output interval of simulated time.
 struct TimelineEntry {
   double time = 0.0;          // simulated (s)
+  std::uint64_t step = 0;
   double wall_seconds = 0.0;  // since the run began, earlier sessions of a resumed run included
   std::size_t particles = 0;
   std::uint64_t steps_on_one_thread = 0;  // of this session so far
