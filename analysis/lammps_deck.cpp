@@ -78,7 +78,8 @@ void check_lammps_deck(const Scene& scene) {
       const std::string given = c->restitution ? "restitution = " + deck_number(*c->restitution) + ", which is damping c = "
                                                : "damping = ";
       throw std::runtime_error(file + ": " + table + " " + given + deck_number(c->damping) +
-                               ": LAMMPS's Tsuji damping cannot express it (its largest alpha is 1.2728, which is c = " +
+                               ": LAMMPS's Tsuji damping cannot express it (its largest alpha is " +
+                               deck_number(lammps_tsuji_alpha(0.0)) + ", which is c = " +
                                deck_number(lammps_tsuji_alpha(0.0) / kAlphaPerDamping) + ")");
     }
   }

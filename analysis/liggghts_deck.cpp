@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "analysis/deck_geometry.hpp"
@@ -49,6 +50,28 @@ constexpr double kLowestRestitution = 0.05;
 double largest_damping() {
   const double log_e = std::log(kLowestRestitution);
   return std::sqrt(10.0 / 9.0) * std::abs(log_e) / std::hypot(log_e, std::numbers::pi);
+}
+
+// The sink's extent across the vertical. Sandpile's sink has no edge; this one spans, along each
+// horizontal axis, the two planes that face each other across it for the whole run (the side
+// walls: no sphere gets past them), or else ten times the initial box's size beyond that box, for
+// spheres that spread where no wall stops them. A sink no wider than it must be matters: each
+// step LIGGGHTS checks the spheres near the sink's triangles, and a sink ten boxes wide made its
+// run of the base scene markedly slower than one that spans the side walls.
+std::pair<Vec3, Vec3> sink_extent(const Scene& scene, const DeckStart& start) {
+  const double margin = start.smallest_diameter;
+  const Vec3 reach = 10.0 * (start.box.hi - start.box.lo) + Vec3::Constant(margin);
+  Vec3 lo = start.box.lo - reach, hi = start.box.hi + reach;
+  for (int a : {0, 1}) {
+    std::optional<double> floor, ceiling;  // the innermost planes facing +a and -a
+    for (const Wall& w : scene.walls) {
+      if (w.shape != WallShape::plane || axis_of(w.normal) != a || w.removed_at < scene.end_time) continue;
+      if (w.normal[a] > 0) floor = std::max(floor.value_or(-1e300), w.point[a]);
+      else ceiling = std::min(ceiling.value_or(1e300), w.point[a]);
+    }
+    if (floor && ceiling && *floor < *ceiling) lo[a] = *floor - margin, hi[a] = *ceiling + margin;
+  }
+  return {lo, hi};
 }
 
 }  // namespace
@@ -159,11 +182,9 @@ LiggghtsDeck write_liggghts_deck(const Scene& scene, const std::filesystem::path
   }
   if (scene.sink_below_height) {
     // A sphere whose centre crosses the sink plane going down is deleted (sandpile drops it at
-    // its next neighbour-list rebuild). Sandpile's sink has no edge: this one reaches ten times
-    // the initial box's size beyond it, for spheres that spread where no side wall stops them.
+    // its next neighbour-list rebuild).
     const std::filesystem::path sink = dir / "sink.stl";
-    const Vec3 reach = 10.0 * (start.box.hi - start.box.lo) + Vec3::Constant(smallest);
-    const Vec3 lo = start.box.lo - reach, hi = start.box.hi + reach;
+    const auto [lo, hi] = sink_extent(scene, start);
     write_rectangle_stl(sink, "sink", 2, -1.0, *scene.sink_below_height, lo, hi);
     deck.meshes.push_back(sink);
     in << "fix sink_mesh all mesh/surface file " << sink.filename().string() << " type 2\n"

@@ -125,6 +125,46 @@ TEST(LiggghtsDeck, RefusesWhatLiggghtsCannotTakeNamingTheKeyBeforeWritingAnythin
   EXPECT_TRUE(contains(refusal(tilted, "liggghts_tilted"), "wall \"tilted\"")) << refusal(tilted, "again");
 }
 
+// The lowest and highest x and y of an STL file's vertices.
+std::pair<Vec3, Vec3> stl_extent(const std::filesystem::path& file) {
+  std::istringstream text(read_text(file));
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (std::string word; text >> word;) {
+    if (word != "vertex") continue;
+    Vec3 v;
+    text >> v.x() >> v.y() >> v.z();
+    lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  }
+  return {lo, hi};
+}
+
+TEST(LiggghtsDeck, TheSinkSpansTheSideWallsOrReachesFarWhereNoneStandsTheWholeRun) {
+  // The CI box's side walls stand at x = -0.12, 0.12 and y = 0, 0.02: the sink spans them and a
+  // diameter (0.01 m) more.
+  const auto dir = temp_path("liggghts_sink");
+  std::filesystem::create_directories(dir);
+  write_liggghts_deck(ci_scene(), dir);
+  const auto [lo, hi] = stl_extent(dir / "sink.stl");
+  EXPECT_NEAR(lo.x(), -0.13, 1e-12);
+  EXPECT_NEAR(hi.x(), 0.13, 1e-12);
+  EXPECT_NEAR(lo.y(), -0.01, 1e-12);
+  EXPECT_NEAR(hi.y(), 0.03, 1e-12);
+  // With the left side gone halfway through the run, nothing holds the spheres along x: the sink
+  // reaches ten boxes (each at least the 0.24 m between the side walls) beyond; y stays as it was.
+  Scene open = ci_scene();
+  ASSERT_EQ(open.walls[1].name, "left side");
+  open.walls[1].removed_at = 0.5 * open.end_time;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_liggghts_deck(open, dir);
+  const auto [open_lo, open_hi] = stl_extent(dir / "sink.stl");
+  EXPECT_LT(open_lo.x(), -0.12 - 10 * 0.24);
+  EXPECT_GT(open_hi.x(), 0.12 + 10 * 0.24);
+  EXPECT_NEAR(open_lo.y(), -0.01, 1e-12);
+  EXPECT_NEAR(open_hi.y(), 0.03, 1e-12);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LiggghtsDeck, AWallRemovedAtTheStartIsNeverWritten) {
   Scene scene = ci_scene();
   ASSERT_EQ(scene.walls[1].name, "left side");
