@@ -13,6 +13,7 @@
 #include "analysis/liggghts_writer.hpp"
 #include "analysis/run_file_reader.hpp"
 #include "cli/commands.hpp"
+#include "cli/made_directory.hpp"
 #include "cli/frame_source.hpp"
 #include "sim/scene/scene_parser.hpp"
 
@@ -106,6 +107,7 @@ void add_export_command(CLI::App& app) {
   command->callback([args] {
     run_reporting_errors([&] {
       const std::filesystem::path dir = args->out;
+      const MadeDirectory made(dir);  // a refused export (no sphere to write, say) leaves no empty --out
       // A scene file itself: its deck and initial state only (there is no frame yet).
       if (args->source.input().ends_with(".toml")) {
         if (!args->lammps_input && !args->liggghts_input) {

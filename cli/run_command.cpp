@@ -6,6 +6,7 @@
 
 #include "analysis/particle_import.hpp"
 #include "cli/commands.hpp"
+#include "cli/made_directory.hpp"
 #include "sim/run_driver.hpp"
 #include "sim/scene/scene_error.hpp"
 #include "sim/scene/scene_overrides.hpp"
@@ -118,6 +119,8 @@ void add_run_command(CLI::App& app) {
       for (const std::string& s : args->set) overrides.push_back(parse_override(s));
       Scene scene = load_scene_with_overrides(args->scene, overrides);
       load_imported_particles(scene);  // [particles] from = "file"
+      const MadeDirectory made(args->out.empty() ? std::filesystem::path("out") / std::filesystem::path(args->scene).stem()
+                                                 : std::filesystem::path(args->out));
       prepare_output_directory(*args);
       options.out_dir = args->out;
       report(run_scene(scene, options, std::cout), args->out);

@@ -325,6 +325,13 @@ TEST(LammpsDeck, RefusesWhatLammpsCannotTakeNamingTheKeyBeforeWritingAnything) {
   const std::string rectangle = refusal(slanted, "lammps_slanted");
   EXPECT_NE(rectangle.find("zhou2001_ci.toml: wall \"" + plate.name + "\": only axis-aligned rectangles"), std::string::npos)
       << rectangle;
+  // Flat, but turned about the vertical: its normal is the z axis, its edges are not x and y.
+  Scene turned = ci;
+  turned.walls.push_back(Wall::rectangle("turned", Vec3(0.0, 0.0, 0.05), Vec3(0.006, 0.008, 0.0), Vec3(-0.008, 0.006, 0.0)));
+  ASSERT_NEAR(turned.walls.back().normal.z(), 1.0, 1e-12);
+  const std::string turned_message = refusal(turned, "lammps_turned");
+  EXPECT_NE(turned_message.find("zhou2001_ci.toml: wall \"turned\": only axis-aligned rectangles"), std::string::npos)
+      << turned_message;
   // At the limit itself, c = 1.2728 / sqrt(9/2), the deck is written.
   Scene limit = ci;
   limit.particle_wall.damping = lammps_tsuji_alpha(0.0) / std::sqrt(4.5);

@@ -113,8 +113,8 @@ TEST(Snapshot, RunWritesH5mdParticlesContactsAndSummary) {
   EXPECT_GT(summary.output_seconds, 0.0);
   EXPECT_LE(summary.output_seconds, summary.wall_seconds);
   EXPECT_NE(text.find("\"output_seconds\""), std::string::npos);
-  // The timeline: one entry at each output time the loop passed (0.05 .. 0.2; the last frame, at
-  // the end, is written after the loop), in order, and its wall clock within the run's.
+  // The timeline: one entry at each multiple of the output interval the loop reached (0.05 ..
+  // 0.25, the end; none at t = 0), in order, and its wall clock within the run's.
   ASSERT_EQ(summary.timeline.size(), 5u) << text;
   for (std::size_t k = 0; k < summary.timeline.size(); ++k) {
     EXPECT_NEAR(summary.timeline[k].time, 0.05 * double(k + 1), summary.time_step);

@@ -151,6 +151,8 @@ def main():
             shutil.copy(os.path.join(HERE, "inputs", "atoms.dump"), atoms)
             fill = lambda s: s.replace("{input}", path).replace("{work}", case_dir).replace("{atoms}", atoms)
             argv = [sandpile] + fill(command).split()
+            # A refused command leaves no output directory it made (it refuses before writing).
+            existed = "--out" in argv[:-1] and os.path.exists(argv[argv.index("--out") + 1])
             try:
                 done = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=TIMEOUT_S, cwd=case_dir)
             except subprocess.TimeoutExpired:
@@ -164,6 +166,8 @@ def main():
                 failures.append(f"{name}: exit 0 on bad input: {' '.join(argv)}")
             elif fill(expected) not in message:
                 failures.append(f"{name}: the message lacks {fill(expected)!r}; got:\n{message[-1000:]}")
+            elif "--out" in argv[:-1] and not existed and os.path.exists(argv[argv.index("--out") + 1]):
+                failures.append(f"{name}: refused, but left its --out behind: {argv[argv.index('--out') + 1]}")
     for f in failures:
         print("FAIL " + f + "\n")
     print(f"{tried} bad inputs tried, {tried - len(failures)} refused as expected, {len(failures)} failed")
