@@ -13,8 +13,8 @@
 #include "analysis/liggghts_writer.hpp"
 #include "analysis/run_file_reader.hpp"
 #include "cli/commands.hpp"
-#include "cli/made_directory.hpp"
 #include "cli/frame_source.hpp"
+#include "cli/made_directory.hpp"
 #include "sim/scene/scene_parser.hpp"
 
 namespace sandpile::cli {
