@@ -20,6 +20,7 @@
 #include "sim/scene/random_fill.hpp"
 #include "sim/scene/scene_error.hpp"
 #include "sim/scene/scene_parser.hpp"
+#include "deck_refusal.hpp"
 #include "temp_files.hpp"
 
 using namespace sandpile;
@@ -297,18 +298,7 @@ TEST(LammpsDeck, TsujiDampingInvertsAndRefusesWhatItCannotExpress) {
 // A scene the deck cannot express is refused naming the scene file and key, and leaves no file.
 TEST(LammpsDeck, RefusesWhatLammpsCannotTakeNamingTheKeyBeforeWritingAnything) {
   const auto refusal = [](const Scene& scene, const std::string& name) {
-    const auto dir = temp_path(name);
-    std::filesystem::create_directories(dir);
-    std::string message;
-    try {
-      write_lammps_deck(scene, dir);
-      ADD_FAILURE() << name << ": the deck was written";
-    } catch (const std::runtime_error& e) {
-      message = e.what();
-    }
-    EXPECT_TRUE(std::filesystem::is_empty(dir)) << name << ": a refused deck left files behind";
-    std::filesystem::remove_all(dir);
-    return message;
+    return sandpile::testing::deck_refusal(write_lammps_deck, scene, name);
   };
   const Scene ci = load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_ci.toml");
   Scene damped = ci;

@@ -14,6 +14,7 @@
 #include "analysis/liggghts_deck.hpp"
 #include "sim/scene/random_fill.hpp"
 #include "sim/scene/scene_parser.hpp"
+#include "deck_refusal.hpp"
 #include "temp_files.hpp"
 
 using namespace sandpile;
@@ -34,18 +35,7 @@ Scene ci_scene() { return load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) 
 
 // The message write_liggghts_deck refuses `scene` with; the directory must stay empty.
 std::string refusal(const Scene& scene, const std::string& name) {
-  const auto dir = temp_path(name);
-  std::filesystem::create_directories(dir);
-  std::string message;
-  try {
-    write_liggghts_deck(scene, dir);
-    ADD_FAILURE() << name << ": the deck was written";
-  } catch (const std::runtime_error& e) {
-    message = e.what();
-  }
-  EXPECT_TRUE(std::filesystem::is_empty(dir)) << name << ": a refused deck left files behind";
-  std::filesystem::remove_all(dir);
-  return message;
+  return sandpile::testing::deck_refusal(write_liggghts_deck, scene, name);
 }
 
 }  // namespace
