@@ -5,7 +5,7 @@
 # Usage: kill_resume_check.sh SANDPILE H5_IDENTICAL SCENE WORK_DIR
 set -uo pipefail
 sandpile=$1 identical=$2 scene=$3 work=$4
-rm -rf "$work" && mkdir -p "$work/whole" "$work/interrupted"
+rm -rf "$work" && mkdir -p "$work/whole"
 fail() { echo "FAIL: $*"; exit 1; }
 now() { date +%s.%N; }
 fraction() { awk -v t="$1" -v lo="$2" -v hi="$3" -v r="$RANDOM" 'BEGIN { printf "%.2f", t * (lo + (hi - lo) * r / 32767) }'; }
@@ -22,7 +22,7 @@ interrupt() {  # interrupt SIGNAL EXPECTED_STATUS LOG DELAY_FRACTIONS... ; then 
   local signal=$1 expected=$2 log=$3 lo=$4 hi=$5
   shift 5
   local delay
-  delay=$(fraction "$took" "$lo" "$hi")
+  delay=$(fraction "$took" "$(scaled "$lo")" "$(scaled "$hi")")
   "$@" > "$log" 2>&1 &
   local pid=$!
   sleep "$delay"
@@ -30,14 +30,20 @@ interrupt() {  # interrupt SIGNAL EXPECTED_STATUS LOG DELAY_FRACTIONS... ; then 
   wait "$pid"
   local status=$?
   echo "SIG$signal after $delay s: exit $status; $(tail -1 "$log")"
+  [ "$status" -eq 0 ] && return 2  # it finished before the signal: a timing miss, tried again
   [ "$status" -eq "$expected" ] || fail "SIG$signal: expected exit $expected, got $status: $(cat "$log")"
 }
+# One try of stages 1-4 below; returns 2 when a run ended before its signal came (the machine ran
+# it faster than the uninterrupted run measured: a shared machine's speed swings), which is
+# tried again with the delays halved; any real failure exits at once.
+attempt() {
+rm -rf "$work/interrupted" && mkdir -p "$work/interrupted"
 for stage in "INT 130 0.10 0.30" "TERM 143 0.10 0.25"; do
   read -r signal expected lo hi <<< "$stage"
   if [ "$signal" = INT ]; then
-    interrupt "$signal" "$expected" "$work/$signal.log" "$lo" "$hi" "${run[@]}" "$scene" --out "$work/interrupted"
+    interrupt "$signal" "$expected" "$work/$signal.log" "$lo" "$hi" "${run[@]}" "$scene" --out "$work/interrupted" || return
   else
-    interrupt "$signal" "$expected" "$work/$signal.log" "$lo" "$hi" "${run[@]}" --resume "$work/interrupted"
+    interrupt "$signal" "$expected" "$work/$signal.log" "$lo" "$hi" "${run[@]}" --resume "$work/interrupted" || return
   fi
   grep -q "checkpoint written" "$work/$signal.log" || fail "SIG$signal: no checkpoint reported"
   [ -f "$work/interrupted/checkpoint.h5" ] || fail "SIG$signal: no checkpoint.h5"
@@ -45,7 +51,7 @@ for stage in "INT 130 0.10 0.30" "TERM 143 0.10 0.25"; do
 done
 
 # 3. Resumed, then SIGKILL at a random moment: nothing is written on the way out.
-delay=$(fraction "$took" 0.10 0.25)
+delay=$(fraction "$took" "$(scaled 0.10)" "$(scaled 0.25)")
 "${run[@]}" --resume "$work/interrupted" > "$work/kill.log" 2>&1 &
 pid=$!
 sleep "$delay"
@@ -53,6 +59,7 @@ kill -KILL "$pid"
 wait "$pid"
 status=$?
 echo "SIGKILL after $delay s of the resumed run: exit $status"
+[ "$status" -eq 0 ] && return 2  # it finished before the kill: a timing miss
 [ "$status" -eq 137 ] || fail "SIGKILL: the resumed run ended before the kill (exit $status): $(cat "$work/kill.log")"
 
 # 4. Resumed to the end.
@@ -64,3 +71,14 @@ grep "resuming at" "$work/final.log"
 steps() { sed -n 's/.*"steps": \([0-9]*\).*/\1/p' "$1"; }
 [ "$(steps "$work/whole/summary.json")" = "$(steps "$work/interrupted/summary.json")" ] || fail "step counts differ"
 echo "bit-identical after SIGINT, SIGTERM, SIGKILL and three resumes"
+}
+
+scale=1
+scaled() { awk -v x="$1" -v s="$scale" 'BEGIN { printf "%.4f", x * s }'; }
+for try in 1 2 3; do
+  attempt && exit 0
+  [ $? -eq 2 ] || exit 1
+  echo "try $try: a run ended before its signal; again with the delays halved"
+  scale=$(awk -v s="$scale" 'BEGIN { print s / 2 }')
+done
+fail "every try's run ended before its signal, even with the delays an eighth of the first"
