@@ -75,7 +75,7 @@ echo "bit-identical after SIGINT, SIGTERM, SIGKILL and three resumes"
 
 scale=1
 scaled() { awk -v x="$1" -v s="$scale" 'BEGIN { printf "%.4f", x * s }'; }
-for try in 1 2 3; do
+for try in 1 2 3 4; do
   attempt && exit 0
   [ $? -eq 2 ] || exit 1
   echo "try $try: a run ended before its signal; again with the delays halved"
