@@ -30,12 +30,24 @@ interrupt() {  # interrupt SIGNAL EXPECTED_STATUS LOG DELAY_FRACTIONS... ; then 
   wait "$pid"
   local status=$?
   echo "SIG$signal after $delay s: exit $status; $(tail -1 "$log")"
-  [ "$status" -eq 0 ] && return 2  # it finished before the signal: a timing miss, tried again
+  if [ "$status" -eq 0 ]; then
+    # It ran to its end. Its time loop outlasting the delay means the signal came while it was
+    # still starting and ignored it (bash starts a background job with SIGINT ignored, until the
+    # run sets its handler): too early. Else it finished before the signal: too late.
+    local loop_seconds
+    loop_seconds=$(sed -n 's/.* in \([0-9.e+-]*\) s wall.*/\1/p' "$log")
+    awk -v w="${loop_seconds:-0}" -v d="$delay" 'BEGIN { exit !(w > d) }' && return 3
+    return 2
+  fi
+  # Killed before its header, so before its signal handlers were set (a loaded machine starts a
+  # run slowly): too early, tried again at the same delays.
+  [ "$status" -eq "$expected" ] && ! grep -q "^scene: " "$log" && return 3
   [ "$status" -eq "$expected" ] || fail "SIG$signal: expected exit $expected, got $status: $(cat "$log")"
 }
 # One try of stages 1-4 below; returns 2 when a run ended before its signal came (the machine ran
 # it faster than the uninterrupted run measured: a shared machine's speed swings), which is
-# tried again with the delays halved; any real failure exits at once.
+# tried again with the delays halved, and 3 when the signal came before the run had begun, tried
+# again as it was; any real failure exits at once.
 attempt() {
 rm -rf "$work/interrupted" && mkdir -p "$work/interrupted"
 for stage in "INT 130 0.10 0.30" "TERM 143 0.10 0.25"; do
@@ -75,10 +87,13 @@ echo "bit-identical after SIGINT, SIGTERM, SIGKILL and three resumes"
 
 scale=1
 scaled() { awk -v x="$1" -v s="$scale" 'BEGIN { printf "%.4f", x * s }'; }
-for try in 1 2 3 4; do
+for try in 1 2 3 4 5 6; do
   attempt && exit 0
-  [ $? -eq 2 ] || exit 1
-  echo "try $try: a run ended before its signal; again with the delays halved"
-  scale=$(awk -v s="$scale" 'BEGIN { print s / 2 }')
+  case $? in
+    2) echo "try $try: a run ended before its signal; again with the delays halved"
+       scale=$(awk -v s="$scale" 'BEGIN { print s / 2 }') ;;
+    3) echo "try $try: a signal came before its run had begun; again" ;;
+    *) exit 1 ;;
+  esac
 done
-fail "every try's run ended before its signal, even with the delays an eighth of the first"
+fail "no try's runs met their signals in time ($try tries; the delays were last $scale of the first)"
