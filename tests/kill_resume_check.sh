@@ -72,7 +72,7 @@ wait "$pid"
 status=$?
 echo "SIGKILL after $delay s of the resumed run: exit $status"
 [ "$status" -eq 0 ] && return 2  # it finished before the kill: a timing miss
-[ "$status" -eq 137 ] || fail "SIGKILL: the resumed run ended before the kill (exit $status): $(cat "$work/kill.log")"
+[ "$status" -eq 137 ] || fail "SIGKILL: the resumed run failed before the kill (exit $status): $(cat "$work/kill.log")"
 
 # 4. Resumed to the end.
 "${run[@]}" --resume "$work/interrupted" > "$work/final.log" 2>&1 || fail "final resume failed: $(cat "$work/final.log")"
