@@ -94,6 +94,17 @@ PlateBox plate_box(const Wall& w) {
   return b;
 }
 
+std::array<NamedPairing, 2> named_pairings(const Scene& scene) {
+  return {{{"[contact.particle_particle]", &scene.particle_particle}, {"[contact.particle_wall]", &scene.particle_wall}}};
+}
+
+std::string damping_key(const Scene& scene, const NamedPairing& pairing) {
+  const ContactCoefficients& c = *pairing.coefficients;
+  const std::string given =
+      c.restitution ? "restitution = " + deck_number(*c.restitution) + ", which is damping c = " : "damping = ";
+  return scene.source_path + ": " + pairing.table + " " + given + deck_number(c.damping);
+}
+
 void refuse_walls_decks_cannot_hold(const Scene& scene, const std::string& code) {
   for (const Wall& w : scene.walls) {
     if (!stands_at_start(w)) continue;

@@ -3,6 +3,7 @@
 // analysis/liggghts_deck.hpp): its walls as axis-aligned planes and plates, and the phases of a
 // run between the cues at which walls (the gates) are removed. Neither code removes a wall
 // mid-run, so a deck runs phase by phase and re-creates the plates at each cue.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -45,6 +46,16 @@ struct PlateBox {
 
 // Throws std::runtime_error naming the wall when it is not an axis-aligned rectangle.
 PlateBox plate_box(const Wall& w);
+
+// The scene's two pairings and the table each is read from, for refusals that name the key.
+struct NamedPairing {
+  const char* table;  // "[contact.particle_particle]" or "[contact.particle_wall]"
+  const ContactCoefficients* coefficients;
+};
+std::array<NamedPairing, 2> named_pairings(const Scene& scene);
+// "FILE: [table] damping = c", or "... restitution = e, which is damping c = c" where the scene
+// gave e: the key a pairing's damping came from.
+std::string damping_key(const Scene& scene, const NamedPairing& pairing);
 
 // Throws std::runtime_error, naming the scene file and the wall, for a wall standing at the start
 // that the decks cannot write: a plane or rectangle that is not axis-aligned. `code` names the deck.

@@ -70,15 +70,10 @@ double lammps_tsuji_restitution_for(double alpha) {
 }
 
 void check_lammps_deck(const Scene& scene) {
-  const std::string& file = scene.source_path;
-  const std::pair<const char*, const ContactCoefficients*> pairings[2] = {
-      {"[contact.particle_particle]", &scene.particle_particle}, {"[contact.particle_wall]", &scene.particle_wall}};
-  for (const auto& [table, c] : pairings) {
-    if (!(c->damping >= 0.0 && kAlphaPerDamping * c->damping <= lammps_tsuji_alpha(0.0))) {
-      const std::string given = c->restitution ? "restitution = " + deck_number(*c->restitution) + ", which is damping c = "
-                                               : "damping = ";
-      throw std::runtime_error(file + ": " + table + " " + given + deck_number(c->damping) +
-                               ": LAMMPS's Tsuji damping cannot express it (its largest alpha is " +
+  for (const NamedPairing& pairing : named_pairings(scene)) {
+    const double damping = pairing.coefficients->damping;
+    if (!(damping >= 0.0 && kAlphaPerDamping * damping <= lammps_tsuji_alpha(0.0))) {
+      throw std::runtime_error(damping_key(scene, pairing) + ": LAMMPS's Tsuji damping cannot express it (its largest alpha is " +
                                deck_number(lammps_tsuji_alpha(0.0)) + ", which is c = " +
                                deck_number(lammps_tsuji_alpha(0.0) / kAlphaPerDamping) + ")");
     }

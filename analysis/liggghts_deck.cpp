@@ -78,19 +78,15 @@ std::pair<Vec3, Vec3> sink_extent(const Scene& scene, const DeckStart& start) {
 
 void check_liggghts_deck(const Scene& scene) {
   const std::string& file = scene.source_path;
-  const std::pair<const char*, const ContactCoefficients*> pairings[2] = {
-      {"[contact.particle_particle]", &scene.particle_particle}, {"[contact.particle_wall]", &scene.particle_wall}};
-  for (const auto& [table, c] : pairings) {
+  for (const NamedPairing& pairing : named_pairings(scene)) {
+    const ContactCoefficients* c = pairing.coefficients;
     if (c->epsd_rolling && c->rolling_friction > 0.0) {
       throw std::runtime_error(file + ": [contact] rolling_model = \"" + (c->rolling_torsion ? "epsd_torsion" : "epsd") +
                                "\": the LIGGGHTS deck writes only the constant rolling torque (rolling_friction cdt); "
                                "export --lammps-input writes a spring");
     }
     if (!(c->damping >= 0.0 && c->damping < largest_damping())) {
-      const std::string given = c->restitution ? "restitution = " + deck_number(*c->restitution) + ", which is damping c = "
-                                               : "damping = ";
-      throw std::runtime_error(file + ": " + table + " " + given + deck_number(c->damping) +
-                               ": LIGGGHTS cannot express it (its coefficientRestitution must be above " +
+      throw std::runtime_error(damping_key(scene, pairing) + ": LIGGGHTS cannot express it (its coefficientRestitution must be above " +
                                deck_number(kLowestRestitution) + ", which is c below " + deck_number(largest_damping()) + ")");
     }
   }
