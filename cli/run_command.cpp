@@ -29,16 +29,21 @@ struct RunArguments {
   std::optional<std::int64_t> seed;  // --seed N: run.seed
 };
 
+// The directory a run writes into: --out, or out/<scene name> without one.
+std::filesystem::path output_directory_of(const RunArguments& args) {
+  return args.out.empty() ? std::filesystem::path("out") / std::filesystem::path(args.scene).stem()
+                          : std::filesystem::path(args.out);
+}
+
 // No --out: out/<scene name>, ours to create. A named directory may lack only its last level;
 // a missing parent is a mistake worth telling (run_scene then checks it is writable).
 void prepare_output_directory(RunArguments& args) {
-  std::filesystem::path out = args.out;
+  const std::filesystem::path out = output_directory_of(args);
   if (!args.out.empty() && std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
     throw std::runtime_error(args.out + ": is a file, not a directory; --out names the directory that "
                              "run.h5 and summary.json are written into");
   }
   if (args.out.empty()) {
-    out = std::filesystem::path("out") / std::filesystem::path(args.scene).stem();
     std::filesystem::create_directories(out);
   } else if (!std::filesystem::exists(out) && std::filesystem::is_directory(out.parent_path().empty() ? "." : out.parent_path())) {
     std::filesystem::create_directory(out);
@@ -119,8 +124,7 @@ void add_run_command(CLI::App& app) {
       for (const std::string& s : args->set) overrides.push_back(parse_override(s));
       Scene scene = load_scene_with_overrides(args->scene, overrides);
       load_imported_particles(scene);  // [particles] from = "file"
-      const MadeDirectory made(args->out.empty() ? std::filesystem::path("out") / std::filesystem::path(args->scene).stem()
-                                                 : std::filesystem::path(args->out));
+      const MadeDirectory made(output_directory_of(*args));
       prepare_output_directory(*args);
       options.out_dir = args->out;
       report(run_scene(scene, options, std::cout), args->out);
