@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     for (int r = 0; r < repeats; ++r) {
       std::vector<Simulation> sims(std::size_t(copies), settled);
       const Simulation& sim = sims.front();
-      const std::uint64_t rebuilds_before = sim.rebuilds();
+      const std::uint64_t rebuilds_before = sim.rebuilds(), one_thread_before = sim.steps_on_one_thread();
       const auto start = std::chrono::steady_clock::now();
       if (copies == 1) {  // outside any region, so its own team (--threads) can form
         for (int k = 0; k < steps; ++k) sims.front().advance();
@@ -155,7 +155,8 @@ int main(int argc, char** argv) {
       if (r == 0) std::cout << "  state fingerprint " << std::hex << fingerprint(sim.particles()) << std::dec << "\n";
       std::cout << "  run " << r + 1 << ": " << std::fixed << std::setprecision(3) << seconds << " s, "
                 << std::setprecision(0) << rates.back() << " particle-steps/s, "
-                << sim.rebuilds() - rebuilds_before << " rebuilds\n";
+                << sim.rebuilds() - rebuilds_before << " rebuilds, "
+                << sim.steps_on_one_thread() - one_thread_before << " steps on one thread\n";
     }
     std::sort(rates.begin(), rates.end());
     std::cout << "median " << std::fixed << std::setprecision(0) << rates[rates.size() / 2]

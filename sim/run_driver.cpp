@@ -155,7 +155,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
     if (guard.due(s) || s % frame_every == 0) guard.enforce(sim);  // no bad state reaches run.h5
     if (s % frame_every == 0) {
       timeline.push_back({sim.time(), s, loop.wall_seconds + seconds_since(start), sim.particles().size(),
-                          sim.steps_on_one_thread()});
+                          sim.steps_on_one_thread(), sim.rebuilds()});
     }
     if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));
     if (s % observe_every == 0) timed([&] { writer.write_observables(sim, observe(sim)); });

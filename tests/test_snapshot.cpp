@@ -121,8 +121,13 @@ TEST(Snapshot, RunWritesH5mdParticlesContactsAndSummary) {
     EXPECT_EQ(summary.timeline[k].step, std::uint64_t(std::llround(summary.timeline[k].time / summary.time_step)));
     EXPECT_EQ(summary.timeline[k].particles, 2u);
     if (k > 0) EXPECT_GE(summary.timeline[k].wall_seconds, summary.timeline[k - 1].wall_seconds);
+    // The lists are built before the first step and never unbuilt: the count starts at one at
+    // least and does not fall.
+    EXPECT_GE(summary.timeline[k].rebuilds, k > 0 ? summary.timeline[k - 1].rebuilds : 1u);
   }
   EXPECT_LE(summary.timeline.back().wall_seconds, summary.wall_seconds);
+  EXPECT_LE(summary.timeline.back().rebuilds, summary.rebuilds);
+  EXPECT_NE(text.find("\"neighbor_rebuilds\": "), std::string::npos);
   EXPECT_NE(text.find("\"timeline\": ["), std::string::npos);
   std::filesystem::remove_all(dir);
 }

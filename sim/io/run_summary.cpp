@@ -32,7 +32,7 @@ void write_summary_json(const RunSummary& s, const std::filesystem::path& path) 
   nlohmann::ordered_json timeline = nlohmann::ordered_json::array();
   for (const TimelineEntry& e : s.timeline) {
     timeline.push_back({{"time", e.time}, {"step", e.step}, {"wall_seconds", e.wall_seconds}, {"particles", e.particles},
-                        {"steps_on_one_thread", e.steps_on_one_thread}});
+                        {"steps_on_one_thread", e.steps_on_one_thread}, {"neighbor_rebuilds", e.rebuilds}});
   }
   j["timeline"] = std::move(timeline);
   // Written beside and renamed over: a reader never sees half a summary.

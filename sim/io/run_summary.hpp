@@ -15,6 +15,7 @@ struct TimelineEntry {
   double wall_seconds = 0.0;  // since the run began, earlier sessions of a resumed run included
   std::size_t particles = 0;
   std::uint64_t steps_on_one_thread = 0;  // of this session so far
+  std::uint64_t rebuilds = 0;             // neighbour-list rebuilds since the run began
 };
 
 struct RunSummary {
