@@ -96,5 +96,30 @@ TEST(PairSearch, OneCellAndTwoSpheres) {
   expect_same_as_brute_force(two, 0.003);
 }
 
+// A thread team takes the sorted rows in contiguous blocks, so the rows must run along the
+// longest axis of the bed: then two blocks meet across its smallest cross-section. Whichever
+// axis is longest, the first half of the rows lies (to within a cell) before the second along it.
+TEST(PairSearch, RowsRunAlongTheLongestAxisSoBlocksOfRowsCutItsShortestSection) {
+  const std::vector<Vec3> boxes{{0.4, 0.04, 0.12}, {0.04, 0.4, 0.12}, {0.12, 0.04, 0.4}, {0.3, 0.3, 0.3}};
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    ParticleArrays p = random_spheres(1500, boxes[b], 0.004, 0.005, 20 + unsigned(b));
+    const double cell = 2.0 * 0.005 + 0.003;
+    const CellIndex cells = sort_by_cell(p, cell, std::vector<bool>(p.size(), true));
+    int longest = 2;  // a cube: z, as before the axes were ordered
+    for (int k : {1, 0}) {
+      if (boxes[b][k] > boxes[b][longest]) longest = k;
+    }
+    EXPECT_EQ(cells.grid.slow_axis, longest) << "box " << b;
+    const std::size_t half = p.size() / 2;
+    double first_half_end = -1.0, second_half_start = 1.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double along = p.position[i][longest];
+      if (i < half) first_half_end = std::max(first_half_end, along);
+      else second_half_start = std::min(second_half_start, along);
+    }
+    EXPECT_LT(first_half_end, second_half_start + cells.grid.cell_size) << "box " << b;
+  }
+}
+
 }  // namespace
 }  // namespace sandpile

@@ -25,6 +25,13 @@ CellGrid::CellGrid(const std::vector<Vec3>& positions, double min_cell_size) {
     if (double(dims[0]) * double(dims[1]) * double(dims[2]) <= max_cells) break;
     cell_size *= 1.25;
   }
+  // The longest axis slowest (z on a tie, then y); the other two keep their order, x before y.
+  slow_axis = 2;
+  for (int k : {1, 0}) {
+    if (dims[k] > dims[slow_axis]) slow_axis = k;
+  }
+  run_axis = slow_axis == 0 ? 1 : 0;
+  middle_axis = 3 - slow_axis - run_axis;
 }
 
 std::array<std::int64_t, 3> CellGrid::coordinates(const Vec3& x) const {
@@ -89,20 +96,23 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
 
 void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs) {
   const CellGrid& grid = cells.grid;
-  // The rows of a cell are contiguous after sort_by_cell, and cells that differ only in x are
-  // neighbours in the numbering, so the three cells at x - 1, x, x + 1 of one (y, z) are one run
-  // of rows. Only runs that can hold a row above i are visited: (y, z), (y + 1, z) and the three of
-  // z + 1, in increasing cell order, which makes each row's candidates come out sorted.
+  // The rows of a cell are contiguous after sort_by_cell, and cells that differ only along the
+  // run axis are neighbours in the numbering, so the three cells at r - 1, r, r + 1 of one (m, s)
+  // (middle and slow axes) are one run of rows. Only runs that can hold a row above i are
+  // visited: (m, s), (m + 1, s) and the three of s + 1, in increasing cell order, which makes each
+  // row's candidates come out sorted.
   constexpr std::array<std::array<std::int64_t, 2>, 5> kRunsAbove{{{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}}};
+  const int r = grid.run_axis, m = grid.middle_axis, s = grid.slow_axis;
   collect_in_row_order(particles.size(), pairs, [&](std::uint32_t i, std::vector<std::uint32_t>& firsts,
                                                     std::vector<std::uint32_t>& seconds) {
     const auto c = grid.coordinates(particles.position[i]);
-    const std::int64_t x_low = std::max<std::int64_t>(c[0] - 1, 0), x_high = std::min(c[0] + 1, grid.dims[0] - 1);
-    for (const auto& [dy, dz] : kRunsAbove) {
-      const std::int64_t y = c[1] + dy, z = c[2] + dz;
-      if (y < 0 || y >= grid.dims[1] || z >= grid.dims[2]) continue;
-      const std::uint32_t run_end = cells.cell_start[grid.index({x_high, y, z}) + 1];
-      for (std::uint32_t j = std::max(cells.cell_start[grid.index({x_low, y, z})], i + 1); j < run_end; ++j) {
+    auto low = c, high = c;
+    low[r] = std::max<std::int64_t>(c[r] - 1, 0), high[r] = std::min(c[r] + 1, grid.dims[r] - 1);
+    for (const auto& [dm, ds] : kRunsAbove) {
+      low[m] = high[m] = c[m] + dm, low[s] = high[s] = c[s] + ds;
+      if (low[m] < 0 || low[m] >= grid.dims[m] || low[s] >= grid.dims[s]) continue;
+      const std::uint32_t run_end = cells.cell_start[grid.index(high) + 1];
+      for (std::uint32_t j = std::max(cells.cell_start[grid.index(low)], i + 1); j < run_end; ++j) {
         const double reach = particles.radius[i] + particles.radius[j] + skin;
         if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach) seconds.push_back(j);
       }

@@ -13,14 +13,24 @@ namespace sandpile {
 
 // A uniform grid over the particles' bounding box. Cells are at least `min_cell_size` wide and
 // grow when a stray particle would otherwise make the grid huge.
+//
+// The cells are numbered along axis run_axis fastest and along slow_axis slowest, where
+// slow_axis is the one with the most cells. A thread team splits the rows, which follow this
+// numbering, into contiguous blocks: cut across the grid's longest axis, the boundary between
+// two threads' blocks is the smallest cross-section of the bed, and fewer pairs reach across it
+// (each of them passes cache lines between the cores every step). In a box 40 spheres wide
+// and 12 deep that is a cut of 12 x 4 spheres rather than 40 x 4.
 struct CellGrid {
   Vec3 origin = Vec3::Zero();
   double cell_size = 0.0;
   std::array<std::int64_t, 3> dims{1, 1, 1};
+  int run_axis = 0, middle_axis = 1, slow_axis = 2;
 
   CellGrid(const std::vector<Vec3>& positions, double min_cell_size);
   std::array<std::int64_t, 3> coordinates(const Vec3& x) const;
-  std::int64_t index(const std::array<std::int64_t, 3>& c) const { return c[0] + dims[0] * (c[1] + dims[1] * c[2]); }
+  std::int64_t index(const std::array<std::int64_t, 3>& c) const {
+    return c[run_axis] + dims[run_axis] * (c[middle_axis] + dims[middle_axis] * c[slow_axis]);
+  }
   std::int64_t count() const { return dims[0] * dims[1] * dims[2]; }
 };
 
