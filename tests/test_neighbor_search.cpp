@@ -121,5 +121,45 @@ TEST(PairSearch, RowsRunAlongTheLongestAxisSoBlocksOfRowsCutItsShortestSection) 
   }
 }
 
+// The wall search against every (sphere, active wall) pair through closest_point: planes, a
+// flat plate, a tilted one and one standing on edge, spheres beside their edges and corners, a
+// removed wall, and spheres placed a hair inside and outside the reach along a plate's normal.
+TEST(WallSearch, FindsEverySphereWithinReachOfEveryActiveWall) {
+  std::vector<Wall> walls{Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ()),
+                          Wall::plane("side", Vec3(0.2, 0.0, 0.0), -Vec3::UnitX()),
+                          Wall::rectangle("plate", Vec3(0.05, 0.0, 0.1), Vec3(0.1, 0.0, 0.0), Vec3(0.0, 0.05, 0.0)),
+                          Wall::rectangle("tilted", Vec3(0.02, 0.01, 0.05), Vec3(0.08, 0.0, 0.03), Vec3(0.0, 0.04, 0.0)),
+                          Wall::rectangle("upright", Vec3(0.1, 0.0, 0.0), Vec3(0.0, 0.05, 0.0), Vec3(0.0, 0.0, 0.08)),
+                          Wall::rectangle("gone", Vec3(0.0, 0.0, 0.12), Vec3(0.2, 0.0, 0.0), Vec3(0.0, 0.05, 0.0))};
+  walls.back().removed_at = 0.5;
+  const double skin = 0.003, time = 1.0;
+  ParticleArrays p = random_spheres(3000, Vec3(0.2, 0.05, 0.2), 0.004, 0.006, 30);
+  const Vec3 normal = walls[2].normal;
+  for (const double hair : {-1e-12, 1e-12}) {  // r + skin from the plate, inside and out
+    for (const Vec3& on_plate : {Vec3(0.1, 0.02, 0.1), Vec3(0.149, 0.049, 0.1)}) {
+      p.add(std::uint32_t(p.size()), on_plate + (0.005 + skin) * (1.0 + hair) * normal, Vec3::Zero(), Vec3::Zero(),
+            0.005, 2500.0);
+    }
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> expected;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t w = 0; w < walls.size(); ++w) {
+      const auto touch = closest_point(walls[w], p.position[i], false);
+      if (is_active(walls[w], time) && touch && touch->distance < p.radius[i] + skin) expected.emplace_back(i, w);
+    }
+  }
+  ASSERT_GT(expected.size(), 500u);  // a test with candidates at every wall
+  for (int threads : {1, 2}) {
+    ContactList found;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    find_wall_candidates(p, walls, time, skin, found);
+    omp_set_num_threads(saved);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> got;
+    for (std::size_t c = 0; c < found.size(); ++c) got.emplace_back(found.particle[c], found.other[c]);
+    EXPECT_EQ(got, expected) << threads << " thread(s)";
+  }
+}
+
 }  // namespace
 }  // namespace sandpile

@@ -133,13 +133,26 @@ void count_touching(const ParticleArrays& particles, ContactList& pairs) {
 
 void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wall>& walls,
                           double time, double skin, ContactList& wall_contacts) {
+  std::vector<std::uint32_t> active;
+  for (std::uint32_t w = 0; w < walls.size(); ++w) {
+    if (is_active(walls[w], time)) active.push_back(w);
+  }
   collect_in_row_order(particles.size(), wall_contacts, [&](std::uint32_t p, std::vector<std::uint32_t>& firsts,
                                                             std::vector<std::uint32_t>& seconds) {
-    for (std::uint32_t w = 0; w < walls.size(); ++w) {
-      if (!is_active(walls[w], time)) continue;
+    const Vec3& centre = particles.position[p];
+    const double reach = particles.radius[p] + skin;
+    for (const std::uint32_t w : active) {
+      // A plate is no nearer than its plane: one dot product settles the many spheres far from
+      // it, without the closest point's square root. The margin keeps every sphere the full
+      // search would take (one a rounding away from the reach could never touch before the
+      // next rebuild anyway).
+      if (walls[w].shape == WallShape::rectangle &&
+          std::abs((centre - walls[w].point).dot(walls[w].normal)) > reach * (1.0 + 1e-9)) {
+        continue;
+      }
       // Edge cover is ignored here: it can change before the next rebuild.
-      const auto touch = closest_point(walls[w], particles.position[p], false);
-      if (touch && touch->distance < particles.radius[p] + skin) {
+      const auto touch = closest_point(walls[w], centre, false);
+      if (touch && touch->distance < reach) {
         firsts.push_back(p);
         seconds.push_back(w);
       }
