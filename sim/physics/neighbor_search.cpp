@@ -25,7 +25,7 @@ CellGrid::CellGrid(const std::vector<Vec3>& positions, double min_cell_size) {
     if (double(dims[0]) * double(dims[1]) * double(dims[2]) <= max_cells) break;
     cell_size *= 1.25;
   }
-  // The longest axis slowest (z on a tie, then y); the other two keep their order, x before y.
+  // The longest axis slowest (z on a tie, then y); of the other two the lower-numbered runs fastest.
   slow_axis = 2;
   for (int k : {1, 0}) {
     if (dims[k] > dims[slow_axis]) slow_axis = k;
