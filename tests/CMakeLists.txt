@@ -107,6 +107,19 @@ add_test(NAME kill_and_resume_is_bit_identical
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
 set_tests_properties(kill_and_resume_is_bit_identical PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
 
+# SIGKILL at every other write call through flushes of run.h5 (strace fault injection), each run
+# resumed to its end. Writes 3290-3390 of this scene's run hold the flushes in which new
+# metadata blocks are written before the superblock's end of allocation: there, before the fix in
+# SnapshotWriter's reopen, 6 of 27 kills left a file whose resume failed ("addr overflow"). The
+# window follows from strace of this scene's uninterrupted run: a change to what run.h5 holds
+# can move it. About a minute and a half: labelled slow.
+add_test(NAME kill_in_the_middle_of_a_write_resumes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_mid_write_check.sh $<TARGET_FILE:sandpile> $<TARGET_FILE:h5_identical>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_mid_write
+                 3290 3390 2)
+set_tests_properties(kill_in_the_middle_of_a_write_resumes PROPERTIES LABELS slow TIMEOUT 600 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77)
+
 # history, arches and network refuse a run written without contacts.
 add_test(NAME analysis_refuses_runs_without_contacts
          COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>

@@ -197,7 +197,8 @@ struct SnapshotWriter::Impl {
   void reopen(const SnapshotCounts& keep) {
     const Properties access = latest_format_access();
     hid_t id_or_error = H5Fopen(path.c_str(), H5F_ACC_RDWR, access);
-    if (id_or_error < 0) {
+    const bool killed = id_or_error < 0;
+    if (killed) {
       // A killed writer leaves the file marked open for writing; a checkpoint vouches for its
       // frames, so clear the mark as h5clear -s would.
       H5Eclear2(H5E_DEFAULT);
@@ -206,6 +207,13 @@ struct SnapshotWriter::Impl {
       id_or_error = H5Fopen(path.c_str(), H5F_ACC_RDWR, access);
     }
     file = File(id_or_error, "opening the file to continue it");
+    if (killed) {
+      // Killed in the middle of a flush, a SWMR writer can leave the superblock's end of
+      // allocation short of what its metadata already uses, and the next write then fails
+      // ("addr overflow"). As h5clear --increment does: the end of allocation moved to the
+      // larger of it and the file's end, plus h5clear's default margin of 1 MiB.
+      check(H5Fincrement_filesize(file, hsize_t(1) << 20), "moving the end of allocation of a killed writer's file");
+    }
     {
       const Group all = open_group(file, "particles/all");
       position = TimeSeries::reopen(all, "position", H5T_NATIVE_DOUBLE, keep.frames);
