@@ -18,9 +18,9 @@ for ((n = first; n <= last; n += stride)); do
   rm -rf "$work/killed"
   strace -f -o /dev/null -e trace=pwrite64 -e inject=pwrite64:signal=SIGKILL:when="$n" \
     "$sandpile" run "$scene" --out "$work/killed" --progress 0 > "$work/killed.log" 2>&1
+  [ ! -f "$work/killed/summary.json" ] || fail "write $n: the run ended before the kill (LAST is beyond the run)"
   # Killed before the checkpoint of step 0 was complete: nothing to resume, nothing to check.
   [ -f "$work/killed/checkpoint.h5" ] || continue
-  [ ! -f "$work/killed/summary.json" ] || fail "write $n: the run ended before the kill (LAST is beyond the run)"
   "$sandpile" run --resume "$work/killed" --progress 0 > "$work/resume.log" 2>&1 ||
     fail "killed at write $n, the resume failed: $(grep -m1 error "$work/resume.log")"
   "$identical" "$work/reference/run.h5" "$work/killed/run.h5" > "$work/diff.log" 2>&1 ||
