@@ -19,6 +19,7 @@
 
 #include "sim/physics/time_step.hpp"
 #include "sim/scene/scene_parser.hpp"
+#include "sim/run_cadence.hpp"
 #include "sim/simulation.hpp"
 
 using namespace sandpile;
@@ -88,10 +89,14 @@ int main(int argc, char** argv) {
                  Wall::plane("rear", Vec3(0, far, 0), -Vec3::UnitY())};
   const std::vector<ParticleSpec> bed = lattice_bed(count, layers, diameter);
   // The scene's own rule for dt (its fraction of the Rayleigh and Hertz times of these spheres).
-  Simulation sim(scene, bed, choose_time_step(scene, bed).time_step);
+  const double dt = choose_time_step(scene, bed).time_step;
+  Simulation sim(scene, bed, dt);
   sim.advance();
+  // Steps that keep their contacts' results where a run would (run_cadence.hpp), and the last,
+  // whose touching pairs are counted below.
+  const RunCadence cadence = RunCadence::endless(scene, dt);
   const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < steps; ++k) sim.advance();
+  for (int k = 0; k < steps; ++k) sim.advance(k + 1 == steps || cadence.reads_contacts_after(sim.step() + 1));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t touching = 0;
   for (double d : sim.pair_contacts().overlap) touching += d > 0.0;

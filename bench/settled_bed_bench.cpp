@@ -22,6 +22,7 @@
 #include "sim/physics/time_step.hpp"
 #include "sim/scene/random_fill.hpp"
 #include "sim/scene/scene_parser.hpp"
+#include "sim/run_cadence.hpp"
 #include "sim/simulation.hpp"
 
 using namespace sandpile;
@@ -118,6 +119,8 @@ int main(int argc, char** argv) {
               << settled.pair_contacts().size() << " candidates, " << touching(settled.wall_contacts())
               << " wall contacts; dt " << dt << " s; skin " << scene.neighbor_skin << " m; " << steps << " steps, " << threads << " thread(s)"
               << (copies > 1 ? ", " + std::to_string(copies) + " copies at once" : std::string()) << "\n";
+    // Steps that keep their contacts' results where a run of the scene would (run_cadence.hpp).
+    const RunCadence cadence = RunCadence::endless(scene, dt);
     std::vector<double> rates;
     for (int r = 0; r < repeats; ++r) {
       std::vector<Simulation> sims(std::size_t(copies), settled);
@@ -125,7 +128,7 @@ int main(int argc, char** argv) {
       const std::uint64_t rebuilds_before = sim.rebuilds(), one_thread_before = sim.steps_on_one_thread();
       const auto start = std::chrono::steady_clock::now();
       if (copies == 1) {  // outside any region, so its own team (--threads) can form
-        for (int k = 0; k < steps; ++k) sims.front().advance();
+        for (int k = 0; k < steps; ++k) sims.front().advance(cadence.reads_contacts_after(sim.step() + 1));
       } else {
         // Each copy on one thread of this team; inside, omp_get_max_threads() is 1 (set above),
         // so a copy wakes no team of its own. A smaller team (OMP_THREAD_LIMIT) would run copies
@@ -136,7 +139,8 @@ int main(int argc, char** argv) {
 #pragma omp single
           team = omp_get_num_threads();
           for (int c = omp_get_thread_num(); c < copies; c += omp_get_num_threads()) {
-            for (int k = 0; k < steps; ++k) sims[std::size_t(c)].advance();
+            Simulation& copy = sims[std::size_t(c)];
+            for (int k = 0; k < steps; ++k) copy.advance(cadence.reads_contacts_after(copy.step() + 1));
           }
         }
         if (team < copies) {

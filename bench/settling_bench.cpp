@@ -11,6 +11,7 @@
 
 #include "sim/scene/random_fill.hpp"
 #include "sim/scene/scene_parser.hpp"
+#include "sim/run_cadence.hpp"
 #include "sim/simulation.hpp"
 #include "sim/physics/time_step.hpp"
 
@@ -35,9 +36,11 @@ const Variant kVariants[] = {
 
 double particle_steps_per_second(const Scene& scene, int steps) {
   const auto particles = initial_particles(scene);
-  Simulation sim(scene, particles, choose_time_step(scene, particles).time_step);
+  const double dt = choose_time_step(scene, particles).time_step;
+  Simulation sim(scene, particles, dt);
+  const RunCadence cadence = RunCadence::endless(scene, dt);  // as a run would step (run_cadence.hpp)
   const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < steps; ++k) sim.advance();
+  for (int k = 0; k < steps; ++k) sim.advance(cadence.reads_contacts_after(sim.step() + 1));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return double(steps) * double(sim.particles().size()) / seconds;
 }

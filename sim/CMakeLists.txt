@@ -2,6 +2,7 @@
 # so a change to a contact law recompiles neither.
 add_library(sandpile_sim
   observables.cpp
+  run_cadence.cpp
   run_driver.cpp
   run_guard.cpp
   simulation.cpp

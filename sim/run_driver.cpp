@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "sim/io/checkpoint.hpp"
+#include "sim/run_cadence.hpp"
 #include "sim/run_guard.hpp"
 #include "sim/scene/damping_report.hpp"
 #include "sim/scene/initial_geometry.hpp"
@@ -96,11 +97,6 @@ void remove_if_there(const std::filesystem::path& file) {
   if (error) throw std::runtime_error(file.string() + ": cannot remove the stale file: " + error.message());
 }
 
-// Sampling times are counted in steps so they do not drift with rounding.
-std::uint64_t steps_for(double seconds, double time_step) {
-  return std::max<std::uint64_t>(1, std::uint64_t(std::llround(seconds / time_step)));
-}
-
 // One session of the time loop, fresh or resumed; everything it keeps across a checkpoint is
 // in the simulation, the writer and `loop`.
 RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer, RunLoopState loop,
@@ -109,14 +105,13 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   const double dt = sim.time_step();
   RestDetector rest(scene, loop.rest_since);
   const RunGuard guard(scene, loop.impact_speed);
-  const double check_every = 1e-3;
-  const std::uint64_t frame_every = steps_for(scene.output_interval, dt);
-  const std::uint64_t observe_every = steps_for(scene.observables_interval, dt);
-  const std::uint64_t rest_every = steps_for(check_every, dt);
   const double checkpoint_seconds =
       options.checkpoint_interval.value_or(scene.checkpoint_interval.value_or(scene.output_interval));
-  const std::uint64_t checkpoint_every = checkpoint_seconds > 0.0 ? steps_for(checkpoint_seconds, dt) : 0;
-  const std::uint64_t last_step = std::uint64_t(std::ceil(scene.end_time / dt - 1e-9));
+  // Sampling times are counted in steps so they do not drift with rounding.
+  const RunCadence cadence(scene, dt, checkpoint_seconds);
+  const std::uint64_t frame_every = cadence.frame_every, observe_every = cadence.observe_every;
+  const std::uint64_t rest_every = cadence.rest_every, checkpoint_every = cadence.checkpoint_every;
+  const std::uint64_t last_step = cadence.last_step;
 
   const auto start = Clock::now();
   const std::uint64_t session_first_step = sim.step();
@@ -149,7 +144,11 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
       save();
       break;
     }
-    sim.advance();
+    // Decided before the step, so the progress line's observables read fresh contacts too.
+    const bool progress_due = options.progress_every_seconds > 0.0 &&
+                              std::chrono::duration<double>(Clock::now() - last_progress).count() >=
+                                  options.progress_every_seconds;
+    sim.advance(progress_due || cadence.reads_contacts_after(sim.step() + 1));
     loop.particle_steps += sim.particles().size();
     const std::uint64_t s = sim.step();
     if (guard.due(s) || s % frame_every == 0) guard.enforce(sim);  // no bad state reaches run.h5
@@ -163,9 +162,7 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
     if (s % frame_every == 0 && s + frame_every / 2 < last_step && !at_rest) timed([&] { writer.write_frame(sim); });
     // Not once at rest: the loop ends there, and a resumed run would not know it had.
     if (checkpoint_every > 0 && s % checkpoint_every == 0 && !at_rest && s < last_step) save();
-    if (options.progress_every_seconds > 0.0 &&
-        std::chrono::duration<double>(Clock::now() - last_progress).count() >=
-            options.progress_every_seconds) {
+    if (progress_due) {
       last_progress = Clock::now();
       const double elapsed = seconds_since(start);
       const Observables o = observe(sim);

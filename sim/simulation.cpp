@@ -48,7 +48,7 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
 
 void Simulation::request_rebuild() { rebuild_requested_ = true; }
 
-void Simulation::advance() {
+void Simulation::advance(bool keep_contact_results) {
   const ForceComputation::Kick second_half{&kick_scales_, rolling_friction_};
   // A step that keeps its neighbour lists runs in one thread team: kick, drift and the rebuild
   // test, then (every thread having the test's answer) the forces and the second kick. A step
@@ -67,7 +67,8 @@ void Simulation::advance() {
     const bool moved_here = kick_drift_and_test_in_team(particles_, mine, kick_scales_, time_step_, rolling_friction_,
                                                         positions_at_rebuild_, half_skin_squared(), moved);
     if (!moved_here && !lists_go) {
-      forces_.compute_in_team(particles_, pairs_, wall_contacts_, walls_, time_step_, &second_half);
+      forces_.compute_in_team(particles_, pairs_, wall_contacts_, walls_, time_step_, &second_half,
+                              keep_contact_results);
     }
   });
   time_ += time_step_;
@@ -75,7 +76,7 @@ void Simulation::advance() {
   const bool rebuilt = moved || lists_go;
   if (rebuilt) {
     remove_expired_walls();
-    compute_forces(moved, &second_half);
+    compute_forces(moved, &second_half, keep_contact_results);
   }
   team_tuner_.record(omp_get_wtime() - started, rebuilt);
 }
@@ -92,9 +93,10 @@ void Simulation::remove_expired_walls() {
   rebuild_requested_ = true;  // a removed wall is never visited again
 }
 
-void Simulation::compute_forces(bool moved_half_skin, const ForceComputation::Kick* then_kick) {
+void Simulation::compute_forces(bool moved_half_skin, const ForceComputation::Kick* then_kick,
+                                bool keep_contact_results) {
   if (rebuild_requested_ || moved_half_skin) rebuild();
-  forces_.compute(particles_, pairs_, wall_contacts_, walls_, time_step_, then_kick);
+  forces_.compute(particles_, pairs_, wall_contacts_, walls_, time_step_, then_kick, keep_contact_results);
 }
 
 void Simulation::rebuild() {

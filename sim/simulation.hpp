@@ -35,7 +35,11 @@ class Simulation {
   // `particles` are the initial spheres (initial_particles(scene)); ids follow their order.
   Simulation(const Scene& scene, const std::vector<ParticleSpec>& particles, double time_step);
 
-  void advance();          // one velocity-Verlet step
+  // One velocity-Verlet step. A step whose contacts nobody reads afterwards may pass
+  // keep_contact_results = false: on one thread it then leaves the contacts' forces, overlaps
+  // and rolling resistances stale (ForceComputation::compute), which saves their store and
+  // the gather. The particles and every later step are the same to the bit either way.
+  void advance(bool keep_contact_results = true);
   void request_rebuild();  // rebuild the lists before the next force computation
 
   double time() const { return time_; }
@@ -65,7 +69,8 @@ class Simulation {
   void rebuild();
   // Rebuilds the neighbour lists when asked to or when some particle has moved half the skin
   // since the last rebuild, then computes the forces (and, given one, the kick that follows them).
-  void compute_forces(bool moved_half_skin, const ForceComputation::Kick* then_kick = nullptr);
+  void compute_forces(bool moved_half_skin, const ForceComputation::Kick* then_kick = nullptr,
+                      bool keep_contact_results = true);
   double half_skin_squared() const { return 0.25 * skin_ * skin_; }  // (skin / 2)^2: the rebuild trigger
   void remove_expired_walls();
   std::size_t active_wall_count(double time) const;

@@ -37,6 +37,7 @@ sandpile_test(test_sweep_file)
 target_link_libraries(test_sweep_file PRIVATE sandpile_sweep)
 sandpile_test(test_time_step)
 sandpile_test(test_determinism SERIAL)
+sandpile_test(test_run_cadence)
 sandpile_test(test_snapshot)
 sandpile_test(test_repose_angle)
 sandpile_test(test_tail_criteria)
@@ -161,6 +162,15 @@ add_test(NAME python_snippet_of_docs
                  -DRUN=${CMAKE_CURRENT_BINARY_DIR}/reference_ci -DOUT=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/python_docs_check.cmake)
 set_tests_properties(python_snippet_of_docs PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run)
+# The run leaves the contacts' forces unwritten on steps nobody reads: every frame's contacts must
+# still add up, with gravity, to each sphere's force. Its own run, on one thread (where those steps
+# happen) and with checkpoints off the frames' steps, so each kind of step that reads contacts is
+# kept for its own reason.
+add_test(NAME frames_list_the_contacts_of_their_step
+         COMMAND bash -c "set -e; out=${CMAKE_CURRENT_BINARY_DIR}/contact_forces_run; \
+$<TARGET_FILE:sandpile> run ${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml --out $out --threads 1 --progress 0 \
+--checkpoint-every 0.37 --force > /dev/null; ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/contact_forces_check.py $out/run.h5")
+set_tests_properties(frames_list_the_contacts_of_their_step PROPERTIES LABELS integration)
 add_test(NAME mdanalysis_reads_run_file
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mdanalysis_check.py ${CMAKE_CURRENT_BINARY_DIR}/reference_ci/run.h5)
 set_tests_properties(mdanalysis_reads_run_file PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run

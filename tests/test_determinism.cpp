@@ -1,5 +1,6 @@
 // The same scene, seed and thread count give bit-identical states; because every particle sums
-// its own contacts in a fixed order, so do different thread counts.
+// its own contacts in a fixed order, so do different thread counts, and so does a step on one
+// thread that adds each contact into the sums as it goes instead of storing it for the gather.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -14,13 +15,23 @@ using namespace sandpile;
 
 namespace {
 
+// Which steps keep their contacts' results (Simulation::advance).
+enum class Keep { every_step, none, every_seventh };
+
+bool keeps(Keep keep, int step) {
+  return keep == Keep::every_step || (keep == Keep::every_seventh && step % 7 == 0);
+}
+
+Scene base_scene() {
+  return load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_base.toml");
+}
+
 // The 2000-sphere reference container (large enough for every loop to run in parallel); by
 // 0.23 s the lower part of the fill has landed on the plate and is colliding.
-std::vector<double> state_after(int threads, int steps) {
+std::vector<double> state_after(int threads, int steps, Keep keep = Keep::every_step, const Scene& scene = base_scene()) {
   omp_set_num_threads(threads);
-  const Scene scene = load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_base.toml");
   Simulation sim(scene, initial_particles(scene), 4e-5);
-  for (int k = 0; k < steps; ++k) sim.advance();
+  for (int k = 0; k < steps; ++k) sim.advance(keeps(keep, k));
   // Ordered by id: rows are an implementation detail.
   std::vector<double> out(6 * sim.initial_count(), 0.0);
   const ParticleArrays& p = sim.particles();
@@ -46,4 +57,55 @@ TEST(Determinism, SameSeedSameThreadsIsBitIdentical) {
 TEST(Determinism, OneAndTwoThreadsAreBitIdentical) {
   const auto one = state_after(1, 5000), two = state_after(2, 5000);
   EXPECT_TRUE(bit_identical(one, two));
+}
+
+// The one-thread path that adds each contact straight into the force sums (no results kept)
+// against the store and gather (every step kept), on one thread and on two, and with the two
+// mixed: a kept step after unkept ones must find the lists' stale entries harmless.
+TEST(Determinism, SummingContactsAsTheyGoIsBitIdenticalToTheGather) {
+  const auto gathered = state_after(1, 3000, Keep::every_step);
+  EXPECT_TRUE(bit_identical(gathered, state_after(1, 3000, Keep::none)));
+  EXPECT_TRUE(bit_identical(gathered, state_after(1, 3000, Keep::every_seventh)));
+  EXPECT_TRUE(bit_identical(gathered, state_after(2, 3000, Keep::none)));
+}
+
+// The same for the linear tangential spring (contacts one at a time, not batched) and for
+// frictionless spheres (no tangential history to keep).
+TEST(Determinism, SummingContactsAsTheyGoMatchesTheGatherForEveryLaw) {
+  Scene linear = base_scene();
+  linear.particle_particle.linear_tangential = linear.particle_wall.linear_tangential = true;
+  EXPECT_TRUE(bit_identical(state_after(1, 2000, Keep::every_step, linear), state_after(1, 2000, Keep::none, linear)));
+  Scene frictionless = base_scene();
+  frictionless.particle_particle.sliding_friction = frictionless.particle_wall.sliding_friction = 0.0;
+  EXPECT_TRUE(bit_identical(state_after(1, 2000, Keep::every_step, frictionless),
+                            state_after(1, 2000, Keep::none, frictionless)));
+}
+
+// A kept step after unkept ones leaves every contact's results as if every step had kept them:
+// what a frame or the observables read then is the step's own.
+TEST(Determinism, AKeptStepAfterUnkeptOnesHasEveryContactsOwnResults) {
+  omp_set_num_threads(1);
+  const Scene scene = base_scene();
+  Simulation every(scene, initial_particles(scene), 4e-5), mixed(scene, initial_particles(scene), 4e-5);
+  for (int k = 0; k < 2999; ++k) {
+    every.advance(true);
+    mixed.advance(k % 50 == 0);
+  }
+  every.advance(true);
+  mixed.advance(true);
+  for (const auto& [a, b] : {std::pair(&every.pair_contacts(), &mixed.pair_contacts()),
+                             std::pair(&every.wall_contacts(), &mixed.wall_contacts())}) {
+    ASSERT_EQ(a->size(), b->size());
+    std::size_t touching = 0;
+    for (std::size_t c = 0; c < a->size(); ++c) {
+      touching += a->overlap[c] > 0.0;
+      EXPECT_EQ(a->overlap[c], b->overlap[c]) << c;
+      EXPECT_EQ(a->normal_force[c], b->normal_force[c]) << c;
+      EXPECT_EQ(a->tangential_force[c], b->tangential_force[c]) << c;
+      EXPECT_EQ(a->tangential_moment[c], b->tangential_moment[c]) << c;
+      EXPECT_EQ(a->rolling_resistance[c], b->rolling_resistance[c]) << c;
+      EXPECT_EQ(a->tangential_displacement[c], b->tangential_displacement[c]) << c;
+    }
+    EXPECT_GT(touching, 100u);  // the fill has landed: there is something to compare
+  }
 }

@@ -64,7 +64,7 @@ void expect_batch_matches_law() {
   PairBatch batch;
   for (int k = 0; k < count; ++k) {
     const Vec3 delta = p.position[2 * k + 1] - p.position[2 * k];
-    batch.add(k, PairBatch::Sphere::of(p, 2 * k), 2 * k + 1, p, delta, kTangential ? &list.tangential_displacement[k] : nullptr);
+    batch.add(k, 2 * k, PairBatch::Sphere::of(p, 2 * k), 2 * k + 1, p, delta, kTangential ? &list.tangential_displacement[k] : nullptr);
     if (batch.full() || k == count - 1) {
       batch.evaluate<kDamping, kTangential, kRolling>(params, time_step);
       batch.store(list, kTangential);

@@ -16,6 +16,15 @@
 
 namespace sandpile {
 
+// The particles' force sums, which the one-thread path adds each contact into as it is
+// evaluated (instead of storing it for the gather): the force, the sum of n x F_t (times R_i it
+// is the torque) and the rolling resistance. Each sum takes its contacts in the gather's order.
+struct ForceSums {
+  Vec3* force;
+  Vec3* moment;
+  double* rolling;
+};
+
 struct ContactBatch {
   // A multiple of every vector width: batches are padded to it, so each contact goes through
   // the vector loop body (never a scalar remainder) whatever batch it lands in.
@@ -24,6 +33,7 @@ struct ContactBatch {
 
   int count = 0;
   std::uint32_t contact[kCapacity];
+  std::uint32_t body_i[kCapacity], body_j[kCapacity];  // the rows of i and j (j: pairs only)
   // Kinematics: unit normal i -> j (or -> wall), d_n (0 where not touching), V of j relative to
   // i at the contact point, R*, m*, and the stored d_t.
   double nx[kCapacity], ny[kCapacity], nz[kCapacity], dn[kCapacity];
@@ -42,6 +52,10 @@ struct ContactBatch {
 
   // Writes the results of the real lanes back to their contacts, and the new d_t.
   void store(ContactList& contacts, bool has_history) const;
+  // Adds the results of the real lanes to the force sums of i (and, for a pair, the opposite
+  // force and the same n x F_t to j), in contact order, as the gather would; writes only the new
+  // d_t to the contacts. The sums are those of store() then gather_one(), to the bit.
+  void accumulate(ForceSums sums, ContactList& contacts, bool has_history, bool pair) const;
 
  protected:
   // Copies the kinematics of lane `from` into lane `to`: padding whose results are unused.
@@ -137,6 +151,25 @@ inline void ContactBatch::store(ContactList& contacts, bool has_history) const {
     contacts.overlap[c] = overlap[k];
     contacts.rolling_resistance[c] = rolling[k];
     if (has_history) contacts.tangential_displacement[c] = Vec3(tx[k], ty[k], tz[k]);
+  }
+}
+
+inline void ContactBatch::accumulate(ForceSums sums, ContactList& contacts, bool has_history, bool pair) const {
+  for (int k = 0; k < count; ++k) {
+    // As the gather: F_n + F_t formed first, then added (or, to j, taken away).
+    const Vec3 force(fnx[k] + ftx[k], fny[k] + fty[k], fnz[k] + ftz[k]);
+    const Vec3 moment(mx[k], my[k], mz[k]);
+    const std::uint32_t i = body_i[k];
+    sums.force[i] += force;
+    sums.moment[i] += moment;
+    sums.rolling[i] += rolling[k];
+    if (pair) {
+      const std::uint32_t j = body_j[k];
+      sums.force[j] -= force;
+      sums.moment[j] += moment;
+      sums.rolling[j] += rolling[k];
+    }
+    if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include "sim/physics/contact/contact_law.hpp"
+#include "sim/physics/contact_batch.hpp"
 #include "sim/physics/integrator.hpp"
 #include "sim/physics/pair_batch.hpp"
 #include "sim/physics/parallel.hpp"
@@ -19,6 +20,22 @@ void store(ContactList& contacts, std::size_t c, const ContactForces& f, const V
   contacts.tangential_moment[c] = normal.cross(f.tangential_force);
   contacts.overlap[c] = overlap;
   contacts.rolling_resistance[c] = f.rolling_resistance;
+}
+
+// A contact's results added to the force sums (ContactBatch::accumulate for one contact): to i,
+// and for a pair (j given) the opposite force and the same n x F_t to j.
+void add_to_sums(const ForceSums& sums, std::uint32_t i, const std::uint32_t* j, const ContactForces& f,
+                 const Vec3& normal) {
+  const Vec3 force = f.normal_force + f.tangential_force;
+  const Vec3 moment = normal.cross(f.tangential_force);
+  sums.force[i] += force;
+  sums.moment[i] += moment;
+  sums.rolling[i] += f.rolling_resistance;
+  if (j) {
+    sums.force[*j] -= force;
+    sums.moment[*j] += moment;
+    sums.rolling[*j] += f.rolling_resistance;
+  }
 }
 
 void clear(ContactList& contacts, std::size_t c, double overlap, bool has_history) {
@@ -48,7 +65,7 @@ inline bool surely_apart(double squared_distance, double reach) {
 // One near contact through the one-contact law: the path of models PairBatch does not cover.
 template <class Law, bool kTangential>
 void evaluate_one(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs, std::int64_t c,
-                  std::uint32_t i, std::uint32_t j, const Vec3& delta, double time_step) {
+                  std::uint32_t i, std::uint32_t j, const Vec3& delta, double time_step, const ForceSums* sums) {
   const double distance = delta.norm();
   const double overlap = p.radius[i] + p.radius[j] - distance;
   // Coincident centres have no normal; the contact is skipped rather than made NaN.
@@ -62,14 +79,25 @@ void evaluate_one(const ContactParameters& params, const ParticleArrays& p, Cont
   const ContactKinematics k{normal, overlap, relative_velocity, p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
                             p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])};
   Vec3* history = kTangential ? &pairs.tangential_displacement[c] : nullptr;
-  store(pairs, c, Law::evaluate(params, k, time_step, history), normal, overlap);
+  const ContactForces f = Law::evaluate(params, k, time_step, history);
+  if (sums) {
+    add_to_sums(*sums, i, &j, f, normal);
+  } else {
+    store(pairs, c, f, normal, overlap);
+  }
 }
 
-// Evaluates a full (or the last) batch of contacts, writes the results back and empties it.
+// Evaluates a full (or the last) batch of contacts, writes the results back (or adds them to
+// the force sums, given) and empties it.
 template <bool kDamping, bool kTangential, bool kRolling, class Batch>
-void flush(Batch& batch, const ContactParameters& params, double time_step, ContactList& contacts) {
+void flush(Batch& batch, const ContactParameters& params, double time_step, ContactList& contacts,
+           const ForceSums* sums, bool pair) {
   batch.template evaluate<kDamping, kTangential, kRolling>(params, time_step);
-  batch.store(contacts, kTangential);
+  if (sums) {
+    batch.accumulate(*sums, contacts, kTangential, pair);
+  } else {
+    batch.store(contacts, kTangential);
+  }
   batch.count = 0;
 }
 
@@ -90,10 +118,12 @@ RowShare contacts_of(const ContactList& contacts, std::size_t particle_count, Ro
 // Called by each thread of a team for the contacts of its particle rows (or serially for all).
 // Distant candidates are settled here, without a square root and, when they were apart at the
 // last step too, without a store. The near ones go through PairBatch in groups (the paper's
-// law), or one at a time through ContactLaw for the linear tangential spring.
+// law), or one at a time through ContactLaw for the linear tangential spring. Given `sums` (one
+// thread, all rows), their results go straight into the particles' force sums instead of the
+// list; then only a contact's d_t is written, and a distant one is still cleared as before.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void pair_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs,
-                 double time_step, RowShare rows) {
+                 double time_step, RowShare rows, const ForceSums* sums) {
   using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const RowShare share = contacts_of(pairs, p.size(), rows);
   {
@@ -123,13 +153,13 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
         continue;
       }
       if constexpr (kLinear) {
-        evaluate_one<Law, kTangential>(params, p, pairs, c, i, j, delta, time_step);
+        evaluate_one<Law, kTangential>(params, p, pairs, c, i, j, delta, time_step, sums);
         continue;
       }
-      batch.add(std::uint32_t(c), sphere_i, j, p, delta, kTangential ? &pairs.tangential_displacement[c] : nullptr);
-      if (batch.full()) flush<kDamping, kTangential, kRolling>(batch, params, time_step, pairs);
+      batch.add(std::uint32_t(c), i, sphere_i, j, p, delta, kTangential ? &pairs.tangential_displacement[c] : nullptr);
+      if (batch.full()) flush<kDamping, kTangential, kRolling>(batch, params, time_step, pairs, sums, true);
     }
-    if (batch.count > 0) flush<kDamping, kTangential, kRolling>(batch, params, time_step, pairs);
+    if (batch.count > 0) flush<kDamping, kTangential, kRolling>(batch, params, time_step, pairs, sums, true);
   }
 }
 
@@ -138,7 +168,7 @@ void pair_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
 // tangential spring.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear>
 void wall_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& contacts,
-                 const std::vector<Wall>& walls, double time_step, RowShare rows) {
+                 const std::vector<Wall>& walls, double time_step, RowShare rows, const ForceSums* sums) {
   using Law = ContactLaw<kDamping, kTangential, kRolling, kLinear>;
   const RowShare share = contacts_of(contacts, p.size(), rows);
   {
@@ -161,31 +191,39 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
         // The wall is at rest: V = -v_i - w_i x (R_i n).
         const Vec3 relative_velocity = -p.velocity[i] - p.angular_velocity[i].cross(p.radius[i] * normal);
         const ContactKinematics k{normal, overlap, relative_velocity, p.radius[i], p.mass[i]};
-        store(contacts, c, Law::evaluate(params, k, time_step, history), normal, overlap);
+        const ContactForces f = Law::evaluate(params, k, time_step, history);
+        if (sums) {
+          add_to_sums(*sums, i, nullptr, f, normal);
+        } else {
+          store(contacts, c, f, normal, overlap);
+        }
         continue;
       }
       batch.add(std::uint32_t(c), i, p, normal, overlap, history);
-      if (batch.full()) flush<kDamping, kTangential, kRolling>(batch, params, time_step, contacts);
+      if (batch.full()) flush<kDamping, kTangential, kRolling>(batch, params, time_step, contacts, sums, false);
     }
-    if (batch.count > 0) flush<kDamping, kTangential, kRolling>(batch, params, time_step, contacts);
+    if (batch.count > 0) flush<kDamping, kTangential, kRolling>(batch, params, time_step, contacts, sums, false);
   }
 }
 
 // Sums particle i's contact forces and moments (its own slots, in a fixed order) with gravity.
+// The order is that of the contacts in the list (the ones where i is `other` lie in earlier
+// rows, so they come first), then the walls: the order in which the one-thread path adds them
+// as it goes (ContactBatch::accumulate), so both paths give the same sums to the bit.
 inline void gather_one(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts,
                        const Vec3& gravity, std::int64_t i) {
   Vec3 force = p.mass[i] * gravity;
   Vec3 moment = Vec3::Zero();  // sum of n x F_t; times R_i it is the torque
   double rolling = 0.0;
-  for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) {
-    force += pairs.normal_force[c] + pairs.tangential_force[c];
-    moment += pairs.tangential_moment[c];
-    rolling += pairs.rolling_resistance[c];
-  }
   // As body j of a pair: the force is opposite, and the torque R_j n x F_t has the same sign.
   for (std::uint32_t e = pairs.by_other[i]; e < pairs.by_other[i + 1]; ++e) {
     const std::uint32_t c = pairs.by_other_entries[e];
     force -= pairs.normal_force[c] + pairs.tangential_force[c];
+    moment += pairs.tangential_moment[c];
+    rolling += pairs.rolling_resistance[c];
+  }
+  for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) {
+    force += pairs.normal_force[c] + pairs.tangential_force[c];
     moment += pairs.tangential_moment[c];
     rolling += pairs.rolling_resistance[c];
   }
@@ -230,7 +268,7 @@ ForceComputation::ForceComputation(const Effects& effects,
                                    const ContactParameters& particle_wall, const Vec3& gravity)
     : particle_particle_(particle_particle),
       particle_wall_(particle_wall),
-      gravity_(gravity),
+      gravity_(gravity + Vec3::Zero()),  // -0 as +0: a skipped distant contact then adds nothing, as its stored zeros do
       pair_kernel_(select<PairTable, PairKernel>(effects.particle_particle)),
       wall_kernel_(select<WallTable, WallKernel>(effects.particle_wall)),
       pair_rolling_springs_(effects.particle_particle.epsd_rolling),
@@ -271,7 +309,12 @@ int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pair
 }
 
 void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
-                                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
+                                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick,
+                                       bool keep_contact_results) {
+  if (!keep_contact_results && omp_get_num_threads() == 1) {
+    sum_on_one_thread(p, pairs, wall_contacts, walls, time_step, then_kick);
+    return;
+  }
   // Each thread evaluates the contacts of a block of particle rows, then gathers and kicks a
   // block of rows: two splits, each balanced for its phase (the barrier between them makes each
   // phase wait for its slowest thread), which cut the rows at nearly the same places, so what a
@@ -280,15 +323,12 @@ void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, Co
   // which reads every contact of its particles.
   const double started = omp_get_wtime();
   const RowShare kernel_rows = kernel_share(p, pairs, wall_contacts);
-  pair_kernel_(particle_particle_, p, pairs, time_step, kernel_rows);
-  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, kernel_rows);
+  pair_kernel_(particle_particle_, p, pairs, time_step, kernel_rows, nullptr);
+  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, kernel_rows, nullptr);
   const double kernels_done = omp_get_wtime();
 #pragma omp barrier
   const double gather_started = omp_get_wtime();
   const RowShare mine = particle_share(p, pairs, wall_contacts);
-  // The kick follows the gather a few dozen rows at a time: the rows it reads are still in the
-  // core's first-level cache, and its vectorised loop has rows enough to fill the vectors.
-  constexpr std::int64_t kKickRows = 64;
   for (std::int64_t start = mine.begin; start < mine.end; start += kKickRows) {
     const RowShare rows{start, std::min(start + kKickRows, mine.end)};
     for (std::int64_t i = rows.begin; i < rows.end; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
@@ -300,19 +340,44 @@ void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, Co
   particle_balance_.report(rank, team, omp_get_wtime() - gather_started);
 }
 
+void ForceComputation::sum_on_one_thread(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
+                                         const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
+  // One thread has every row, so each contact can go straight into both bodies' sums as it is
+  // evaluated: no store of its forces and no gather reading them back. The sums start as the
+  // gather's do (gravity, zero moment, zero rolling resistance) and take the contacts in its order.
+  const std::int64_t n = std::int64_t(p.size());
+  for (std::int64_t i = 0; i < n; ++i) {
+    p.force[i] = p.mass[i] * gravity_;
+    p.torque[i].setZero();  // the sum of n x F_t until the radius multiplies it below
+    p.rolling_resistance[i] = 0.0;
+  }
+  const ForceSums sums{p.force.data(), p.torque.data(), p.rolling_resistance.data()};
+  const RowShare all{0, n};
+  pair_kernel_(particle_particle_, p, pairs, time_step, all, &sums);
+  wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, all, &sums);
+  for (std::int64_t start = 0; start < n; start += kKickRows) {
+    const RowShare rows{start, std::min(start + kKickRows, n)};
+    for (std::int64_t i = rows.begin; i < rows.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];
+    if (then_kick) kick_rows(p, rows, *then_kick->scales, then_kick->rolling_friction);
+  }
+}
+
 void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
-                               const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
+                               const std::vector<Wall>& walls, double time_step, const Kick* then_kick,
+                               bool keep_contact_results) {
   const int threads = team_size(p, pairs, wall_contacts);
   if (fits_in_team()) {
-    in_team(threads, [&] { compute_in_team(p, pairs, wall_contacts, walls, time_step, then_kick); });
+    in_team(threads, [&] {
+      compute_in_team(p, pairs, wall_contacts, walls, time_step, then_kick, keep_contact_results);
+    });
     return;
   }
   // The EPSD rolling springs: their pass needs every contact's new normal force, and their
   // torques join each particle's after its gather.
   in_team(threads, [&] {
     const RowShare kernel_rows = kernel_share(p, pairs, wall_contacts);
-    pair_kernel_(particle_particle_, p, pairs, time_step, kernel_rows);
-    wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, kernel_rows);
+    pair_kernel_(particle_particle_, p, pairs, time_step, kernel_rows, nullptr);
+    wall_kernel_(particle_wall_, p, wall_contacts, walls, time_step, kernel_rows, nullptr);
   });
   if (pair_rolling_springs_) advance_pair_rolling_springs(particle_particle_, p, pairs, time_step);
   if (wall_rolling_springs_) advance_wall_rolling_springs(particle_wall_, p, wall_contacts, walls, time_step);

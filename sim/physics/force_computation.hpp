@@ -1,7 +1,10 @@
 #pragma once
 // Evaluates every candidate contact and gathers the forces onto the particles. Each contact is
 // computed once and written to its own slot; each particle then sums its own slots in a fixed
-// order. That has no data races under OpenMP and gives bit-identical results for any thread count.
+// order (the contacts' order in the list, then its walls). That has no data races under OpenMP
+// and gives bit-identical results for any thread count. One thread, which has every row, may
+// instead add each contact to both bodies' sums as it goes, in the same order, so the same bits
+// come out without the store and the gather; it does so on the steps whose contacts nobody reads.
 #include <vector>
 
 #include "sim/physics/contact/contact_parameters.hpp"
@@ -13,6 +16,8 @@
 #include "sim/physics/work_share.hpp"
 
 namespace sandpile {
+
+struct ForceSums;  // contact_batch.hpp
 
 class ForceComputation {
  public:
@@ -26,15 +31,23 @@ class ForceComputation {
   // The forces, then (given `then_kick`) the kick, which each particle takes in the gather's
   // pass, right after its forces are summed: the contact kernels and the gather share one
   // thread team, as one team costs a few microseconds to wake (docs/PERFORMANCE.md).
+  //
+  // Without `keep_contact_results`, a step on one thread may leave each contact's forces,
+  // overlap and rolling resistance in the lists as they were (they are then stale; the d_t is
+  // always kept): it adds every contact straight into the particles' sums. Keep them for a step
+  // whose contacts someone reads (output, observables, the guard). The particles' forces are the
+  // same to the bit either way, and so is everything the next steps compute.
   void compute(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
-               const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr);
+               const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr,
+               bool keep_contact_results = true);
   // Whether compute_in_team() can do the whole of compute(): not under the EPSD rolling model,
   // whose spring pass comes between the contacts and the gather.
   bool fits_in_team() const { return !pair_rolling_springs_ && !wall_rolling_springs_; }
   // compute() for every thread of an enclosing team (which shares out the work); needs fits_in_team().
   // Each thread times its work there, and the split of the next step follows (TeamBalance).
   void compute_in_team(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
-                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick);
+                       const std::vector<Wall>& walls, double time_step, const Kick* then_kick,
+                       bool keep_contact_results = true);
   // Re-splits the work from the last step's timings; by one thread, between steps.
   void rebalance(int team) {
     kernel_balance_.update(team);
@@ -50,12 +63,21 @@ class ForceComputation {
   // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
   static int team_size(const ParticleArrays& particles, const ContactList& pairs, const ContactList& wall_contacts);
 
-  // Each evaluates the contacts of a share of the particle rows.
-  using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double, RowShare);
+  // Each evaluates the contacts of a share of the particle rows, storing their results in the
+  // list, or (given the sums: one thread, all rows) adding them to the particles' force sums.
+  using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double, RowShare,
+                              const ForceSums*);
   using WallKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&,
-                              const std::vector<Wall>&, double, RowShare);
+                              const std::vector<Wall>&, double, RowShare, const ForceSums*);
 
  private:
+  // compute_in_team() on one thread when the contacts' results need not be kept.
+  void sum_on_one_thread(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
+                         const std::vector<Wall>& walls, double time_step, const Kick* then_kick);
+  // The kick follows the force sums a few dozen rows at a time: the rows it reads are still in
+  // the core's first-level cache, and its vectorised loop has rows enough to fill the vectors.
+  static constexpr std::int64_t kKickRows = 64;
+
   ContactParameters particle_particle_, particle_wall_;
   Vec3 gravity_;
   PairKernel pair_kernel_;  // instantiated for the scene's particle-particle effects

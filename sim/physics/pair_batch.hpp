@@ -29,10 +29,11 @@ struct PairBatch : ContactBatch {
   };
 
   // Contact c between sphere i (its state `a`) and row j, centres delta = x_j - x_i apart.
-  void add(std::uint32_t c, const Sphere& a, std::uint32_t j, const ParticleArrays& p, const Vec3& delta,
-           const Vec3* history) {
+  void add(std::uint32_t c, std::uint32_t i, const Sphere& a, std::uint32_t j, const ParticleArrays& p,
+           const Vec3& delta, const Vec3* history) {
     const int k = count++;
     contact[k] = c;
+    body_i[k] = i, body_j[k] = j;
     dx[k] = delta.x(), dy[k] = delta.y(), dz[k] = delta.z();
     ri[k] = a.radius, rj[k] = p.radius[j], mi[k] = a.mass, mj[k] = p.mass[j];
     const Vec3 v = p.velocity[j] - a.velocity;

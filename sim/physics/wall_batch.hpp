@@ -16,6 +16,7 @@ struct WallBatch : ContactBatch {
            const Vec3* history) {
     const int k = count++;
     contact[k] = c;
+    body_i[k] = i;
     const Vec3 relative_velocity = -p.velocity[i] - p.angular_velocity[i].cross(p.radius[i] * normal);
     nx[k] = normal.x(), ny[k] = normal.y(), nz[k] = normal.z(), dn[k] = overlap;
     relx[k] = relative_velocity.x(), rely[k] = relative_velocity.y(), relz[k] = relative_velocity.z();
