@@ -13,6 +13,8 @@ add_library(sandpile_sim
   io/snapshot_writer.cpp
   physics/contact/restitution.cpp
   physics/contact_history.cpp
+  physics/contact_kernels_stored.cpp
+  physics/contact_kernels_summed.cpp
   physics/contact_list.cpp
   physics/effects.cpp
   physics/force_computation.cpp

@@ -38,6 +38,8 @@ struct ContactList {
   std::vector<std::uint32_t> touching_before;
 
   std::size_t size() const { return particle.size(); }
+  // Whether by_particle indexes these rows (always, after a rebuild).
+  bool indexed_by_particle(std::size_t particle_count) const { return by_particle.size() == particle_count + 1; }
   void clear();
   // Moves the rows and histories out into a list of their own (what carry_history reads),
   // leaving this one empty but for its result arrays, whose storage the next build reuses.

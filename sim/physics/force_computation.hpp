@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/physics/contact/contact_parameters.hpp"
+#include "sim/physics/contact_kernels.hpp"
 #include "sim/physics/contact_list.hpp"
 #include "sim/physics/effects.hpp"
 #include "sim/physics/integrator.hpp"
@@ -16,8 +17,6 @@
 #include "sim/physics/work_share.hpp"
 
 namespace sandpile {
-
-struct ForceSums;  // contact_batch.hpp
 
 class ForceComputation {
  public:
@@ -63,12 +62,6 @@ class ForceComputation {
   // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
   static int team_size(const ParticleArrays& particles, const ContactList& pairs, const ContactList& wall_contacts);
 
-  // Each evaluates the contacts of a share of the particle rows, storing their results in the
-  // list, or (given the sums: one thread, all rows) adding them to the particles' force sums.
-  using PairKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&, double, RowShare,
-                              const ForceSums*);
-  using WallKernel = void (*)(const ContactParameters&, const ParticleArrays&, ContactList&,
-                              const std::vector<Wall>&, double, RowShare, const ForceSums*);
 
  private:
   // compute_in_team() on one thread when the contacts' results need not be kept.
@@ -80,8 +73,8 @@ class ForceComputation {
 
   ContactParameters particle_particle_, particle_wall_;
   Vec3 gravity_;
-  PairKernel pair_kernel_;  // instantiated for the scene's particle-particle effects
-  WallKernel wall_kernel_;  // and for its particle-wall effects
+  contact_kernels::Kernels stored_;  // the scene's kernels, results stored for the gather
+  contact_kernels::Kernels summed_;  // and adding them into the force sums (sum_on_one_thread)
   bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
   TeamBalance kernel_balance_, particle_balance_;  // how the rows are split over the team in each phase
 };
