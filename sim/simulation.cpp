@@ -63,7 +63,7 @@ void Simulation::advance(bool keep_contact_results) {
   const ThreadCap cap(team);  // the whole step, a rebuild too, on that team
   forces_.rebalance(team);
   in_team(team, [&] {
-    const RowShare mine = forces_.particle_share(particles_, pairs_, wall_contacts_);
+    const RowShare mine = forces_.first_pass_share(particles_, pairs_, wall_contacts_, keep_contact_results);
     const bool moved_here = kick_drift_and_test_in_team(particles_, mine, kick_scales_, time_step_, rolling_friction_,
                                                         positions_at_rebuild_, half_skin_squared(), moved);
     if (!moved_here && !lists_go) {

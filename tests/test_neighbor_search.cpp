@@ -124,6 +124,30 @@ TEST(PairSearch, RowsRunAlongTheLongestAxisSoBlocksOfRowsCutItsShortestSection) 
 // The wall search against every (sphere, active wall) pair through closest_point: planes, a
 // flat plate, a tilted one and one standing on edge, spheres beside their edges and corners, a
 // removed wall, and spheres placed a hair inside and outside the reach along a plate's normal.
+// reached_before[r] (ContactList::index_by_other): the end of the rows that pairs of rows before
+// r reach, which a team member whose block starts at r must gather rather than sum. Checked
+// against the pairs themselves at every r of a dense box.
+TEST(PairSearch, ReachedBeforeIsTheEndOfTheRowsThatEarlierRowsPairWith) {
+  ParticleArrays p = random_spheres(600, Vec3(0.1, 0.04, 0.06), 0.004, 0.006, 7);
+  double largest = 0.0;
+  for (double r : p.radius) largest = std::max(largest, r);
+  const double skin = 0.003;
+  const CellIndex cells = sort_by_cell(p, 2.0 * largest + skin, std::vector<bool>(p.size(), true));
+  ContactList pairs;
+  find_pair_candidates(p, cells, skin, pairs);
+  pairs.index_by_particle(p.size());
+  pairs.index_by_other(p.size());
+  ASSERT_EQ(pairs.reached_before.size(), p.size() + 1);
+  ASSERT_GT(pairs.size(), 1000u);
+  for (std::uint32_t r = 0; r <= p.size(); ++r) {
+    std::uint32_t expected = 0;
+    for (std::size_t c = 0; c < pairs.size(); ++c) {
+      if (pairs.particle[c] < r) expected = std::max(expected, pairs.other[c] + 1);
+    }
+    EXPECT_EQ(pairs.reached_before[r], expected) << "row " << r;
+  }
+}
+
 TEST(WallSearch, FindsEverySphereWithinReachOfEveryActiveWall) {
   std::vector<Wall> walls{Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ()),
                           Wall::plane("side", Vec3(0.2, 0.0, 0.0), -Vec3::UnitX()),

@@ -16,13 +16,18 @@
 
 namespace sandpile {
 
-// The particles' force sums, which the one-thread path adds each contact into as it is
-// evaluated (instead of storing it for the gather): the force, the sum of n x F_t (times R_i it
-// is the torque) and the rolling resistance. Each sum takes its contacts in the gather's order.
+// The particles' force sums, which the kernels add each contact into as it is evaluated
+// (instead of storing it for the gather): the force, the sum of n x F_t (times R_i it is the
+// torque) and the rolling resistance. Each sum takes its contacts in the gather's order. Only
+// rows [first, end) are summed here; a contact that touches a row outside them is stored as
+// well, for that row's gather (ForceComputation::sum_in_team).
 struct ForceSums {
   Vec3* force;
   Vec3* moment;
   double* rolling;
+  std::uint32_t first, end;
+  bool every_row;  // [first, end) holds every row (one thread): nothing is stored
+  bool has(std::uint32_t row) const { return row >= first && row < end; }
 };
 
 struct ContactBatch {
@@ -53,8 +58,9 @@ struct ContactBatch {
   // Writes the results of the real lanes back to their contacts, and the new d_t.
   void store(ContactList& contacts, bool has_history) const;
   // Adds the results of the real lanes to the force sums of i (and, for a pair, the opposite
-  // force and the same n x F_t to j), in contact order, as the gather would; writes only the new
-  // d_t to the contacts. The sums are those of store() then gather_one(), to the bit.
+  // force and the same n x F_t to j), in contact order, as the gather would; writes the new d_t
+  // to the contacts, and the rest only for a contact that touches a row the sums leave out. The
+  // sums are those of store() then gather_one(), to the bit.
   void accumulate(ForceSums sums, ContactList& contacts, bool has_history, bool pair) const;
 
  protected:
@@ -155,21 +161,49 @@ inline void ContactBatch::store(ContactList& contacts, bool has_history) const {
 }
 
 inline void ContactBatch::accumulate(ForceSums sums, ContactList& contacts, bool has_history, bool pair) const {
+  if (sums.every_row) {  // one thread: the loop without the tests, which cost it ~5%
+    for (int k = 0; k < count; ++k) {
+      // As the gather: F_n + F_t formed first, then added (or, to j, taken away).
+      const Vec3 force(fnx[k] + ftx[k], fny[k] + fty[k], fnz[k] + ftz[k]);
+      const Vec3 moment(mx[k], my[k], mz[k]);
+      const std::uint32_t i = body_i[k];
+      sums.force[i] += force;
+      sums.moment[i] += moment;
+      sums.rolling[i] += rolling[k];
+      if (pair) {
+        const std::uint32_t j = body_j[k];
+        sums.force[j] -= force;
+        sums.moment[j] += moment;
+        sums.rolling[j] += rolling[k];
+      }
+      if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
+    }
+    return;
+  }
   for (int k = 0; k < count; ++k) {
-    // As the gather: F_n + F_t formed first, then added (or, to j, taken away).
     const Vec3 force(fnx[k] + ftx[k], fny[k] + fty[k], fnz[k] + ftz[k]);
     const Vec3 moment(mx[k], my[k], mz[k]);
-    const std::uint32_t i = body_i[k];
-    sums.force[i] += force;
-    sums.moment[i] += moment;
-    sums.rolling[i] += rolling[k];
-    if (pair) {
-      const std::uint32_t j = body_j[k];
+    const std::uint32_t i = body_i[k], j = body_j[k];
+    const bool i_here = sums.has(i), j_here = !pair || sums.has(j);
+    if (i_here) {
+      sums.force[i] += force;
+      sums.moment[i] += moment;
+      sums.rolling[i] += rolling[k];
+    }
+    if (pair && j_here) {
       sums.force[j] -= force;
       sums.moment[j] += moment;
       sums.rolling[j] += rolling[k];
     }
-    if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
+    const std::uint32_t c = contact[k];
+    if (!(i_here && j_here)) {
+      contacts.normal_force[c] = Vec3(fnx[k], fny[k], fnz[k]);
+      contacts.tangential_force[c] = Vec3(ftx[k], fty[k], ftz[k]);
+      contacts.tangential_moment[c] = moment;
+      contacts.overlap[c] = overlap[k];
+      contacts.rolling_resistance[c] = rolling[k];
+    }
+    if (has_history) contacts.tangential_displacement[c] = Vec3(tx[k], ty[k], tz[k]);
   }
 }
 

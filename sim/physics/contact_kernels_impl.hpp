@@ -25,19 +25,24 @@ inline void store(ContactList& contacts, std::size_t c, const ContactForces& f, 
 }
 
 // A contact's results added to the force sums (ContactBatch::accumulate for one contact): to i,
-// and for a pair (j given) the opposite force and the same n x F_t to j.
-inline void add_to_sums(const ForceSums& sums, std::uint32_t i, const std::uint32_t* j, const ContactForces& f,
-                        const Vec3& normal) {
+// and for a pair (j given) the opposite force and the same n x F_t to j; stored too where it
+// touches a row the sums leave out.
+inline void add_to_sums(const ForceSums& sums, ContactList& contacts, std::size_t c, std::uint32_t i,
+                        const std::uint32_t* j, const ContactForces& f, const Vec3& normal, double overlap) {
   const Vec3 force = f.normal_force + f.tangential_force;
   const Vec3 moment = normal.cross(f.tangential_force);
-  sums.force[i] += force;
-  sums.moment[i] += moment;
-  sums.rolling[i] += f.rolling_resistance;
-  if (j) {
+  const bool i_here = sums.has(i), j_here = !j || sums.has(*j);
+  if (i_here) {
+    sums.force[i] += force;
+    sums.moment[i] += moment;
+    sums.rolling[i] += f.rolling_resistance;
+  }
+  if (j && j_here) {
     sums.force[*j] -= force;
     sums.moment[*j] += moment;
     sums.rolling[*j] += f.rolling_resistance;
   }
+  if (!(i_here && j_here)) store(contacts, c, f, normal, overlap);
 }
 
 inline void clear(ContactList& contacts, std::size_t c, double overlap, bool has_history) {
@@ -83,7 +88,7 @@ void evaluate_one(const ContactParameters& params, const ParticleArrays& p, Cont
   Vec3* history = kTangential ? &pairs.tangential_displacement[c] : nullptr;
   const ContactForces f = Law::evaluate(params, k, time_step, history);
   if constexpr (kSums) {
-    add_to_sums(*sums, i, &j, f, normal);
+    add_to_sums(*sums, pairs, c, i, &j, f, normal, overlap);
   } else {
     store(pairs, c, f, normal, overlap);
   }
@@ -190,7 +195,7 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
         const ContactKinematics k{normal, overlap, relative_velocity, p.radius[i], p.mass[i]};
         const ContactForces f = Law::evaluate(params, k, time_step, history);
         if constexpr (kSums) {
-          add_to_sums(*sums, i, nullptr, f, normal);
+          add_to_sums(*sums, contacts, c, i, nullptr, f, normal, overlap);
         } else {
           store(contacts, c, f, normal, overlap);
         }

@@ -1,5 +1,6 @@
 #include "sim/physics/contact_list.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 
@@ -67,6 +68,13 @@ void ContactList::index_by_other(std::size_t particle_count) {
   by_other_entries.resize(other.size());
   std::vector<std::uint32_t> fill(by_other.begin(), by_other.end() - 1);
   for (std::uint32_t c = 0; c < other.size(); ++c) by_other_entries[fill[other[c]]++] = c;
+  reached_before.assign(particle_count + 1, 0);
+  for (std::uint32_t c = 0; c < other.size(); ++c) {
+    // Each row's candidates are contiguous, so row particle[c]'s reach counts from the next row.
+    std::uint32_t& after = reached_before[particle[c] + 1];
+    after = std::max(after, other[c] + 1);
+  }
+  for (std::size_t r = 0; r < particle_count; ++r) reached_before[r + 1] = std::max(reached_before[r + 1], reached_before[r]);
 }
 
 }  // namespace sandpile

@@ -31,6 +31,10 @@ struct ContactList {
   std::vector<std::uint32_t> by_particle;
   // Pairs only: the contacts where row p is `other` are by_other_entries[by_other[p] .. by_other[p+1]).
   std::vector<std::uint32_t> by_other, by_other_entries;
+  // Pairs only: 1 + the highest `other` of the rows before r (0 if none), r = 0 .. rows: a team
+  // member whose block starts at row r has its rows below reached_before[r] reached by lower
+  // blocks' pairs (ForceComputation::sum_in_team).
+  std::vector<std::uint32_t> reached_before;
   // Pairs only: how many of the candidates [0, c) touched when the list was built (c = 0 .. size()).
   // A touching candidate costs several times a distant one, so the split of the rows over a
   // thread team weighs them by this count (ForceComputation::kernel_share): the bottom of a
@@ -47,6 +51,7 @@ struct ContactList {
   // Sizes the result arrays, and the histories the pairing's effects keep, to the candidate count, zeroed.
   void prepare(const ContactEffects& effects);
   void index_by_particle(std::size_t particle_count);
+  // by_other, by_other_entries and reached_before (pairs only).
   void index_by_other(std::size_t particle_count);
 };
 

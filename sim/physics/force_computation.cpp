@@ -87,11 +87,24 @@ int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pair
   return enough ? omp_get_max_threads() : 1;
 }
 
+bool ForceComputation::sums_in_team(const ParticleArrays& p, const ContactList& pairs, bool keep_contact_results) {
+  // A team needs to know which of its rows the rows before them reach (known after a rebuild;
+  // a resumed run goes without until its first).
+  return !keep_contact_results && (omp_get_num_threads() == 1 || pairs.reached_before.size() == p.size() + 1);
+}
+
+RowShare ForceComputation::first_pass_share(const ParticleArrays& p, const ContactList& pairs,
+                                            const ContactList& wall_contacts, bool keep_contact_results) const {
+  // The rows this thread will kick after the forces: in cache for the next step's first kick.
+  return sums_in_team(p, pairs, keep_contact_results) ? kernel_share(p, pairs, wall_contacts)
+                                                       : particle_share(p, pairs, wall_contacts);
+}
+
 void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
                                        const std::vector<Wall>& walls, double time_step, const Kick* then_kick,
                                        bool keep_contact_results) {
-  if (!keep_contact_results && omp_get_num_threads() == 1) {
-    sum_on_one_thread(p, pairs, wall_contacts, walls, time_step, then_kick);
+  if (sums_in_team(p, pairs, keep_contact_results)) {
+    sum_in_team(p, pairs, wall_contacts, walls, time_step, then_kick);
     return;
   }
   // Each thread evaluates the contacts of a block of particle rows, then gathers and kicks a
@@ -119,26 +132,41 @@ void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, Co
   particle_balance_.report(rank, team, omp_get_wtime() - gather_started);
 }
 
-void ForceComputation::sum_on_one_thread(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
-                                         const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
-  // One thread has every row, so each contact can go straight into both bodies' sums as it is
-  // evaluated: no store of its forces and no gather reading them back. The sums start as the
-  // gather's do (gravity, zero moment, zero rolling resistance) and take the contacts in its order.
-  const std::int64_t n = std::int64_t(p.size());
-  for (std::int64_t i = 0; i < n; ++i) {
+void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,
+                                   const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
+  // Each thread evaluates the contacts of its block of rows and adds each straight into both
+  // bodies' sums as it goes: no store of its forces and no gather reading them back. That gives
+  // the gather's sums only where the thread forms a row's whole sum in the gather's order, so
+  // only for the rows no lower block's contact reaches (a pair's j is always above its i): the
+  // first few rows of a block, those below reached_before, are still gathered, after the
+  // barrier, from the stored contacts of every pair that touches them. One thread has no such
+  // rows. The sums start as the gather's do: gravity, zero moment, zero rolling resistance.
+  const double started = omp_get_wtime();
+  const RowShare rows = kernel_share(p, pairs, wall_contacts);
+  const int rank = omp_get_thread_num(), team = omp_get_num_threads();
+  const std::int64_t reached = team == 1 ? 0 : std::int64_t(pairs.reached_before[rows.begin]);
+  const RowShare summed{std::clamp(reached, rows.begin, rows.end), rows.end};
+  for (std::int64_t i = summed.begin; i < summed.end; ++i) {
     p.force[i] = p.mass[i] * gravity_;
     p.torque[i].setZero();  // the sum of n x F_t until the radius multiplies it below
     p.rolling_resistance[i] = 0.0;
   }
-  const ForceSums sums{p.force.data(), p.torque.data(), p.rolling_resistance.data()};
-  const RowShare all{0, n};
-  summed_.pair(particle_particle_, p, pairs, time_step, all, &sums);
-  summed_.wall(particle_wall_, p, wall_contacts, walls, time_step, all, &sums);
-  for (std::int64_t start = 0; start < n; start += kKickRows) {
-    const RowShare rows{start, std::min(start + kKickRows, n)};
-    for (std::int64_t i = rows.begin; i < rows.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];
-    if (then_kick) kick_rows(p, rows, *then_kick->scales, then_kick->rolling_friction);
+  const ForceSums sums{p.force.data(), p.torque.data(), p.rolling_resistance.data(),
+                       std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1};
+  summed_.pair(particle_particle_, p, pairs, time_step, rows, &sums);
+  summed_.wall(particle_wall_, p, wall_contacts, walls, time_step, rows, &sums);
+  for (std::int64_t start = summed.begin; start < summed.end; start += kKickRows) {
+    const RowShare block{start, std::min(start + kKickRows, summed.end)};
+    for (std::int64_t i = block.begin; i < block.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];
+    if (then_kick) kick_rows(p, block, *then_kick->scales, then_kick->rolling_friction);
   }
+  kernel_balance_.report(rank, team, omp_get_wtime() - started);
+  if (team == 1) return;
+#pragma omp barrier
+  // The reached rows: every contact that touches one was stored by the thread that has it.
+  const RowShare gathered{rows.begin, summed.begin};
+  for (std::int64_t i = gathered.begin; i < gathered.end; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
+  if (then_kick) kick_rows(p, gathered, *then_kick->scales, then_kick->rolling_friction);
 }
 
 void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactList& wall_contacts,

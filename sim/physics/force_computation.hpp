@@ -2,9 +2,11 @@
 // Evaluates every candidate contact and gathers the forces onto the particles. Each contact is
 // computed once and written to its own slot; each particle then sums its own slots in a fixed
 // order (the contacts' order in the list, then its walls). That has no data races under OpenMP
-// and gives bit-identical results for any thread count. One thread, which has every row, may
-// instead add each contact to both bodies' sums as it goes, in the same order, so the same bits
-// come out without the store and the gather; it does so on the steps whose contacts nobody reads.
+// and gives bit-identical results for any thread count. On the steps whose contacts nobody
+// reads, each thread instead adds each contact to both bodies' sums as it goes, in the same
+// order, so the same bits come out without the store and the gather, for every row whose whole
+// sum its thread forms: all rows on one thread, all but the first few of each block in a team
+// (those that a lower block's pairs reach are still gathered; sum_in_team).
 #include <vector>
 
 #include "sim/physics/contact/contact_parameters.hpp"
@@ -56,6 +58,10 @@ class ForceComputation {
   // the thread's speed there; a step kicks, drifts and gathers the same rows on the same thread.
   RowShare particle_share(const ParticleArrays& particles, const ContactList& pairs,
                           const ContactList& wall_contacts) const;
+  // The rows the calling thread kicks and drifts first in a step: those it will kick last in it,
+  // which depends on whether the step keeps its contacts' results.
+  RowShare first_pass_share(const ParticleArrays& particles, const ContactList& pairs,
+                            const ContactList& wall_contacts, bool keep_contact_results) const;
   // Its share of the rows whose contacts it evaluates, balanced for the contact kernels.
   RowShare kernel_share(const ParticleArrays& particles, const ContactList& pairs,
                         const ContactList& wall_contacts) const;
@@ -64,9 +70,11 @@ class ForceComputation {
 
 
  private:
-  // compute_in_team() on one thread when the contacts' results need not be kept.
-  void sum_on_one_thread(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
-                         const std::vector<Wall>& walls, double time_step, const Kick* then_kick);
+  // Whether compute_in_team() adds the contacts into the force sums as it goes (sum_in_team).
+  static bool sums_in_team(const ParticleArrays& particles, const ContactList& pairs, bool keep_contact_results);
+  // compute_in_team() when the contacts' results need not be kept.
+  void sum_in_team(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
+                   const std::vector<Wall>& walls, double time_step, const Kick* then_kick);
   // The kick follows the force sums a few dozen rows at a time: the rows it reads are still in
   // the core's first-level cache, and its vectorised loop has rows enough to fill the vectors.
   static constexpr std::int64_t kKickRows = 64;
@@ -74,7 +82,7 @@ class ForceComputation {
   ContactParameters particle_particle_, particle_wall_;
   Vec3 gravity_;
   contact_kernels::Kernels stored_;  // the scene's kernels, results stored for the gather
-  contact_kernels::Kernels summed_;  // and adding them into the force sums (sum_on_one_thread)
+  contact_kernels::Kernels summed_;  // and adding them into the force sums (sum_in_team)
   bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
   TeamBalance kernel_balance_, particle_balance_;  // how the rows are split over the team in each phase
 };
