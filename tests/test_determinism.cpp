@@ -28,7 +28,8 @@ Scene base_scene() {
 
 // The 2000-sphere reference container (large enough for every loop to run in parallel); by
 // 0.23 s the lower part of the fill has landed on the plate and is colliding.
-std::vector<double> state_after(int threads, int steps, Keep keep = Keep::every_step, const Scene& scene = base_scene()) {
+std::vector<double> state_after(int threads, int steps, Keep keep = Keep::every_step,
+                                const Scene& scene = base_scene()) {
   omp_set_num_threads(threads);
   Simulation sim(scene, initial_particles(scene), 4e-5);
   for (int k = 0; k < steps; ++k) sim.advance(keeps(keep, k));

@@ -74,7 +74,9 @@ void ContactList::index_by_other(std::size_t particle_count) {
     std::uint32_t& after = reached_before[particle[c] + 1];
     after = std::max(after, other[c] + 1);
   }
-  for (std::size_t r = 0; r < particle_count; ++r) reached_before[r + 1] = std::max(reached_before[r + 1], reached_before[r]);
+  for (std::size_t r = 0; r < particle_count; ++r) {
+    reached_before[r + 1] = std::max(reached_before[r + 1], reached_before[r]);
+  }
 }
 
 }  // namespace sandpile

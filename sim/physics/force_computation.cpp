@@ -47,7 +47,8 @@ ForceComputation::ForceComputation(const Effects& effects,
                                    const ContactParameters& particle_wall, const Vec3& gravity)
     : particle_particle_(particle_particle),
       particle_wall_(particle_wall),
-      gravity_(gravity + Vec3::Zero()),  // -0 as +0: a skipped distant contact then adds nothing, as its stored zeros do
+      // -0 as +0: a distant contact the sums skip then adds nothing, as its stored zeros do.
+      gravity_(gravity + Vec3::Zero()),
       stored_(contact_kernels::stored(effects)),
       summed_(contact_kernels::summed(effects)),
       pair_rolling_springs_(effects.particle_particle.epsd_rolling),
