@@ -2,8 +2,9 @@
 // The contact kernels: each evaluates the candidate contacts of a share of the particle rows
 // (pairs, or spheres and walls), instantiated for each combination of the scene's effects. The
 // stored kernels write each contact's results to its own slot of the list, for the gather
-// (force_computation.cpp); the summed ones (one thread, all rows) add them straight into the
-// particles' force sums instead, writing only each contact's d_t.
+// (force_computation.cpp); the summed ones add them straight into the particles' force sums
+// instead, writing only each contact's d_t, except for a contact that touches a row the sums
+// leave out (one that a lower thread's block reaches: ForceComputation::sum_in_team).
 //
 // The two sets are instantiated in two files, contact_kernels_stored.cpp and
 // contact_kernels_summed.cpp: in one file together they passed GCC's inlining budget for a unit

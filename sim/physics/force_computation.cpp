@@ -161,6 +161,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
     for (std::int64_t i = block.begin; i < block.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];
     if (then_kick) kick_rows(p, block, *then_kick->scales, then_kick->rolling_friction);
   }
+  // The work before the barrier, as the stored path reports its kernels: what the split balances.
   kernel_balance_.report(rank, team, omp_get_wtime() - started);
   if (team == 1) return;
 #pragma omp barrier

@@ -33,11 +33,12 @@ class ForceComputation {
   // pass, right after its forces are summed: the contact kernels and the gather share one
   // thread team, as one team costs a few microseconds to wake (docs/PERFORMANCE.md).
   //
-  // Without `keep_contact_results`, a step on one thread may leave each contact's forces,
-  // overlap and rolling resistance in the lists as they were (they are then stale; the d_t is
-  // always kept): it adds every contact straight into the particles' sums. Keep them for a step
-  // whose contacts someone reads (output, observables, the guard). The particles' forces are the
-  // same to the bit either way, and so is everything the next steps compute.
+  // Without `keep_contact_results`, a step may leave each contact's forces, overlap and rolling
+  // resistance in the lists as they were (they are then stale; the d_t is always kept): it adds
+  // the contacts straight into the particles' sums, and stores only those a team's gather still
+  // needs. Keep them for a step whose contacts someone reads (output, observables, the guard:
+  // sim/run_cadence.hpp). The particles' forces are the same to the bit either way, and so is
+  // everything the next steps compute.
   void compute(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
                const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr,
                bool keep_contact_results = true);
@@ -67,7 +68,6 @@ class ForceComputation {
                         const ContactList& wall_contacts) const;
   // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
   static int team_size(const ParticleArrays& particles, const ContactList& pairs, const ContactList& wall_contacts);
-
 
  private:
   // Whether compute_in_team() adds the contacts into the force sums as it goes (sum_in_team).
