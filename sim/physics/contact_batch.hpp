@@ -64,6 +64,10 @@ struct ContactBatch {
   void accumulate(ForceSums sums, ContactList& contacts, bool has_history, bool pair) const;
 
  protected:
+  // Lane k's forces, moment, overlap and rolling resistance to its contact (not its d_t).
+  void store_lane(ContactList& contacts, int k) const;
+  template <bool kEveryRow>
+  void accumulate_lanes(const ForceSums& sums, ContactList& contacts, bool has_history, bool pair) const;
   // Copies the kinematics of lane `from` into lane `to`: padding whose results are unused.
   void copy_kinematics(int from, int to);
 };
@@ -148,43 +152,30 @@ inline void ContactBatch::copy_kinematics(int from, int to) {
   for (double* lane : lanes) lane[to] = lane[from];
 }
 
+inline void ContactBatch::store_lane(ContactList& contacts, int k) const {
+  const std::uint32_t c = contact[k];
+  contacts.normal_force[c] = Vec3(fnx[k], fny[k], fnz[k]);
+  contacts.tangential_force[c] = Vec3(ftx[k], fty[k], ftz[k]);
+  contacts.tangential_moment[c] = Vec3(mx[k], my[k], mz[k]);
+  contacts.overlap[c] = overlap[k];
+  contacts.rolling_resistance[c] = rolling[k];
+}
+
 inline void ContactBatch::store(ContactList& contacts, bool has_history) const {
   for (int k = 0; k < count; ++k) {
-    const std::uint32_t c = contact[k];
-    contacts.normal_force[c] = Vec3(fnx[k], fny[k], fnz[k]);
-    contacts.tangential_force[c] = Vec3(ftx[k], fty[k], ftz[k]);
-    contacts.tangential_moment[c] = Vec3(mx[k], my[k], mz[k]);
-    contacts.overlap[c] = overlap[k];
-    contacts.rolling_resistance[c] = rolling[k];
-    if (has_history) contacts.tangential_displacement[c] = Vec3(tx[k], ty[k], tz[k]);
+    store_lane(contacts, k);
+    if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
   }
 }
 
-inline void ContactBatch::accumulate(ForceSums sums, ContactList& contacts, bool has_history, bool pair) const {
-  if (sums.every_row) {  // one thread: the loop without the tests, which cost it ~5%
-    for (int k = 0; k < count; ++k) {
-      // As the gather: F_n + F_t formed first, then added (or, to j, taken away).
-      const Vec3 force(fnx[k] + ftx[k], fny[k] + fty[k], fnz[k] + ftz[k]);
-      const Vec3 moment(mx[k], my[k], mz[k]);
-      const std::uint32_t i = body_i[k];
-      sums.force[i] += force;
-      sums.moment[i] += moment;
-      sums.rolling[i] += rolling[k];
-      if (pair) {
-        const std::uint32_t j = body_j[k];
-        sums.force[j] -= force;
-        sums.moment[j] += moment;
-        sums.rolling[j] += rolling[k];
-      }
-      if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
-    }
-    return;
-  }
+template <bool kEveryRow>
+void ContactBatch::accumulate_lanes(const ForceSums& sums, ContactList& contacts, bool has_history, bool pair) const {
   for (int k = 0; k < count; ++k) {
+    // As the gather: F_n + F_t formed first, then added (or, to j, taken away).
     const Vec3 force(fnx[k] + ftx[k], fny[k] + fty[k], fnz[k] + ftz[k]);
     const Vec3 moment(mx[k], my[k], mz[k]);
     const std::uint32_t i = body_i[k], j = body_j[k];
-    const bool i_here = sums.has(i), j_here = !pair || sums.has(j);
+    const bool i_here = kEveryRow || sums.has(i), j_here = kEveryRow || !pair || sums.has(j);
     if (i_here) {
       sums.force[i] += force;
       sums.moment[i] += moment;
@@ -195,15 +186,17 @@ inline void ContactBatch::accumulate(ForceSums sums, ContactList& contacts, bool
       sums.moment[j] += moment;
       sums.rolling[j] += rolling[k];
     }
-    const std::uint32_t c = contact[k];
-    if (!(i_here && j_here)) {
-      contacts.normal_force[c] = Vec3(fnx[k], fny[k], fnz[k]);
-      contacts.tangential_force[c] = Vec3(ftx[k], fty[k], ftz[k]);
-      contacts.tangential_moment[c] = moment;
-      contacts.overlap[c] = overlap[k];
-      contacts.rolling_resistance[c] = rolling[k];
-    }
-    if (has_history) contacts.tangential_displacement[c] = Vec3(tx[k], ty[k], tz[k]);
+    if (!(i_here && j_here)) store_lane(contacts, k);
+    if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
+  }
+}
+
+inline void ContactBatch::accumulate(ForceSums sums, ContactList& contacts, bool has_history, bool pair) const {
+  // One thread has every row: its loop goes without the tests, which cost it ~5%.
+  if (sums.every_row) {
+    accumulate_lanes<true>(sums, contacts, has_history, pair);
+  } else {
+    accumulate_lanes<false>(sums, contacts, has_history, pair);
   }
 }
 

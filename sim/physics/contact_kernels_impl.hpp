@@ -120,9 +120,10 @@ inline RowShare contacts_of(const ContactList& contacts, std::size_t particle_co
 // Called by each thread of a team for the contacts of its particle rows (or serially for all).
 // Distant candidates are settled here, without a square root and, when they were apart at the
 // last step too, without a store. The near ones go through PairBatch in groups (the paper's
-// law), or one at a time through ContactLaw for the linear tangential spring. kSums (one thread,
-// all rows): their results go straight into the particles' force `sums` instead of the list;
-// then only a contact's d_t is written, and a distant one is still cleared as before.
+// law), or one at a time through ContactLaw for the linear tangential spring. kSums: their
+// results go straight into the particles' force `sums` instead of the list; then only a
+// contact's d_t is written (and the rest where it touches a row the sums leave out), and a
+// distant one is still cleared as before.
 template <bool kDamping, bool kTangential, bool kRolling, bool kLinear, bool kSums>
 void pair_kernel(const ContactParameters& params, const ParticleArrays& p, ContactList& pairs,
                  double time_step, RowShare rows, const ForceSums* sums) {
