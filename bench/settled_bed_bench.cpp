@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
   app.add_option("--copies", copies, "time this many copies of the bed at once, one thread each (with --threads 1)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
+  bool whole_team = false;
+  app.add_flag("--whole-team", whole_team,
+               "every timed step on all --threads, without the trials of one thread: times the team itself");
   std::string bed_in, bed_out;
   app.add_option("--bed", bed_in, "start from this bed file instead of settling");
   app.add_option("--save-bed", bed_out, "write the settled bed to this file");
@@ -124,6 +127,9 @@ int main(int argc, char** argv) {
     std::vector<double> rates;
     for (int r = 0; r < repeats; ++r) {
       std::vector<Simulation> sims(std::size_t(copies), settled);
+      if (whole_team) {
+        for (Simulation& s : sims) s.run_whole_team_always();
+      }
       const Simulation& sim = sims.front();
       const std::uint64_t rebuilds_before = sim.rebuilds(), one_thread_before = sim.steps_on_one_thread();
       const auto start = std::chrono::steady_clock::now();

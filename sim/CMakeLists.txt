@@ -21,6 +21,7 @@ add_library(sandpile_sim
   physics/integrator.cpp
   physics/neighbor_search.cpp
   physics/particles.cpp
+  physics/resident_team.cpp
   physics/rolling_springs.cpp
   physics/time_step.cpp
   physics/wall.cpp

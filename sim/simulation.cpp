@@ -59,8 +59,9 @@ void Simulation::advance(bool keep_contact_results) {
   bool moved = false;
   const double started = omp_get_wtime();
   const int allowed = ForceComputation::team_size(particles_, pairs_, wall_contacts_);
-  const int team = team_tuner_.team(allowed);
+  const int team = whole_team_always_ ? allowed : team_tuner_.team(allowed);
   const ThreadCap cap(team);  // the whole step, a rebuild too, on that team
+  const InstalledTeam installed(team > 1 ? resident_team_.get(team) : nullptr);
   forces_.rebalance(team);
   in_team(team, [&] {
     const RowShare mine = forces_.first_pass_share(particles_, pairs_, wall_contacts_, keep_contact_results);

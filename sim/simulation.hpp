@@ -11,6 +11,7 @@
 #include "sim/physics/integrator.hpp"
 #include "sim/physics/team_size_tuner.hpp"
 #include "sim/physics/particles.hpp"
+#include "sim/physics/resident_team.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/physics/wall.hpp"
 
@@ -41,6 +42,9 @@ class Simulation {
   // the gather. The particles and every later step are the same to the bit either way.
   void advance(bool keep_contact_results = true);
   void request_rebuild();  // rebuild the lists before the next force computation
+  // Every later step on the whole thread team, without the tuner's trials of one thread: for
+  // benches that time the team itself (the results are the same to the bit either way).
+  void run_whole_team_always() { whole_team_always_ = true; }
 
   double time() const { return time_; }
   double time_step() const { return time_step_; }
@@ -84,12 +88,14 @@ class Simulation {
   ContactList pairs_, wall_contacts_;
   std::vector<Vec3> positions_at_rebuild_;
   TeamSizeTuner team_tuner_;  // the whole team or one thread, by measured step time
+  ResidentTeamSlot resident_team_;  // the threads of its steps on a team, awake between steps
   KickScales kick_scales_;  // of the rows as the last rebuild (or restore) left them
   double time_step_, time_ = 0.0, skin_;
   std::uint64_t step_ = 0, rebuilds_ = 0;
   std::size_t initial_count_ = 0, active_walls_ = 0;
   bool rolling_friction_;  // either pairing has the constant torque: the kicks then stop spins
   bool rebuild_requested_ = true;
+  bool whole_team_always_ = false;
 };
 
 }  // namespace sandpile

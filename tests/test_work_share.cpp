@@ -128,7 +128,7 @@ TEST(InTeam, InsideAnotherTeamABodyBarrierBindsToItsOwnTeam) {
     const int me = omp_get_thread_num();
     for (int k = 0; k < 1 + 2 * me; ++k) {
       in_team(1, [&] {
-#pragma omp barrier
+        team_barrier();
         ++runs[me];
       });
     }

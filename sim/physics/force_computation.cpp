@@ -91,7 +91,7 @@ int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pair
 bool ForceComputation::sums_in_team(const ParticleArrays& p, const ContactList& pairs, bool keep_contact_results) {
   // A team needs to know which of its rows the rows before them reach (known after a rebuild;
   // a resumed run goes without until its first).
-  return !keep_contact_results && (omp_get_num_threads() == 1 || pairs.reached_before.size() == p.size() + 1);
+  return !keep_contact_results && (sandpile::team_size() == 1 || pairs.reached_before.size() == p.size() + 1);
 }
 
 RowShare ForceComputation::first_pass_share(const ParticleArrays& p, const ContactList& pairs,
@@ -119,7 +119,7 @@ void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, Co
   stored_.pair(particle_particle_, p, pairs, time_step, kernel_rows, nullptr);
   stored_.wall(particle_wall_, p, wall_contacts, walls, time_step, kernel_rows, nullptr);
   const double kernels_done = omp_get_wtime();
-#pragma omp barrier
+  team_barrier();
   const double gather_started = omp_get_wtime();
   const RowShare mine = particle_share(p, pairs, wall_contacts);
   for (std::int64_t start = mine.begin; start < mine.end; start += kKickRows) {
@@ -128,7 +128,7 @@ void ForceComputation::compute_in_team(ParticleArrays& p, ContactList& pairs, Co
     if (then_kick) kick_rows(p, rows, *then_kick->scales, then_kick->rolling_friction);
   }
   // The time this thread was busy in each phase, the barrier's wait left out.
-  const int rank = omp_get_thread_num(), team = omp_get_num_threads();
+  const int rank = sandpile::team_rank(), team = sandpile::team_size();
   kernel_balance_.report(rank, team, kernels_done - started);
   particle_balance_.report(rank, team, omp_get_wtime() - gather_started);
 }
@@ -144,7 +144,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   // rows. The sums start as the gather's do: gravity, zero moment, zero rolling resistance.
   const double started = omp_get_wtime();
   const RowShare rows = kernel_share(p, pairs, wall_contacts);
-  const int rank = omp_get_thread_num(), team = omp_get_num_threads();
+  const int rank = sandpile::team_rank(), team = sandpile::team_size();
   const std::int64_t reached = team == 1 ? 0 : std::int64_t(pairs.reached_before[rows.begin]);
   const RowShare summed{std::clamp(reached, rows.begin, rows.end), rows.end};
   for (std::int64_t i = summed.begin; i < summed.end; ++i) {
@@ -164,7 +164,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   // The work before the barrier, as the stored path reports its kernels: what the split balances.
   kernel_balance_.report(rank, team, omp_get_wtime() - started);
   if (team == 1) return;
-#pragma omp barrier
+  team_barrier();
   // The reached rows: every contact that touches one was stored by the thread that has it.
   const RowShare gathered{rows.begin, summed.begin};
   for (std::int64_t i = gathered.begin; i < gathered.end; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);

@@ -104,7 +104,7 @@ bool kick_drift_and_test_in_team(ParticleArrays& p, RowShare share, const KickSc
 #pragma omp atomic write
     any_moved = true;
   }
-#pragma omp barrier
+  team_barrier();
   bool answer;
 #pragma omp atomic read
   answer = any_moved;

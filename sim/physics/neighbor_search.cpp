@@ -73,7 +73,7 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
   const int threads = n >= kMinParallelLoop ? omp_get_max_threads() : 1;
   std::vector<std::vector<std::uint32_t>> firsts(threads), seconds(threads);
   in_team(threads, [&] {
-    const std::int64_t team = omp_get_num_threads(), rank = omp_get_thread_num();
+    const std::int64_t team = team_size(), rank = team_rank();
     for (std::int64_t row = n * rank / team; row < n * (rank + 1) / team; ++row) {
       find(std::uint32_t(row), firsts[rank], seconds[rank]);
     }
@@ -85,7 +85,7 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
   out.particle.resize(offset[threads]);
   out.other.resize(offset[threads]);
   in_team(threads, [&] {
-    for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {  // every block, whatever the team
+    for (int t = team_rank(); t < threads; t += team_size()) {  // every block, whatever the team
       std::copy(firsts[t].begin(), firsts[t].end(), out.particle.begin() + std::int64_t(offset[t]));
       std::copy(seconds[t].begin(), seconds[t].end(), out.other.begin() + std::int64_t(offset[t]));
     }

@@ -6,11 +6,11 @@
 // and because one core of a shared machine can run well behind the other for minutes
 // (docs/PERFORMANCE.md). Any split gives the same results to the bit: every row is computed
 // alone and written to its own slot.
-#include <omp.h>
-
 #include <algorithm>
 #include <array>
 #include <cstdint>
+
+#include "sim/physics/parallel.hpp"
 
 namespace sandpile {
 
@@ -79,7 +79,7 @@ inline void TeamBalance::update(int team) {
 // share is all of [0, n).
 template <class WorkBefore>
 RowShare share_by_work(std::int64_t n, WorkBefore work_before, const TeamBalance* balance = nullptr) {
-  const int team = omp_get_num_threads(), rank = omp_get_thread_num();
+  const int team = team_size(), rank = team_rank();
   if (team == 1) return {0, n};
   const double total = double(work_before(n));
   // The first row whose preceding work reaches part t's start: a binary search over [0, n].
