@@ -6,7 +6,7 @@ target_link_libraries(bench_settled_bed PRIVATE sandpile_sim CLI11::CLI11)
 add_executable(bench_scaling scaling_bench.cpp)
 target_link_libraries(bench_scaling PRIVATE sandpile_sim CLI11::CLI11)
 add_executable(bench_team_cost team_cost_bench.cpp)
-target_link_libraries(bench_team_cost PRIVATE OpenMP::OpenMP_CXX CLI11::CLI11)
+target_link_libraries(bench_team_cost PRIVATE sandpile_sim OpenMP::OpenMP_CXX CLI11::CLI11)
 
 # A test of the bench itself, here where the bench is built (the sanitizer job leaves both out).
 # bench_settled_bed --copies: copies of one bed stepped at once on threads of their own must end

@@ -1,11 +1,14 @@
 // What thread synchronisation costs on this machine, the floor under a small scene's step on
-// two threads: waking a team for an empty parallel region, one barrier inside a team, and a
-// cache line passed from one core to the other and back; and what libgomp charges a "team" of
-// one thread for a region with one barrier (why sim/physics/parallel.hpp runs one thread without
-// a team). Each is the median over --repeats
+// two threads: waking an OpenMP team for an empty parallel region, one barrier inside it, the
+// same two on the ResidentTeam the simulation steps on (sim/physics/resident_team.hpp), a cache
+// line passed from one core to the other and back, and one system call (libgomp's barriers end in
+// a futex call); and what libgomp charges a "team" of one thread for a region with one barrier
+// (why sim/physics/parallel.hpp runs one thread without a team). Each is the median over --repeats
 // timings of --rounds operations. Writes one "name: microseconds" line each (performance_study
 // keeps them in data/performance/team_cost.txt for docs/PERFORMANCE.md). Not part of the test run.
 #include <omp.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -13,6 +16,8 @@
 #include <cstdio>
 #include <functional>
 #include <vector>
+
+#include "sim/physics/resident_team.hpp"
 
 namespace {
 
@@ -71,10 +76,28 @@ int main(int argc, char** argv) {
       }
     }
   });
+  sandpile::ResidentTeam resident(threads);
+  const double resident_job = median_microseconds(repeats, rounds, [&] {
+    auto nothing = [](int) { asm volatile("" ::: "memory"); };
+    for (int r = 0; r < rounds; ++r) resident.run(nothing);
+  });
+  const double resident_barrier = median_microseconds(repeats, rounds, [&] {
+    auto meet = [&](int) {
+      for (int r = 0; r < rounds; ++r) resident.barrier();
+    };
+    resident.run(meet);
+  });
+  // The cheapest system call, which the machine's hypervisor charges as much as a futex call.
+  const double system_call = median_microseconds(repeats, rounds, [&] {
+    for (int r = 0; r < rounds; ++r) syscall(SYS_getppid);
+  });
   std::printf("threads: %d\n", threads);
   std::printf("empty parallel region: %.3g\n", region);
   std::printf("barrier: %.3g\n", barrier);
   std::printf("cross-core round trip: %.3g\n", round_trip);
   std::printf("region with a barrier, team of one: %.3g\n", region_of_one);
+  std::printf("resident team, empty job: %.3g\n", resident_job);
+  std::printf("resident team, barrier: %.3g\n", resident_barrier);
+  std::printf("system call: %.3g\n", system_call);
   return 0;
 }
