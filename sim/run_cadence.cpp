@@ -13,7 +13,6 @@ RunCadence::RunCadence(const Scene& scene, double time_step, double checkpoint_s
     : frame_every(steps_for(scene.output_interval, time_step)),
       observe_every(steps_for(scene.observables_interval, time_step)),
       rest_every(steps_for(kRestCheckSeconds, time_step)),
-      guard_every(scene.guard.check_every),
       checkpoint_every(checkpoint_seconds > 0.0 ? steps_for(checkpoint_seconds, time_step) : 0),
       last_step(std::uint64_t(std::ceil(scene.end_time / time_step - 1e-9))) {}
 

@@ -49,6 +49,12 @@ class RestDetector {
     if (!since_) since_ = time;
     return time - *since_ >= scene_.at_rest_duration;
   }
+  // Whether update(time, ...) could return true: the run may end at that step, if every watched
+  // particle is still slow then.
+  bool could_end_at(double time) const {
+    if (!enabled() || time < scene_.rest_check_from) return false;
+    return time - since_.value_or(time) >= scene_.at_rest_duration;
+  }
   std::optional<double> since() const { return since_; }
 
  private:
@@ -148,10 +154,14 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
     const bool progress_due = options.progress_every_seconds > 0.0 &&
                               std::chrono::duration<double>(Clock::now() - last_progress).count() >=
                                   options.progress_every_seconds;
-    sim.advance(progress_due || cadence.reads_contacts_after(sim.step() + 1));
+    // The rest test reads no contacts, but a test that ends the run is followed by the final
+    // frame: that step keeps them. time() + dt is the sum the step will form.
+    const bool rest_may_end = (sim.step() + 1) % rest_every == 0 && rest.could_end_at(sim.time() + dt);
+    sim.advance(progress_due || rest_may_end || guard.wants_contacts() || cadence.reads_contacts_after(sim.step() + 1));
     loop.particle_steps += sim.particles().size();
     const std::uint64_t s = sim.step();
-    if (guard.due(s) || s % frame_every == 0) guard.enforce(sim);  // no bad state reaches run.h5
+    // No bad state reaches run.h5; a step the guard asked to keep is looked at closely.
+    if (guard.due(s) || s % frame_every == 0 || guard.wants_contacts()) guard.enforce(sim);
     if (s % frame_every == 0) {
       timeline.push_back({sim.time(), s, loop.wall_seconds + seconds_since(start), sim.particles().size(),
                           sim.steps_on_one_thread(), sim.rebuilds()});

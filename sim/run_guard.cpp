@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "sim/simulation.hpp"
 
@@ -19,21 +20,24 @@ std::string header(const Simulation& sim) {
 
 // The first particle whose state is not finite or whose speed (translation, or spin at its
 // surface) is above the bound. The comparisons are written so that NaN fails them.
-std::optional<std::string> check_particles(const Simulation& sim, double max_speed, double& smallest_radius) {
+std::optional<std::string> check_particles(const Simulation& sim, double max_speed, double& smallest_radius,
+                                           double& largest_radius) {
   const ParticleArrays& p = sim.particles();
   const double limit = max_speed * max_speed;
   const std::size_t n = p.size();
   // One branch-free pass: the largest squared speed, and a sum that is finite exactly when every
   // coordinate and speed is (bounded values cannot overflow it). Only a failure looks closer.
-  double worst = 0.0, sum = 0.0, smallest = std::numeric_limits<double>::infinity();
+  double worst = 0.0, sum = 0.0, smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double speed = p.velocity[i].squaredNorm();
     const double spin = p.angular_velocity[i].squaredNorm() * p.radius[i] * p.radius[i];
     worst = std::max(worst, std::max(speed, spin));
     sum += p.position[i].sum() + speed + spin;
     smallest = std::min(smallest, p.radius[i]);
+    largest = std::max(largest, p.radius[i]);
   }
   smallest_radius = smallest;
+  largest_radius = largest;
   if (worst <= limit && std::isfinite(sum)) return std::nullopt;
   std::size_t bad = n;
   for (std::size_t i = 0; i < n && bad == n; ++i) {
@@ -92,13 +96,37 @@ RunGuard::RunGuard(const Scene& scene, double impact_speed)
       check_every_(scene.guard.check_every) {}
 
 std::optional<std::string> RunGuard::inspect(const Simulation& sim) const {
-  double smallest = 0.0;
-  if (auto bad = check_particles(sim, max_speed_, smallest)) return bad;
+  double smallest = 0.0, largest = 0.0;
+  if (auto bad = check_particles(sim, max_speed_, smallest, largest)) return bad;
   smallest_radius_ = smallest;
+  if (!sim.contact_results_current()) {
+    // The lists hold an earlier step's overlaps; the kernels noted this one's deepest. (A NaN
+    // overlap needs a NaN position, which check_particles has stopped above.)
+    const double deepest = sim.deepest_summed_overlap();
+    deepest_overlap_ = std::max(deepest_overlap_, deepest);
+    if (deepest > max_overlap_fraction_ * smallest) {
+      closer_look_ = Suspect{sim.step(), sim.time(), deepest, smallest, smallest == largest};
+    }
+    return std::nullopt;
+  }
+  const std::optional<Suspect> suspect = std::exchange(closer_look_, std::nullopt);
   if (auto bad = check_contacts(sim, sim.pair_contacts(), true, max_overlap_fraction_, smallest, deepest_overlap_)) {
     return bad;
   }
-  return check_contacts(sim, sim.wall_contacts(), false, max_overlap_fraction_, smallest, deepest_overlap_);
+  if (auto bad = check_contacts(sim, sim.wall_contacts(), false, max_overlap_fraction_, smallest, deepest_overlap_)) {
+    return bad;
+  }
+  if (suspect && suspect->one_size) {
+    std::ostringstream s;
+    s.precision(9);
+    s << "run guard stopped the run at step " << suspect->step << " (t = " << suspect->time << " s): ";
+    s.precision(6);
+    s << "a contact overlapped by " << suspect->overlap << " m = " << suspect->overlap / suspect->radius
+      << " of the spheres' radius (bound: " << max_overlap_fraction_ << ", [guard] max_overlap); by the next step, "
+      << "whose contacts the guard kept to name it, none was that deep any more";
+    return s.str();
+  }
+  return std::nullopt;
 }
 
 void RunGuard::enforce(const Simulation& sim) const {

@@ -58,6 +58,11 @@ class Simulation {
   const ParticleArrays& particles() const { return particles_; }
   const ContactList& pair_contacts() const { return pairs_; }
   const ContactList& wall_contacts() const { return wall_contacts_; }
+  // Whether the contact lists hold the last step's forces and overlaps: false after a step that
+  // summed its contacts as it went (advance(false)), whose deepest overlap (m, pairs and walls)
+  // is then deepest_summed_overlap().
+  bool contact_results_current() const { return !forces_.summed_step(); }
+  double deepest_summed_overlap() const { return forces_.deepest_summed_overlap(); }
   const std::vector<Wall>& walls() const { return walls_; }
   const ContactParameters& particle_particle() const { return particle_particle_; }
   const ContactParameters& particle_wall() const { return particle_wall_; }

@@ -75,6 +75,7 @@ void Simulation::import_state(const SimulationState& s) {
   pairs_ = s.pairs;
   wall_contacts_ = s.wall_contacts;
   positions_at_rebuild_ = s.positions_at_rebuild;
+  forces_.forget_step();  // the lists now hold the saved step's results
   kick_scales_.compute(particles_, 0.5 * time_step_);
   update_edge_cover(walls_, time_);
   active_walls_ = std::count_if(walls_.begin(), walls_.end(), [&](const Wall& w) { return is_active(w, time_); });

@@ -1,5 +1,8 @@
 // Which steps of a run read the contacts' results (sim/run_cadence.hpp): every kind of reader
-// keeps its own steps, and a step that none of them reads is left free to skip the store.
+// keeps its own steps, and a step that none of them reads is left free to skip the store. The
+// rest test and the guard read none: the guard reads the deepest overlap the kernels noted, and
+// the run loop itself keeps a rest test's step only when it may end the run, and a step the guard
+// asks to look at closely (tests/contact_forces_check.py checks the frames of whole runs).
 #include <gtest/gtest.h>
 
 #include "sim/run_cadence.hpp"
@@ -28,15 +31,15 @@ TEST(RunCadence, EveryReaderOfTheContactsKeepsItsOwnSteps) {
   EXPECT_EQ(c.frame_every, 5556u);
   EXPECT_EQ(c.observe_every, 333u);
   EXPECT_EQ(c.rest_every, 11u);
-  EXPECT_EQ(c.guard_every, 7u);
   EXPECT_EQ(c.checkpoint_every, 4111u);
   EXPECT_EQ(c.last_step, 13334u);
-  // A frame, the observables, the guard, the rest test, a checkpoint, the last step: each alone.
-  for (std::uint64_t step : {5556u, 333u, 7u, 11u, 4111u, 13334u}) {
+  // A frame, the observables, a checkpoint, the last step: each alone.
+  for (std::uint64_t step : {5556u, 333u, 4111u, 13334u}) {
     EXPECT_TRUE(c.reads_contacts_after(step)) << step;
   }
-  // Their neighbours, which none of them reads.
-  for (std::uint64_t step : {1u, 2u, 334u, 5557u, 4112u, 13333u}) {
+  // Their neighbours, which none of them reads, and the steps of the guard (7) and of the rest
+  // test (11) alone.
+  for (std::uint64_t step : {1u, 2u, 334u, 5557u, 4112u, 13333u, 7u, 11u, 77u}) {
     EXPECT_FALSE(c.reads_contacts_after(step)) << step;
   }
 }
@@ -48,6 +51,6 @@ TEST(RunCadence, NoCheckpointsAndAnEndlessRunAddNoKeptSteps) {
   EXPECT_FALSE(none.reads_contacts_after(4111u));
   const RunCadence endless = RunCadence::endless(scene_for_cadence(), dt);
   EXPECT_FALSE(endless.reads_contacts_after(13334u));
-  EXPECT_TRUE(endless.reads_contacts_after(13332u));  // the rest test's (11 x 1212) goes on
+  EXPECT_TRUE(endless.reads_contacts_after(13320u));  // the observables' (333 x 40) go on
   EXPECT_FALSE(endless.reads_contacts_after((1u << 30) | 1u));
 }

@@ -27,6 +27,9 @@ struct ForceSums {
   double* rolling;
   std::uint32_t first, end;
   bool every_row;  // [first, end) holds every row (one thread): nothing is stored
+  // Raised to the deepest overlap of the contacts summed (m): the run guard's look at a step
+  // whose overlaps are not stored (RunGuard::inspect).
+  double* deepest_overlap;
   bool has(std::uint32_t row) const { return row >= first && row < end; }
 };
 
@@ -170,7 +173,9 @@ inline void ContactBatch::store(ContactList& contacts, bool has_history) const {
 
 template <bool kEveryRow>
 void ContactBatch::accumulate_lanes(const ForceSums& sums, ContactList& contacts, bool has_history, bool pair) const {
+  double deepest = *sums.deepest_overlap;
   for (int k = 0; k < count; ++k) {
+    deepest = std::max(deepest, overlap[k]);
     // As the gather: F_n + F_t formed first, then added (or, to j, taken away).
     const Vec3 force(fnx[k] + ftx[k], fny[k] + fty[k], fnz[k] + ftz[k]);
     const Vec3 moment(mx[k], my[k], mz[k]);
@@ -189,6 +194,7 @@ void ContactBatch::accumulate_lanes(const ForceSums& sums, ContactList& contacts
     if (!(i_here && j_here)) store_lane(contacts, k);
     if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
   }
+  *sums.deepest_overlap = deepest;
 }
 
 inline void ContactBatch::accumulate(ForceSums sums, ContactList& contacts, bool has_history, bool pair) const {

@@ -2,6 +2,7 @@
 // The contact kernels' templates (contact_kernels.hpp says what they do), included only by the
 // two files that instantiate them: contact_kernels_stored.cpp (results stored in the lists) and
 // contact_kernels_summed.cpp (results added into the force sums).
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,7 @@ inline void add_to_sums(const ForceSums& sums, ContactList& contacts, std::size_
   const Vec3 force = f.normal_force + f.tangential_force;
   const Vec3 moment = normal.cross(f.tangential_force);
   const bool i_here = sums.has(i), j_here = !j || sums.has(*j);
+  *sums.deepest_overlap = std::max(*sums.deepest_overlap, overlap);
   if (i_here) {
     sums.force[i] += force;
     sums.moment[i] += moment;

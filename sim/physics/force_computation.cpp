@@ -152,10 +152,18 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
     p.torque[i].setZero();  // the sum of n x F_t until the radius multiplies it below
     p.rolling_resistance[i] = 0.0;
   }
+  double deepest = 0.0;
   const ForceSums sums{p.force.data(), p.torque.data(), p.rolling_resistance.data(),
-                       std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1};
+                       std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
   summed_.pair(particle_particle_, p, pairs, time_step, rows, &sums);
   summed_.wall(particle_wall_, p, wall_contacts, walls, time_step, rows, &sums);
+  if (rank == 0) summed_step_ = true;
+  // Once per thread and step, so the compare-exchange is no cost; the team's end orders it
+  // before anyone reads the result.
+  std::atomic<double>& shared = deepest_summed_overlap_.value;
+  double seen = shared.load(std::memory_order_relaxed);
+  while (deepest > seen && !shared.compare_exchange_weak(seen, deepest, std::memory_order_relaxed)) {
+  }
   for (std::int64_t start = summed.begin; start < summed.end; start += kKickRows) {
     const RowShare block{start, std::min(start + kKickRows, summed.end)};
     for (std::int64_t i = block.begin; i < block.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];

@@ -7,6 +7,7 @@
 // order, so the same bits come out without the store and the gather, for every row whose whole
 // sum its thread forms: all rows on one thread, all but the first few of each block in a team
 // (those that a lower block's pairs reach are still gathered; sum_in_team).
+#include <atomic>
 #include <vector>
 
 #include "sim/physics/contact/contact_parameters.hpp"
@@ -36,8 +37,8 @@ class ForceComputation {
   // Without `keep_contact_results`, a step may leave each contact's forces, overlap and rolling
   // resistance in the lists as they were (they are then stale; the d_t is always kept): it adds
   // the contacts straight into the particles' sums, and stores only those a team's gather still
-  // needs. Keep them for a step whose contacts someone reads (output, observables, the guard:
-  // sim/run_cadence.hpp). The particles' forces are the same to the bit either way, and so is
+  // needs. Keep them for a step whose contacts someone reads (output, observables:
+  // sim/run_cadence.hpp); the guard reads the deepest overlap noted instead. The particles' forces are the same to the bit either way, and so is
   // everything the next steps compute.
   void compute(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
                const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr,
@@ -50,11 +51,24 @@ class ForceComputation {
   void compute_in_team(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
                        const std::vector<Wall>& walls, double time_step, const Kick* then_kick,
                        bool keep_contact_results = true);
-  // Re-splits the work from the last step's timings; by one thread, between steps.
-  void rebalance(int team) {
+  // By one thread, before a step: re-splits the work from the last step's timings, and forgets
+  // the last step's deepest overlap.
+  void begin_step(int team) {
     kernel_balance_.update(team);
     particle_balance_.update(team);
+    forget_step();
   }
+  // As if no step had been computed yet (a state put back from a checkpoint has stored contacts).
+  void forget_step() {
+    summed_step_ = false;
+    deepest_summed_overlap_.value.store(0.0, std::memory_order_relaxed);
+  }
+  // Whether this step's contacts went straight into the force sums (sum_in_team): the lists then
+  // hold the forces and overlaps of an earlier step, and deepest_summed_overlap() stands in for
+  // their overlaps.
+  bool summed_step() const { return summed_step_; }
+  // The deepest overlap of this step's summed contacts, pairs and walls (m; 0 if none touches).
+  double deepest_summed_overlap() const { return deepest_summed_overlap_.value.load(std::memory_order_relaxed); }
   // The calling thread's share of the particle rows in the gather and kicks, by their work and
   // the thread's speed there; a step kicks, drifts and gathers the same rows on the same thread.
   RowShare particle_share(const ParticleArrays& particles, const ContactList& pairs,
@@ -85,6 +99,17 @@ class ForceComputation {
   contact_kernels::Kernels summed_;  // and adding them into the force sums (sum_in_team)
   bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
   TeamBalance kernel_balance_, particle_balance_;  // how the rows are split over the team in each phase
+  bool summed_step_ = false;  // written by rank 0 of the team
+  // Raised once by each thread of a summing team; a copy (of a Simulation) takes its value.
+  struct SharedMax {
+    std::atomic<double> value{0.0};
+    SharedMax() = default;
+    SharedMax(const SharedMax& o) : value(o.value.load()) {}
+    SharedMax& operator=(const SharedMax& o) {
+      value.store(o.value.load());
+      return *this;
+    }
+  } deepest_summed_overlap_;
 };
 
 }  // namespace sandpile

@@ -62,6 +62,68 @@ TEST(RunGuard, DeepOverlapIsCaughtNamingTheContact) {
   EXPECT_NE(report->find("[guard] max_overlap"), std::string::npos) << *report;
 }
 
+// A step that sums its contacts as it goes stores no overlaps: the guard reads the deepest one the
+// kernels noted, and asks for the next step's contacts to name the one beyond the bound.
+TEST(RunGuard, AfterASummedStepADeepOverlapIsNamedFromTheNextStep) {
+  const Scene scene = falling_scene();
+  Simulation sim(scene, {sphere(Vec3(0, 0, 0.1)), sphere(Vec3(0.012, 0, 0.1)), sphere(Vec3(0.05, 0, 0.004))}, 1e-6);
+  const RunGuard guard(scene, 1.0);
+  sim.advance(false);
+  ASSERT_FALSE(sim.contact_results_current());
+  EXPECT_NEAR(sim.deepest_summed_overlap(), 0.2 * kRadius, 1e-7);  // sphere 2 in the floor
+  EXPECT_FALSE(guard.inspect(sim));
+  EXPECT_FALSE(guard.wants_contacts());  // 0.2 R is within the bound 0.3
+  sim.mutable_particles().position[row_of(sim, 1)].x() = 0.006;  // 0.8 R into sphere 0
+  sim.request_rebuild();
+  sim.advance(false);
+  EXPECT_FALSE(guard.inspect(sim));  // nothing to name yet
+  ASSERT_TRUE(guard.wants_contacts());
+  sim.advance(true);
+  ASSERT_TRUE(sim.contact_results_current());
+  const auto report = guard.inspect(sim);
+  ASSERT_TRUE(report);
+  EXPECT_NE(report->find("step 3"), std::string::npos) << *report;
+  EXPECT_NE(report->find("the contact of particle id 0 with particle id 1 overlaps by"), std::string::npos) << *report;
+  EXPECT_FALSE(guard.wants_contacts());
+}
+
+TEST(RunGuard, SpheresOfOneSizeStopAtTheSummedStepEvenIfTheContactEasesBeforeTheNext) {
+  const Scene scene = falling_scene();
+  Simulation sim(scene, {sphere(Vec3(0, 0, 0.1)), sphere(Vec3(0.006, 0, 0.1))}, 1e-6);  // 0.8 R deep
+  const RunGuard guard(scene, 1.0);
+  sim.advance(false);
+  EXPECT_FALSE(guard.inspect(sim));
+  ASSERT_TRUE(guard.wants_contacts());
+  sim.mutable_particles().position[row_of(sim, 1)].x() = 0.0099;  // eased to 0.02 R by hand
+  sim.advance(true);
+  const auto report = guard.inspect(sim);
+  ASSERT_TRUE(report);
+  EXPECT_NE(report->find("at step 1 "), std::string::npos) << *report;
+  // 0.8 R = 4 mm, less the little the two spheres moved apart in the step.
+  EXPECT_TRUE(report->find("a contact overlapped by 0.004 m") != std::string::npos ||
+              report->find("a contact overlapped by 0.00399") != std::string::npos)
+      << *report;
+  EXPECT_NE(report->find("none was that deep any more"), std::string::npos) << *report;
+}
+
+TEST(RunGuard, ALargeSpheresDeepButAllowedOverlapPassesTheCloserLook) {
+  // Spheres of radius R and 4R: 0.8 R into each other is 0.8 of the smaller radius (stopped), but
+  // two large spheres 0.8 R deep are 0.2 of theirs: above the small spheres' bound, which is all
+  // the summed step can compare with, and within their own, which the closer look finds.
+  const Scene scene = falling_scene();
+  const ParticleSpec big_a = sphere(Vec3(0, 0, 0.2), 4 * kDiameter);
+  const ParticleSpec big_b = sphere(Vec3(0.04 - 0.004, 0, 0.2), 4 * kDiameter);
+  Simulation sim(scene, {big_a, big_b, sphere(Vec3(0.2, 0, 0.1))}, 1e-6);
+  const RunGuard guard(scene, 1.0);
+  sim.advance(false);
+  EXPECT_FALSE(guard.inspect(sim));
+  ASSERT_TRUE(guard.wants_contacts());
+  sim.advance(true);
+  const auto report = guard.inspect(sim);
+  EXPECT_FALSE(report) << *report;
+  EXPECT_FALSE(guard.wants_contacts());
+}
+
 TEST(RunGuard, SpeedBeyondTheBoundStopsTheRunAndKeepsTheGoodFrames) {
   // A sphere falling from 5 cm passes 0.3 m/s at t = 0.3 / g = 0.031 s; the run must stop there,
   // with an error, and run.h5 must hold only frames from before.
