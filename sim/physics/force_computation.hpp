@@ -38,8 +38,8 @@ class ForceComputation {
   // resistance in the lists as they were (they are then stale; the d_t is always kept): it adds
   // the contacts straight into the particles' sums, and stores only those a team's gather still
   // needs. Keep them for a step whose contacts someone reads (output, observables:
-  // sim/run_cadence.hpp); the guard reads the deepest overlap noted instead. The particles' forces are the same to the bit either way, and so is
-  // everything the next steps compute.
+  // sim/run_cadence.hpp); the guard reads the deepest overlap noted instead. The particles'
+  // forces are the same to the bit either way, and so is everything the next steps compute.
   void compute(ParticleArrays& particles, ContactList& pairs, ContactList& wall_contacts,
                const std::vector<Wall>& walls, double time_step, const Kick* then_kick = nullptr,
                bool keep_contact_results = true);
