@@ -156,8 +156,9 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
                                   options.progress_every_seconds;
     // The rest test reads no contacts, but a test that ends the run is followed by the final
     // frame: that step keeps them. time() + dt is the sum the step will form.
-    const bool rest_may_end = (sim.step() + 1) % rest_every == 0 && rest.could_end_at(sim.time() + dt);
-    sim.advance(progress_due || rest_may_end || guard.wants_contacts() || cadence.reads_contacts_after(sim.step() + 1));
+    const std::uint64_t next = sim.step() + 1;
+    const bool rest_may_end = next % rest_every == 0 && rest.could_end_at(sim.time() + dt);
+    sim.advance(progress_due || rest_may_end || guard.wants_contacts() || cadence.reads_contacts_after(next));
     loop.particle_steps += sim.particles().size();
     const std::uint64_t s = sim.step();
     // No bad state reaches run.h5; a step the guard asked to keep is looked at closely.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -11,12 +12,13 @@
 namespace sandpile {
 namespace {
 
-std::string header(const Simulation& sim) {
+std::string header(std::uint64_t step, double time) {
   std::ostringstream s;
   s.precision(9);
-  s << "run guard stopped the run at step " << sim.step() << " (t = " << sim.time() << " s): ";
+  s << "run guard stopped the run at step " << step << " (t = " << time << " s): ";
   return s.str();
 }
+std::string header(const Simulation& sim) { return header(sim.step(), sim.time()); }
 
 // The first particle whose state is not finite or whose speed (translation, or spin at its
 // surface) is above the bound. The comparisons are written so that NaN fails them.
@@ -118,11 +120,9 @@ std::optional<std::string> RunGuard::inspect(const Simulation& sim) const {
   }
   if (suspect && suspect->one_size) {
     std::ostringstream s;
-    s.precision(9);
-    s << "run guard stopped the run at step " << suspect->step << " (t = " << suspect->time << " s): ";
     s.precision(6);
-    s << "a contact overlapped by " << suspect->overlap << " m = " << suspect->overlap / suspect->radius
-      << " of the spheres' radius (bound: " << max_overlap_fraction_ << ", [guard] max_overlap); by the next step, "
+    s << header(suspect->step, suspect->time) << "a contact overlapped by " << suspect->overlap << " m = "
+      << suspect->overlap / suspect->radius << " of the spheres' radius (bound: " << max_overlap_fraction_ << ", [guard] max_overlap); by the next step, "
       << "whose contacts the guard kept to name it, none was that deep any more";
     return s.str();
   }

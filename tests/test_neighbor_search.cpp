@@ -121,9 +121,6 @@ TEST(PairSearch, RowsRunAlongTheLongestAxisSoBlocksOfRowsCutItsShortestSection) 
   }
 }
 
-// The wall search against every (sphere, active wall) pair through closest_point: planes, a
-// flat plate, a tilted one and one standing on edge, spheres beside their edges and corners, a
-// removed wall, and spheres placed a hair inside and outside the reach along a plate's normal.
 // reached_before[r] (ContactList::index_by_other): the end of the rows that pairs of rows before
 // r reach, which a team member whose block starts at r must gather rather than sum. Checked
 // against the pairs themselves at every r of a dense box.
@@ -148,6 +145,9 @@ TEST(PairSearch, ReachedBeforeIsTheEndOfTheRowsThatEarlierRowsPairWith) {
   }
 }
 
+// The wall search against every (sphere, active wall) pair through closest_point: planes, a
+// flat plate, a tilted one and one standing on edge, spheres beside their edges and corners, a
+// removed wall, and spheres placed a hair inside and outside the reach along a plate's normal.
 TEST(WallSearch, FindsEverySphereWithinReachOfEveryActiveWall) {
   std::vector<Wall> walls{Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ()),
                           Wall::plane("side", Vec3(0.2, 0.0, 0.0), -Vec3::UnitX()),

@@ -4,7 +4,7 @@
 //
 // Why not OpenMP's team: libgomp's barrier ends with a futex wake by the last thread to arrive,
 // whether anyone sleeps or not, and a parallel region starts and ends with one more each. On this
-// project's machine a system call costs about 1.2 µs (a virtual machine traps each one), so a
+// project's machine a system call costs about 1 µs (a virtual machine traps each one), so a
 // step on two threads paid some 5 µs for its region and its two barriers: a fifth of a step of
 // the few hundred spheres left after the discharge (docs/PERFORMANCE.md, "What a thread team
 // costs"). Here the members spin on a shared counter instead, and only a member that has waited
