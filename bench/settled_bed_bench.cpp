@@ -7,6 +7,8 @@
 // --copies K times K copies of the bed at once instead, one per thread and each on that thread
 // alone, and counts the particle-steps of all: work that shares nothing, so what K cores give
 // at best, the ceiling that --threads K (one bed shared by K threads) is measured against.
+// --rebuild-every K rebuilds the neighbour lists before every K-th step (a settled bed never
+// needs one): against a run without, what a rebuild costs on this bed.
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
@@ -75,7 +77,7 @@ std::vector<ParticleSpec> load_bed(const std::string& path) {
 int main(int argc, char** argv) {
   CLI::App app{"settled-bed benchmark: particle-steps/s of a static bed with lasting contacts"};
   std::string scene_path = "data/scenes/zhou2001_base.toml";
-  int steps = 20000, repeats = 3, threads = 1, copies = 1;
+  int steps = 20000, repeats = 3, threads = 1, copies = 1, rebuild_every = 0;
   double settle = 1.0;
   app.add_option("--scene", scene_path)->capture_default_str();
   app.add_option("--settle", settle, "simulated seconds of settling before timing")->capture_default_str();
@@ -85,6 +87,9 @@ int main(int argc, char** argv) {
   app.add_option("--copies", copies, "time this many copies of the bed at once, one thread each (with --threads 1)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
+  app.add_option("--rebuild-every", rebuild_every, "rebuild the neighbour lists before every K-th step (0: never)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   bool whole_team = false;
   app.add_flag("--whole-team", whole_team,
                "every timed step on all --threads, without the trials of one thread: times the team itself");
@@ -134,7 +139,10 @@ int main(int argc, char** argv) {
       const std::uint64_t rebuilds_before = sim.rebuilds(), one_thread_before = sim.steps_on_one_thread();
       const auto start = std::chrono::steady_clock::now();
       if (copies == 1) {  // outside any region, so its own team (--threads) can form
-        for (int k = 0; k < steps; ++k) sims.front().advance(cadence.reads_contacts_after(sim.step() + 1));
+        for (int k = 0; k < steps; ++k) {
+          if (rebuild_every > 0 && k % rebuild_every == 0) sims.front().request_rebuild();
+          sims.front().advance(cadence.reads_contacts_after(sim.step() + 1));
+        }
       } else {
         // Each copy on one thread of this team; inside, omp_get_max_threads() is 1 (set above),
         // so a copy wakes no team of its own. A smaller team (OMP_THREAD_LIMIT) would run copies
@@ -146,7 +154,10 @@ int main(int argc, char** argv) {
           team = omp_get_num_threads();
           for (int c = omp_get_thread_num(); c < copies; c += omp_get_num_threads()) {
             Simulation& copy = sims[std::size_t(c)];
-            for (int k = 0; k < steps; ++k) copy.advance(cadence.reads_contacts_after(copy.step() + 1));
+            for (int k = 0; k < steps; ++k) {
+              if (rebuild_every > 0 && k % rebuild_every == 0) copy.request_rebuild();
+              copy.advance(cadence.reads_contacts_after(copy.step() + 1));
+            }
           }
         }
         if (team < copies) {
