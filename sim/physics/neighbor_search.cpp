@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include <omp.h>
 
@@ -74,9 +75,14 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
   std::vector<std::vector<std::uint32_t>> firsts(threads), seconds(threads);
   in_team(threads, [&] {
     const std::int64_t team = team_size(), rank = team_rank();
+    // Filled in this thread's own vectors, moved to the shared ones at the end: the shared
+    // vectors' ends lie in one cache line, which every append would pass between the cores.
+    std::vector<std::uint32_t> own_firsts, own_seconds;
     for (std::int64_t row = n * rank / team; row < n * (rank + 1) / team; ++row) {
-      find(std::uint32_t(row), firsts[rank], seconds[rank]);
+      find(std::uint32_t(row), own_firsts, own_seconds);
     }
+    firsts[rank] = std::move(own_firsts);
+    seconds[rank] = std::move(own_seconds);
   });
   // Joined in block order, each thread copying its own block, so the list's rows start in the
   // cache of the core that found them (and will evaluate them).
