@@ -109,19 +109,33 @@ void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cell
   // row's candidates come out sorted.
   constexpr std::array<std::array<std::int64_t, 2>, 5> kRunsAbove{{{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}}};
   const int r = grid.run_axis, m = grid.middle_axis, s = grid.slow_axis;
+  const Vec3* position = particles.position.data();
+  const double* radius = particles.radius.data();
   collect_in_row_order(particles.size(), pairs, [&](std::uint32_t i, std::vector<std::uint32_t>& firsts,
                                                     std::vector<std::uint32_t>& seconds) {
-    const auto c = grid.coordinates(particles.position[i]);
+    const Vec3 centre = position[i];
+    const double own_reach = radius[i] + skin;
+    const auto c = grid.coordinates(centre);
     auto low = c, high = c;
     low[r] = std::max<std::int64_t>(c[r] - 1, 0), high[r] = std::min(c[r] + 1, grid.dims[r] - 1);
     for (const auto& [dm, ds] : kRunsAbove) {
       low[m] = high[m] = c[m] + dm, low[s] = high[s] = c[s] + ds;
       if (low[m] < 0 || low[m] >= grid.dims[m] || low[s] >= grid.dims[s]) continue;
+      const std::uint32_t run_begin = std::max(cells.cell_start[grid.index(low)], i + 1);
       const std::uint32_t run_end = cells.cell_start[grid.index(high) + 1];
-      for (std::uint32_t j = std::max(cells.cell_start[grid.index(low)], i + 1); j < run_end; ++j) {
-        const double reach = particles.radius[i] + particles.radius[j] + skin;
-        if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach) seconds.push_back(j);
+      if (run_begin >= run_end) continue;
+      // Every row of the run is written, and only the near ones are counted: no branch on the
+      // test, which a few in seven pass at random.
+      const std::size_t filled = seconds.size();
+      seconds.resize(filled + (run_end - run_begin));
+      std::uint32_t* out = seconds.data() + filled;
+      std::size_t near = 0;
+      for (std::uint32_t j = run_begin; j < run_end; ++j) {
+        const double reach = own_reach + radius[j];
+        out[near] = j;
+        near += (position[j] - centre).squaredNorm() < reach * reach ? 1 : 0;
       }
+      seconds.resize(filled + near);
     }
     firsts.resize(seconds.size(), i);
   });
@@ -148,16 +162,23 @@ void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wal
     const Vec3& centre = particles.position[p];
     const double reach = particles.radius[p] + skin;
     for (const std::uint32_t w : active) {
+      const Wall& wall = walls[w];
+      const double to_plane = (centre - wall.point).dot(wall.normal);
+      // A plane's closest point is the foot of this distance: no call needed.
+      if (wall.shape == WallShape::plane) {
+        if (to_plane < reach) {
+          firsts.push_back(p);
+          seconds.push_back(w);
+        }
+        continue;
+      }
       // A plate is no nearer than its plane: one dot product settles the many spheres far from
       // it, without the closest point's square root. The margin keeps every sphere the full
       // search would take (one a rounding away from the reach could never touch before the
       // next rebuild anyway).
-      if (walls[w].shape == WallShape::rectangle &&
-          std::abs((centre - walls[w].point).dot(walls[w].normal)) > reach * (1.0 + 1e-9)) {
-        continue;
-      }
+      if (std::abs(to_plane) > reach * (1.0 + 1e-9)) continue;
       // Edge cover is ignored here: it can change before the next rebuild.
-      const auto touch = closest_point(walls[w], centre, false);
+      const auto touch = closest_point(wall, centre, false);
       if (touch && touch->distance < reach) {
         firsts.push_back(p);
         seconds.push_back(w);
