@@ -28,10 +28,12 @@ Scene base_scene() {
 
 // The 2000-sphere reference container (large enough for every loop to run in parallel); by
 // 0.23 s the lower part of the fill has landed on the plate and is colliding.
+// `whole_team`: every step on all the threads, none left to the team-size trials on one.
 std::vector<double> state_after(int threads, int steps, Keep keep = Keep::every_step,
-                                const Scene& scene = base_scene()) {
+                                const Scene& scene = base_scene(), bool whole_team = false) {
   omp_set_num_threads(threads);
   Simulation sim(scene, initial_particles(scene), 4e-5);
+  if (whole_team) sim.run_whole_team_always();
   for (int k = 0; k < steps; ++k) sim.advance(keeps(keep, k));
   // Ordered by id: rows are an implementation detail.
   std::vector<double> out(6 * sim.initial_count(), 0.0);
@@ -68,6 +70,19 @@ TEST(Determinism, SummingContactsAsTheyGoIsBitIdenticalToTheGather) {
   EXPECT_TRUE(bit_identical(gathered, state_after(1, 3000, Keep::none)));
   EXPECT_TRUE(bit_identical(gathered, state_after(1, 3000, Keep::every_seventh)));
   EXPECT_TRUE(bit_identical(gathered, state_after(2, 3000, Keep::none)));
+}
+
+// Every step on the whole team: two threads and more, where each block's first rows are summed
+// partly by the block below (blocks of 500-1000 rows), and a team so large that its blocks
+// (about 80 rows) are shorter than the rows a pair reaches ahead, so a block's first rows are
+// reached from two blocks below and are gathered whole instead. Every seventh step keeps its
+// results, so the lists hold results the summed steps must not add again.
+TEST(Determinism, SummingContactsAsTheyGoOnWholeTeamsIsBitIdenticalToTheGather) {
+  const auto gathered = state_after(1, 3000, Keep::every_step);
+  for (int threads : {2, 3, 4, 24}) {
+    EXPECT_TRUE(bit_identical(gathered, state_after(threads, 3000, Keep::every_seventh, base_scene(), true)))
+        << threads << " threads";
+  }
 }
 
 // The same for the linear tangential spring (contacts one at a time, not batched) and for

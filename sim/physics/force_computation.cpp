@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 #include "sim/physics/contact_batch.hpp"
 #include "sim/physics/integrator.hpp"
 #include "sim/physics/parallel.hpp"
@@ -9,23 +11,24 @@
 
 namespace sandpile {
 namespace {
-// Sums particle i's contact forces and moments (its own slots, in a fixed order) with gravity.
-// The order is that of the contacts in the list (the ones where i is `other` lie in earlier
-// rows, so they come first), then the walls: the order in which the one-thread path adds them
-// as it goes (ContactBatch::accumulate), so both paths give the same sums to the bit.
-inline void gather_one(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts,
-                       const Vec3& gravity, std::int64_t i) {
-  Vec3 force = p.mass[i] * gravity;
-  Vec3 moment = Vec3::Zero();  // sum of n x F_t; times R_i it is the torque
-  double rolling = 0.0;
+// Adds particle i's stored contact forces and moments, from contact `from` of the pair list on,
+// to the sums it is given, and writes them: its own slots, in a fixed order. The order is that
+// of the contacts in the list (the ones where i is `other` lie in earlier rows, so they come
+// first), then the walls: the order in which the one-thread path adds them as it goes
+// (ContactBatch::accumulate), so both paths give the same sums to the bit. Given the sums of the
+// contacts before `from`, it finishes them in that order.
+inline void gather_from(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts, std::int64_t i,
+                        std::uint32_t from, Vec3 force, Vec3 moment, double rolling) {
+  // moment: the sum of n x F_t; times R_i it is the torque.
   // As body j of a pair: the force is opposite, and the torque R_j n x F_t has the same sign.
   for (std::uint32_t e = pairs.by_other[i]; e < pairs.by_other[i + 1]; ++e) {
     const std::uint32_t c = pairs.by_other_entries[e];
+    if (c < from) continue;
     force -= pairs.normal_force[c] + pairs.tangential_force[c];
     moment += pairs.tangential_moment[c];
     rolling += pairs.rolling_resistance[c];
   }
-  for (std::uint32_t c = pairs.by_particle[i]; c < pairs.by_particle[i + 1]; ++c) {
+  for (std::uint32_t c = std::max(pairs.by_particle[i], from); c < pairs.by_particle[i + 1]; ++c) {
     force += pairs.normal_force[c] + pairs.tangential_force[c];
     moment += pairs.tangential_moment[c];
     rolling += pairs.rolling_resistance[c];
@@ -38,6 +41,12 @@ inline void gather_one(ParticleArrays& p, const ContactList& pairs, const Contac
   p.force[i] = force;
   p.torque[i] = p.radius[i] * moment;
   p.rolling_resistance[i] = rolling;
+}
+
+// Particle i's whole sum: gravity, then every stored contact.
+inline void gather_one(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts,
+                       const Vec3& gravity, std::int64_t i) {
+  gather_from(p, pairs, wall_contacts, i, 0, p.mass[i] * gravity, Vec3::Zero(), 0.0);
 }
 
 }  // namespace
@@ -66,20 +75,28 @@ RowShare ForceComputation::particle_share(const ParticleArrays& p, const Contact
   }, &particle_balance_);
 }
 
-RowShare ForceComputation::kernel_share(const ParticleArrays& p, const ContactList& pairs,
-                                        const ContactList& wall_contacts) const {
+std::int64_t ForceComputation::kernel_share_start(int t, int team, const ParticleArrays& p, const ContactList& pairs,
+                                                 const ContactList& wall_contacts) const {
   // A particle row's work in the contact kernels, in units of a distant candidate's test: its own
   // pair candidates (1 each, and 5 more each touching one) and its wall candidates (3 each: the
   // closest-point search and the law).
   const std::int64_t n = std::int64_t(p.size());
   const bool rows_known = pairs.indexed_by_particle(p.size()) && wall_contacts.indexed_by_particle(p.size());
   const bool counted = pairs.touching_before.size() == pairs.size() + 1;
-  return share_by_work(n, [&](std::int64_t i) {
+  return share_start(t, team, n, [&](std::int64_t i) {
     if (!rows_known) return i;
     const std::int64_t own = pairs.by_particle[i];
     return own + (counted ? 5 * std::int64_t(pairs.touching_before[own]) : 0) +
            3 * std::int64_t(wall_contacts.by_particle[i]);
   }, &kernel_balance_);
+}
+
+RowShare ForceComputation::kernel_share(const ParticleArrays& p, const ContactList& pairs,
+                                        const ContactList& wall_contacts) const {
+  const int team = sandpile::team_size(), rank = sandpile::team_rank();
+  if (team == 1) return {0, std::int64_t(p.size())};
+  return {kernel_share_start(rank, team, p, pairs, wall_contacts),
+          kernel_share_start(rank + 1, team, p, pairs, wall_contacts)};
 }
 
 int ForceComputation::team_size(const ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts) {
@@ -137,16 +154,29 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
                                    const std::vector<Wall>& walls, double time_step, const Kick* then_kick) {
   // Each thread evaluates the contacts of its block of rows and adds each straight into both
   // bodies' sums as it goes: no store of its forces and no gather reading them back. That gives
-  // the gather's sums only where the thread forms a row's whole sum in the gather's order, so
-  // only for the rows no lower block's contact reaches (a pair's j is always above its i): the
-  // first few rows of a block, those below reached_before, are still gathered, after the
-  // barrier, from the stored contacts of every pair that touches them. One thread has no such
-  // rows. The sums start as the gather's do: gravity, zero moment, zero rolling resistance.
+  // the gather's sums only where the sum's contacts come in the gather's order, lowest contact
+  // first (a pair's j is always above its i). So the first few rows of block t, the ones below
+  // reached_before[b_t] that lower blocks' pairs reach, are summed in two parts: thread t - 1
+  // adds its own pairs into them, which come first in their order, and after the barrier thread
+  // t adds the rest from the stored contacts. That holds where no block below t - 1 reaches
+  // block t and block t - 1 reaches no further than block t (always so for two threads);
+  // elsewhere thread t gathers those rows whole, from every pair that touches them. One thread
+  // has no such rows. The sums start as the gather's do: gravity, zero moment, zero rolling
+  // resistance.
   const double started = omp_get_wtime();
-  const RowShare rows = kernel_share(p, pairs, wall_contacts);
   const int rank = sandpile::team_rank(), team = sandpile::team_size();
-  const std::int64_t reached = team == 1 ? 0 : std::int64_t(pairs.reached_before[rows.begin]);
-  const RowShare summed{std::clamp(reached, rows.begin, rows.end), rows.end};
+  const auto block_start = [&](int t) { return kernel_share_start(t, team, p, pairs, wall_contacts); };
+  const RowShare rows = team == 1 ? RowShare{0, std::int64_t(p.size())} : RowShare{block_start(rank), block_start(rank + 1)};
+  const auto reached_from = [&](std::int64_t row) { return std::int64_t(pairs.reached_before[row]); };
+  // Whether thread t adds its pairs into the reached rows of block t + 1 (b_t, b_t+1 the starts of blocks t, t + 1).
+  const auto sums_ahead = [&](int t, std::int64_t b_t, std::int64_t b_next) {
+    return t + 1 < team && reached_from(b_t) <= b_next && reached_from(b_next) <= block_start(t + 2);
+  };
+  const bool mine_summed_behind = rank > 0 && sums_ahead(rank - 1, block_start(rank - 1), rows.begin);
+  const bool ahead = team > 1 && sums_ahead(rank, rows.begin, rows.end);
+  const std::int64_t reached = rank == 0 ? rows.begin : std::clamp(reached_from(rows.begin), rows.begin, rows.end);
+  const RowShare own{reached, rows.end};  // the rows of the block that it sums whole
+  const RowShare summed{own.begin, ahead ? std::max(rows.end, reached_from(rows.end)) : rows.end};
   for (std::int64_t i = summed.begin; i < summed.end; ++i) {
     p.force[i] = p.mass[i] * gravity_;
     p.torque[i].setZero();  // the sum of n x F_t until the radius multiplies it below
@@ -164,8 +194,8 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   double seen = shared.load(std::memory_order_relaxed);
   while (deepest > seen && !shared.compare_exchange_weak(seen, deepest, std::memory_order_relaxed)) {
   }
-  for (std::int64_t start = summed.begin; start < summed.end; start += kKickRows) {
-    const RowShare block{start, std::min(start + kKickRows, summed.end)};
+  for (std::int64_t start = own.begin; start < own.end; start += kKickRows) {
+    const RowShare block{start, std::min(start + kKickRows, own.end)};
     for (std::int64_t i = block.begin; i < block.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];
     if (then_kick) kick_rows(p, block, *then_kick->scales, then_kick->rolling_friction);
   }
@@ -173,9 +203,17 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   kernel_balance_.report(rank, team, omp_get_wtime() - started);
   if (team == 1) return;
   team_barrier();
-  // The reached rows: every contact that touches one was stored by the thread that has it.
-  const RowShare gathered{rows.begin, summed.begin};
-  for (std::int64_t i = gathered.begin; i < gathered.end; ++i) gather_one(p, pairs, wall_contacts, gravity_, i);
+  // The reached rows: the stored contacts of this block (of every block, unless the block below
+  // summed its own into them) finish their sums.
+  const RowShare gathered{rows.begin, own.begin};
+  const std::uint32_t from = pairs.by_particle[rows.begin];
+  for (std::int64_t i = gathered.begin; i < gathered.end; ++i) {
+    if (mine_summed_behind) {
+      gather_from(p, pairs, wall_contacts, i, from, p.force[i], p.torque[i], p.rolling_resistance[i]);
+    } else {
+      gather_one(p, pairs, wall_contacts, gravity_, i);
+    }
+  }
   if (then_kick) kick_rows(p, gathered, *then_kick->scales, then_kick->rolling_friction);
 }
 

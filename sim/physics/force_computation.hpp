@@ -6,7 +6,8 @@
 // reads, each thread instead adds each contact to both bodies' sums as it goes, in the same
 // order, so the same bits come out without the store and the gather, for every row whose whole
 // sum its thread forms: all rows on one thread, all but the first few of each block in a team
-// (those that a lower block's pairs reach are still gathered; sum_in_team).
+// (those that a lower block's pairs reach: the block below adds its pairs into them, and their
+// own thread the rest after a barrier; sum_in_team).
 #include <atomic>
 #include <vector>
 
@@ -80,6 +81,9 @@ class ForceComputation {
   // Its share of the rows whose contacts it evaluates, balanced for the contact kernels.
   RowShare kernel_share(const ParticleArrays& particles, const ContactList& pairs,
                         const ContactList& wall_contacts) const;
+  // Where block t of the rows kernel_share() splits over a team of `team` starts (t = 0 .. team).
+  std::int64_t kernel_share_start(int t, int team, const ParticleArrays& particles, const ContactList& pairs,
+                                  const ContactList& wall_contacts) const;
   // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
   static int team_size(const ParticleArrays& particles, const ContactList& pairs, const ContactList& wall_contacts);
 

@@ -74,31 +74,33 @@ inline void TeamBalance::update(int team) {
   busy_.fill(0.0);
 }
 
-// The calling thread's rows of [0, n), where work_before(k) (non-decreasing, k = 0 .. n) is the
-// work of rows [0, k), split by `balance` (even parts when null). Outside a parallel region the
-// share is all of [0, n).
+// Where part t of [0, n) starts in a team of `team` (t = 0 .. team; part `team` starts at n),
+// where work_before(k) (non-decreasing, k = 0 .. n) is the work of rows [0, k), split by
+// `balance` (even parts when null): the first row whose preceding work reaches the part's start.
+template <class WorkBefore>
+std::int64_t share_start(int t, int team, std::int64_t n, WorkBefore work_before, const TeamBalance* balance = nullptr) {
+  if (t <= 0) return 0;
+  if (t >= team) return n;
+  const double target = double(work_before(n)) * (balance ? balance->start(t, team) : double(t) / double(team));
+  std::int64_t lo = 0, hi = n;  // a binary search over [0, n]
+  while (lo < hi) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    if (double(work_before(mid)) < target) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+// The calling thread's rows of [0, n), split as share_start() says. Outside a parallel region
+// the share is all of [0, n).
 template <class WorkBefore>
 RowShare share_by_work(std::int64_t n, WorkBefore work_before, const TeamBalance* balance = nullptr) {
   const int team = team_size(), rank = team_rank();
   if (team == 1) return {0, n};
-  const double total = double(work_before(n));
-  // The first row whose preceding work reaches part t's start: a binary search over [0, n].
-  const auto boundary = [&](int t) {
-    if (t == 0) return std::int64_t(0);
-    if (t == team) return n;
-    const double target = total * (balance ? balance->start(t, team) : double(t) / double(team));
-    std::int64_t lo = 0, hi = n;
-    while (lo < hi) {
-      const std::int64_t mid = lo + (hi - lo) / 2;
-      if (double(work_before(mid)) < target) {
-        lo = mid + 1;
-      } else {
-        hi = mid;
-      }
-    }
-    return lo;
-  };
-  return {boundary(rank), boundary(rank + 1)};
+  return {share_start(rank, team, n, work_before, balance), share_start(rank + 1, team, n, work_before, balance)};
 }
 
 }  // namespace sandpile
