@@ -194,22 +194,15 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   double seen = shared.load(std::memory_order_relaxed);
   while (deepest > seen && !shared.compare_exchange_weak(seen, deepest, std::memory_order_relaxed)) {
   }
-  const auto finish_own_rows = [&] {
-    for (std::int64_t start = own.begin; start < own.end; start += kKickRows) {
-      const RowShare block{start, std::min(start + kKickRows, own.end)};
-      for (std::int64_t i = block.begin; i < block.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];
-      if (then_kick) kick_rows(p, block, *then_kick->scales, then_kick->rolling_friction);
-    }
-  };
-  // The first thread of a team has no reached rows to finish after the barrier: it kicks its
-  // own there, while the others finish theirs, instead of waiting for them at the team's end.
-  const bool kick_after_barrier = team > 1 && rank == 0;
-  if (!kick_after_barrier) finish_own_rows();
+  for (std::int64_t start = own.begin; start < own.end; start += kKickRows) {
+    const RowShare block{start, std::min(start + kKickRows, own.end)};
+    for (std::int64_t i = block.begin; i < block.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];
+    if (then_kick) kick_rows(p, block, *then_kick->scales, then_kick->rolling_friction);
+  }
   // The work before the barrier, as the stored path reports its kernels: what the split balances.
   kernel_balance_.report(rank, team, omp_get_wtime() - started);
   if (team == 1) return;
   team_barrier();
-  if (kick_after_barrier) finish_own_rows();
   // The reached rows: the stored contacts of this block (of every block, unless the block below
   // summed its own into them) finish their sums.
   const RowShare gathered{rows.begin, own.begin};
