@@ -52,7 +52,9 @@ struct PairBatch : ContactBatch {
   }
 
  private:
-  void kinematics(int n) {
+  // Out of line: inlined into pair_kernel, as GCC chose after an unrelated change to a header the
+  // kernel includes, the base run on one thread took 3-15% longer (four paired runs).
+  [[gnu::noinline]] void kinematics(int n) {
 #pragma omp simd
     for (int k = 0; k < n; ++k) {
       const double squared_distance = (dx[k] * dx[k] + dy[k] * dy[k]) + dz[k] * dz[k];
