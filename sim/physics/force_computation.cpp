@@ -166,7 +166,8 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const double started = omp_get_wtime();
   const int rank = sandpile::team_rank(), team = sandpile::team_size();
   const auto block_start = [&](int t) { return kernel_share_start(t, team, p, pairs, wall_contacts); };
-  const RowShare rows = team == 1 ? RowShare{0, std::int64_t(p.size())} : RowShare{block_start(rank), block_start(rank + 1)};
+  const RowShare rows =
+      team == 1 ? RowShare{0, std::int64_t(p.size())} : RowShare{block_start(rank), block_start(rank + 1)};
   const auto reached_from = [&](std::int64_t row) { return std::int64_t(pairs.reached_before[row]); };
   // Whether thread t adds its pairs into the reached rows of block t + 1 (b_t, b_t+1 the starts of blocks t, t + 1).
   const auto sums_ahead = [&](int t, std::int64_t b_t, std::int64_t b_next) {

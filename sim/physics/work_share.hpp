@@ -78,7 +78,8 @@ inline void TeamBalance::update(int team) {
 // where work_before(k) (non-decreasing, k = 0 .. n) is the work of rows [0, k), split by
 // `balance` (even parts when null): the first row whose preceding work reaches the part's start.
 template <class WorkBefore>
-std::int64_t share_start(int t, int team, std::int64_t n, WorkBefore work_before, const TeamBalance* balance = nullptr) {
+std::int64_t share_start(int t, int team, std::int64_t n, WorkBefore work_before,
+                         const TeamBalance* balance = nullptr) {
   if (t <= 0) return 0;
   if (t >= team) return n;
   const double target = double(work_before(n)) * (balance ? balance->start(t, team) : double(t) / double(team));
