@@ -169,15 +169,18 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const RowShare rows =
       team == 1 ? RowShare{0, std::int64_t(p.size())} : RowShare{block_start(rank), block_start(rank + 1)};
   const auto reached_from = [&](std::int64_t row) { return std::int64_t(pairs.reached_before[row]); };
-  // Whether thread t adds its pairs into the reached rows of block t + 1 (b_t, b_t+1 the starts of blocks t, t + 1).
-  const auto sums_ahead = [&](int t, std::int64_t b_t, std::int64_t b_next) {
-    return t + 1 < team && reached_from(b_t) <= b_next && reached_from(b_next) <= block_start(t + 2);
+  // Whether thread t adds its pairs into the reached rows of block t + 1. Threads t and t + 1
+  // both ask, from t alone, so they cannot disagree: a pair summed ahead is not stored.
+  const auto sums_ahead = [&](int t) {
+    if (t < 0 || t + 1 >= team) return false;
+    const std::int64_t next = block_start(t + 1);
+    return reached_from(block_start(t)) <= next && reached_from(next) <= block_start(t + 2);
   };
-  const bool mine_summed_behind = rank > 0 && sums_ahead(rank - 1, block_start(rank - 1), rows.begin);
-  const bool ahead = team > 1 && sums_ahead(rank, rows.begin, rows.end);
+  const bool started_below = sums_ahead(rank - 1);  // the block below began this block's reached rows' sums
+  const bool sums_into_next = sums_ahead(rank);
   const std::int64_t reached = rank == 0 ? rows.begin : std::clamp(reached_from(rows.begin), rows.begin, rows.end);
   const RowShare own{reached, rows.end};  // the rows of the block that it sums whole
-  const RowShare summed{own.begin, ahead ? std::max(rows.end, reached_from(rows.end)) : rows.end};
+  const RowShare summed{own.begin, sums_into_next ? std::max(rows.end, reached_from(rows.end)) : rows.end};
   for (std::int64_t i = summed.begin; i < summed.end; ++i) {
     p.force[i] = p.mass[i] * gravity_;
     p.torque[i].setZero();  // the sum of n x F_t until the radius multiplies it below
@@ -209,7 +212,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const RowShare gathered{rows.begin, own.begin};
   const std::uint32_t from = pairs.by_particle[rows.begin];
   for (std::int64_t i = gathered.begin; i < gathered.end; ++i) {
-    if (mine_summed_behind) {
+    if (started_below) {
       gather_from(p, pairs, wall_contacts, i, from, p.force[i], p.torque[i], p.rolling_resistance[i]);
     } else {
       gather_one(p, pairs, wall_contacts, gravity_, i);

@@ -53,7 +53,7 @@ struct PairBatch : ContactBatch {
 
  private:
   // Out of line: inlined into pair_kernel, as GCC chose after an unrelated change to a header the
-  // kernel includes, the base run on one thread took 3-15% longer (four paired runs).
+  // kernel includes, the base run on one thread took 3-16% longer (four paired runs).
   [[gnu::noinline]] void kinematics(int n) {
 #pragma omp simd
     for (int k = 0; k < n; ++k) {

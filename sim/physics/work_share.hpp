@@ -4,8 +4,8 @@
 // as fast as its slowest member: on the settled bed an even split of the pair list left one
 // thread idle a quarter of each step, both because the bottom of a bed touches more than its top
 // and because one core of a shared machine can run well behind the other for minutes
-// (docs/PERFORMANCE.md). Any split gives the same results to the bit: every row is computed
-// alone and written to its own slot.
+// (docs/PERFORMANCE.md). Any split gives the same results to the bit: each row's sums take its
+// contacts in one fixed order, whichever threads add them (force_computation.hpp).
 #include <algorithm>
 #include <array>
 #include <cstdint>
