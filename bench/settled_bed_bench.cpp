@@ -137,12 +137,16 @@ int main(int argc, char** argv) {
       }
       const Simulation& sim = sims.front();
       const std::uint64_t rebuilds_before = sim.rebuilds(), one_thread_before = sim.steps_on_one_thread();
+      // The timed steps of one bed (a rebuild asked for first, every --rebuild-every steps).
+      const auto run_steps = [&](Simulation& bed) {
+        for (int k = 0; k < steps; ++k) {
+          if (rebuild_every > 0 && k % rebuild_every == 0) bed.request_rebuild();
+          bed.advance(cadence.reads_contacts_after(bed.step() + 1));
+        }
+      };
       const auto start = std::chrono::steady_clock::now();
       if (copies == 1) {  // outside any region, so its own team (--threads) can form
-        for (int k = 0; k < steps; ++k) {
-          if (rebuild_every > 0 && k % rebuild_every == 0) sims.front().request_rebuild();
-          sims.front().advance(cadence.reads_contacts_after(sim.step() + 1));
-        }
+        run_steps(sims.front());
       } else {
         // Each copy on one thread of this team; inside, omp_get_max_threads() is 1 (set above),
         // so a copy wakes no team of its own. A smaller team (OMP_THREAD_LIMIT) would run copies
@@ -152,13 +156,7 @@ int main(int argc, char** argv) {
         {
 #pragma omp single
           team = omp_get_num_threads();
-          for (int c = omp_get_thread_num(); c < copies; c += omp_get_num_threads()) {
-            Simulation& copy = sims[std::size_t(c)];
-            for (int k = 0; k < steps; ++k) {
-              if (rebuild_every > 0 && k % rebuild_every == 0) copy.request_rebuild();
-              copy.advance(cadence.reads_contacts_after(copy.step() + 1));
-            }
-          }
+          for (int c = omp_get_thread_num(); c < copies; c += omp_get_num_threads()) run_steps(sims[std::size_t(c)]);
         }
         if (team < copies) {
           throw std::runtime_error("--copies " + std::to_string(copies) + ": OpenMP gave " + std::to_string(team) +

@@ -178,6 +178,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   };
   const bool started_below = sums_ahead(rank - 1);  // the block below began this block's reached rows' sums
   const bool sums_into_next = sums_ahead(rank);
+  // Rank 0 has no rows reached from below (and one thread may go without reached_before).
   const std::int64_t reached = rank == 0 ? rows.begin : std::clamp(reached_from(rows.begin), rows.begin, rows.end);
   const RowShare own{reached, rows.end};  // the rows of the block that it sums whole
   const RowShare summed{own.begin, sums_into_next ? std::max(rows.end, reached_from(rows.end)) : rows.end};
