@@ -7,6 +7,11 @@ add_executable(bench_scaling scaling_bench.cpp)
 target_link_libraries(bench_scaling PRIVATE sandpile_sim CLI11::CLI11)
 add_executable(bench_team_cost team_cost_bench.cpp)
 target_link_libraries(bench_team_cost PRIVATE sandpile_sim OpenMP::OpenMP_CXX CLI11::CLI11)
+add_executable(bench_contact_law contact_law_bench.cpp)
+target_link_libraries(bench_contact_law PRIVATE sandpile_sim OpenMP::OpenMP_CXX CLI11::CLI11)
+# The law is a header the bench compiles itself: with sandpile_sim's flags, or its square roots
+# stay scalar calls (errno) and the bench times another code than the kernels run.
+target_compile_options(bench_contact_law PRIVATE -fno-math-errno -fno-trapping-math)
 
 # A test of the bench itself, here where the bench is built (the sanitizer job leaves both out).
 # bench_settled_bed --copies: copies of one bed stepped at once on threads of their own must end

@@ -1,0 +1,177 @@
+// What the contact law's arithmetic costs on this core, with nothing else in the way: a batch of
+// 64 pair contacts (PairBatch, sim/physics/pair_batch.hpp) whose inputs stay in the L1 cache,
+// evaluated over and over: the kinematics and the law (Hertz, damping, Mindlin tangential with
+// history, rolling friction), as the pair kernel runs them, without the gathers of the spheres'
+// state or the scatter of the forces. Beside it, this core's own roofs for the operations the law
+// is made of, each timed on 16 independent chains of 8 lanes: a multiply and an add (the build
+// contracts none into an FMA: -ffp-contract=off) on vectors held in registers, a square root, a
+// division, and both together, in `#pragma omp simd` loops as the law is written. docs/PERFORMANCE.md ("Where the limit is") sets the law's time against the
+// settled bed's step. Each is the median of --repeats timings. Writes one "name: value" line
+// each (performance_study keeps them in data/performance/law_cost.txt). Not part of the test run.
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "sim/physics/pair_batch.hpp"
+
+namespace {
+
+using sandpile::PairBatch;
+using sandpile::Vec3;
+
+// Eight doubles: one 512-bit register where the build has AVX-512, two 256-bit ones elsewhere.
+typedef double Lanes __attribute__((vector_size(64)));
+constexpr int kChains = 16;
+
+double median_seconds(int repeats, const std::function<void()>& timed) {
+  std::vector<double> each;
+  for (int r = 0; r < repeats; ++r) {
+    const double start = omp_get_wtime();
+    timed();
+    each.push_back(omp_get_wtime() - start);
+  }
+  std::nth_element(each.begin(), each.begin() + each.size() / 2, each.end());
+  return each[each.size() / 2];
+}
+
+// kChains chains stepped `rounds` times. A local array indexed only by constants (the pack
+// expansion) is split into registers, and nothing else sees it until the end: no stores in the
+// loop. Without -ffast-math no round can be folded or skipped.
+template <class Step, std::size_t... I>
+void step_chains(long rounds, Step step, Lanes* out, std::index_sequence<I...>) {
+  Lanes x[sizeof...(I)] = {(Lanes{} + (1.5 + 0.01 * double(I)))...};
+  for (long r = 0; r < rounds; ++r) ((x[I] = step(x[I])), ...);
+  ((out[I] = x[I]), ...);
+}
+
+// Nanoseconds per lane of one operation, timed over kChains independent chains of it held in
+// registers (GCC's vector extensions).
+template <class Step>
+double ns_per_lane_in_registers(int repeats, long rounds, Step step) {
+  Lanes out[kChains];
+  const double seconds = median_seconds(repeats, [&] {
+    step_chains(rounds, step, out, std::make_index_sequence<kChains>());
+    asm volatile("" : : "r"(out) : "memory");
+  });
+  return seconds / (double(rounds) * kChains * 8) * 1e9;
+}
+
+// The same over an array in a `#pragma omp simd` loop, as the contact law is written: the form
+// in which GCC vectorises std::sqrt (a vector of Lanes has no square root of its own).
+template <class Step>
+double ns_per_lane_in_simd_loop(int repeats, long rounds, Step step) {
+  alignas(64) double chains[kChains * 8];
+  for (int i = 0; i < kChains * 8; ++i) chains[i] = 1.5 + 0.01 * i;
+  const double seconds = median_seconds(repeats, [&] {
+    for (long r = 0; r < rounds; ++r) {
+#pragma omp simd aligned(chains : 64)
+      for (int i = 0; i < kChains * 8; ++i) chains[i] = step(chains[i]);
+      asm volatile("" : : "r"(chains) : "memory");
+    }
+  });
+  return seconds / (double(rounds) * kChains * 8) * 1e9;
+}
+
+// A square root and a division on every lane together, over two arrays in one loop: the two
+// alone summed if they wait for one unit, the slower alone if they run side by side.
+double ns_per_lane_of_both(int repeats, long rounds) {
+  alignas(64) double roots[kChains * 8], quotients[kChains * 8];
+  for (int i = 0; i < kChains * 8; ++i) roots[i] = quotients[i] = 1.5 + 0.01 * i;
+  const double seconds = median_seconds(repeats, [&] {
+    for (long r = 0; r < rounds; ++r) {
+#pragma omp simd aligned(roots, quotients : 64)
+      for (int i = 0; i < kChains * 8; ++i) {
+        roots[i] = std::sqrt(roots[i]);
+        quotients[i] = 1.000001 / quotients[i];
+      }
+      asm volatile("" : : "r"(roots), "r"(quotients) : "memory");
+    }
+  });
+  return seconds / (double(rounds) * kChains * 8) * 1e9;
+}
+
+// A bed-like batch: spheres of the base scene (d = 10 mm, 2500 kg/m^3), centres a few
+// micrometres inside contact along random normals, relative velocities and spins of a slowly
+// creeping bed, and tangential histories below the sliding limit; every other lane not touching
+// (about half the settled bed's candidates touch: data/performance/settled_bed.txt; the law is
+// branchless, so its cost does not depend on which lanes touch).
+void fill(PairBatch& batch, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double radius = 0.005, mass = 2500.0 * 4.0 / 3.0 * M_PI * radius * radius * radius;
+  batch.count = 0;
+  for (int k = 0; k < PairBatch::kCapacity; ++k) {
+    Vec3 normal(unit(random), unit(random), unit(random));
+    normal.normalize();
+    const double gap = k % 2 == 1 ? 1e-4 : -(2e-6 + 1e-5 * (0.5 + 0.5 * unit(random)));
+    const Vec3 delta = (2.0 * radius + gap) * normal;
+    batch.count = k + 1;
+    batch.contact[k] = std::uint32_t(k);
+    batch.body_i[k] = std::uint32_t(k), batch.body_j[k] = std::uint32_t(k + 1);
+    batch.dx[k] = delta.x(), batch.dy[k] = delta.y(), batch.dz[k] = delta.z();
+    batch.ri[k] = batch.rj[k] = radius;
+    batch.mi[k] = batch.mj[k] = mass;
+    batch.vx[k] = 1e-3 * unit(random), batch.vy[k] = 1e-3 * unit(random), batch.vz[k] = 1e-3 * unit(random);
+    batch.wix[k] = 0.1 * unit(random), batch.wiy[k] = 0.1 * unit(random), batch.wiz[k] = 0.1 * unit(random);
+    batch.wjx[k] = 0.1 * unit(random), batch.wjy[k] = 0.1 * unit(random), batch.wjz[k] = 0.1 * unit(random);
+    batch.tx[k] = 1e-7 * unit(random), batch.ty[k] = 1e-7 * unit(random), batch.tz[k] = 1e-7 * unit(random);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"the contact law's arithmetic in the L1 cache, and this core's roofs for its operations"};
+  int repeats = 5;
+  long batches = 200000, rounds = 2000000;
+  app.add_option("--repeats", repeats)->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--batches", batches, "batch evaluations per timing")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--rounds", rounds, "rounds of every chain per roof timing")->capture_default_str()->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  // The base scene's coefficients (data/scenes/zhou2001_base.toml): E = 2.16e6 Pa, nu = 0.3.
+  sandpile::ContactParameters parameters;
+  parameters.effective_modulus = 2.16e6 / (2.0 * (1.0 - 0.3 * 0.3));
+  parameters.sliding_friction = 0.4;
+  parameters.rolling_friction_length = 5e-5;
+  parameters.damping = 0.4;
+  parameters.sliding_onset_ratio = 0.4 * (2.0 - 0.3) / (2.0 * (1.0 - 0.3));
+  const double time_step = 4.655e-5;
+
+  std::mt19937_64 random(1);
+  PairBatch batch;
+  fill(batch, random);
+  const int lanes = batch.count;
+  const double law_seconds = median_seconds(repeats, [&] {
+    for (long b = 0; b < batches; ++b) {
+      batch.evaluate<true, true, true>(parameters, time_step);
+      asm volatile("" : : "r"(&batch) : "memory");
+    }
+  });
+  double check = 0.0;  // the forces must be finite, or the timing timed something else
+  for (int k = 0; k < lanes; ++k) check += std::abs(batch.fnx[k]) + std::abs(batch.ftx[k]);
+  if (!std::isfinite(check) || check == 0.0) {
+    std::fprintf(stderr, "the batch's forces are %g: not a contact law's\n", check);
+    return 1;
+  }
+
+  const Lanes a = Lanes{} + 0.999999, b = Lanes{} + 1e-7;
+  const double multiply_add = ns_per_lane_in_registers(repeats, rounds, [a, b](Lanes x) { return x * a + b; });
+  // sqrt(x) tends to 1 and 1.000001 / x swings between two values: neither leaves the normal range.
+  const double square_root = ns_per_lane_in_simd_loop(repeats, rounds / 4, [](double x) { return std::sqrt(x); });
+  const double division = ns_per_lane_in_simd_loop(repeats, rounds / 4, [](double x) { return 1.000001 / x; });
+  const double both = ns_per_lane_of_both(repeats, rounds / 4);
+
+  std::printf("pair contact, kinematics and law, ns per contact: %.4g\n", law_seconds / (double(batches) * lanes) * 1e9);
+  std::printf("multiply and add, flops per ns: %.4g\n", 2.0 / multiply_add);
+  std::printf("square root, ns per lane: %.4g\n", square_root);
+  std::printf("division, ns per lane: %.4g\n", division);
+  std::printf("square root and division together, ns per lane: %.4g\n", both);
+  return 0;
+}
