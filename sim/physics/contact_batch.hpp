@@ -38,7 +38,6 @@ struct ContactBatch {
   // the vector loop body (never a scalar remainder) whatever batch it lands in.
   static constexpr int kCapacity = 64;
   static constexpr int kPadding = 8;
-  static constexpr std::uint32_t kNoRow = std::uint32_t(-1);
 
   int count = 0;
   std::uint32_t contact[kCapacity];
@@ -175,53 +174,26 @@ inline void ContactBatch::store(ContactList& contacts, bool has_history) const {
 template <bool kEveryRow>
 void ContactBatch::accumulate_lanes(const ForceSums& sums, ContactList& contacts, bool has_history, bool pair) const {
   double deepest = *sums.deepest_overlap;
-  // Row i's sums ride in registers while its contacts follow one another in the batch (a row's
-  // candidates are one run of the list), and go back to memory when the row changes. Nothing
-  // else adds into row i meanwhile: the j of every pair lies in a later row. So each sum takes
-  // the same additions in the same order, but an addition no longer waits for the last one's
-  // store to come back through memory (the compiler cannot keep the sum in a register itself:
-  // the stores to j's sums and to d_t might, as far as it knows, be stores to i's).
-  std::uint32_t held = kNoRow;
-  bool held_here = false;
-  Vec3 force_i = Vec3::Zero(), moment_i = Vec3::Zero();
-  double rolling_i = 0.0;
-  auto put_back = [&] {
-    if (held == kNoRow || !held_here) return;
-    sums.force[held] = force_i;
-    sums.moment[held] = moment_i;
-    sums.rolling[held] = rolling_i;
-  };
   for (int k = 0; k < count; ++k) {
     deepest = std::max(deepest, overlap[k]);
     // As the gather: F_n + F_t formed first, then added (or, to j, taken away).
     const Vec3 force(fnx[k] + ftx[k], fny[k] + fty[k], fnz[k] + ftz[k]);
     const Vec3 moment(mx[k], my[k], mz[k]);
     const std::uint32_t i = body_i[k], j = body_j[k];
-    if (i != held) {
-      put_back();
-      held = i;
-      held_here = kEveryRow || sums.has(i);
-      if (held_here) {
-        force_i = sums.force[i];
-        moment_i = sums.moment[i];
-        rolling_i = sums.rolling[i];
-      }
-    }
-    const bool j_here = kEveryRow || !pair || sums.has(j);
-    if (held_here) {
-      force_i += force;
-      moment_i += moment;
-      rolling_i += rolling[k];
+    const bool i_here = kEveryRow || sums.has(i), j_here = kEveryRow || !pair || sums.has(j);
+    if (i_here) {
+      sums.force[i] += force;
+      sums.moment[i] += moment;
+      sums.rolling[i] += rolling[k];
     }
     if (pair && j_here) {
       sums.force[j] -= force;
       sums.moment[j] += moment;
       sums.rolling[j] += rolling[k];
     }
-    if (!(held_here && j_here)) store_lane(contacts, k);
+    if (!(i_here && j_here)) store_lane(contacts, k);
     if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
   }
-  put_back();
   *sums.deepest_overlap = deepest;
 }
 
