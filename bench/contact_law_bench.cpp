@@ -1,13 +1,14 @@
 // What the contact law's arithmetic costs on this core, with nothing else in the way: a batch of
-// 64 pair contacts (PairBatch, sim/physics/pair_batch.hpp) whose inputs stay in the L1 cache,
-// evaluated over and over: the kinematics and the law (Hertz, damping, Mindlin tangential with
-// history, rolling friction), as the pair kernel runs them, without the gathers of the spheres'
-// state or the scatter of the forces. Beside it, this core's own roofs for the operations the law
-// is made of, each timed on 16 independent chains of 8 lanes: a multiply and an add (the build
-// contracts none into an FMA: -ffp-contract=off) on vectors held in registers, a square root, a
-// division, and both together, in `#pragma omp simd` loops as the law is written. docs/PERFORMANCE.md ("Where the limit is") sets the law's time against the
-// settled bed's step. Each is the median of --repeats timings. Writes one "name: value" line
-// each (performance_study keeps them in data/performance/law_cost.txt). Not part of the test run.
+// 64 touching pair contacts (PairBatch, sim/physics/pair_batch.hpp) whose inputs stay in the L1
+// cache, evaluated over and over: the kinematics and the law (Hertz, damping, Mindlin tangential
+// with history, rolling friction), as the pair kernel runs them, without the gathers of the
+// spheres' state or the scatter of the forces. Beside it, this core's own roofs for the
+// operations the law is made of, each timed on 16 independent chains of 8 lanes: a multiply and
+// an add (the build contracts none into an FMA: -ffp-contract=off) on vectors held in registers,
+// and a square root, a division and both together in `#pragma omp simd` loops, as the law is
+// written. docs/PERFORMANCE.md ("Where the limit is") sets the law's time against the settled
+// bed's step. Each is the median of --repeats timings. Writes one "name: value" line each
+// (performance_study keeps them in data/performance/law_cost.txt). Not part of the test run.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -99,9 +100,9 @@ double ns_per_lane_of_both(int repeats, long rounds) {
 
 // A bed-like batch: spheres of the base scene (d = 10 mm, 2500 kg/m^3), centres a few
 // micrometres inside contact along random normals, relative velocities and spins of a slowly
-// creeping bed, and tangential histories below the sliding limit; every other lane not touching
-// (about half the settled bed's candidates touch: data/performance/settled_bed.txt; the law is
-// branchless, so its cost does not depend on which lanes touch).
+// creeping bed, and tangential histories below the sliding limit. Every lane touches, as in the
+// pair kernel, which settles a candidate that is surely apart before the batch (the law is
+// branchless, so which lanes touch would not change its cost anyway).
 void fill(PairBatch& batch, std::mt19937_64& random) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double radius = 0.005, mass = 2500.0 * 4.0 / 3.0 * M_PI * radius * radius * radius;
@@ -109,7 +110,7 @@ void fill(PairBatch& batch, std::mt19937_64& random) {
   for (int k = 0; k < PairBatch::kCapacity; ++k) {
     Vec3 normal(unit(random), unit(random), unit(random));
     normal.normalize();
-    const double gap = k % 2 == 1 ? 1e-4 : -(2e-6 + 1e-5 * (0.5 + 0.5 * unit(random)));
+    const double gap = -(2e-6 + 1e-5 * (0.5 + 0.5 * unit(random)));
     const Vec3 delta = (2.0 * radius + gap) * normal;
     batch.count = k + 1;
     batch.contact[k] = std::uint32_t(k);
