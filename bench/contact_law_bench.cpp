@@ -17,10 +17,15 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "sim/physics/pair_batch.hpp"
+#include "sim/physics/time_step.hpp"
+#include "sim/scene/random_fill.hpp"
+#include "sim/scene/scene_parser.hpp"
 
 namespace {
 
@@ -98,14 +103,14 @@ double ns_per_lane_of_both(int repeats, long rounds) {
   return seconds / (double(rounds) * kChains * 8) * 1e9;
 }
 
-// A bed-like batch: spheres of the base scene (d = 10 mm, 2500 kg/m^3), centres a few
+// A bed-like batch: spheres of the scene's first size and density, centres a few
 // micrometres inside contact along random normals, relative velocities and spins of a slowly
 // creeping bed, and tangential histories below the sliding limit. Every lane touches, as in the
 // pair kernel, which settles a candidate that is surely apart before the batch (the law is
 // branchless, so which lanes touch would not change its cost anyway).
-void fill(PairBatch& batch, std::mt19937_64& random) {
+void fill(PairBatch& batch, double radius, double density, std::mt19937_64& random) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const double radius = 0.005, mass = 2500.0 * 4.0 / 3.0 * M_PI * radius * radius * radius;
+  const double mass = density * 4.0 / 3.0 * M_PI * radius * radius * radius;
   batch.count = 0;
   for (int k = 0; k < PairBatch::kCapacity; ++k) {
     Vec3 normal(unit(random), unit(random), unit(random));
@@ -129,25 +134,34 @@ void fill(PairBatch& batch, std::mt19937_64& random) {
 
 int main(int argc, char** argv) {
   CLI::App app{"the contact law's arithmetic in the L1 cache, and this core's roofs for its operations"};
+  std::string scene_path = "data/scenes/zhou2001_base.toml";
   int repeats = 5;
   long batches = 200000, rounds = 2000000;
+  app.add_option("--scene", scene_path, "the particle-particle coefficients and the time step of this scene")
+      ->capture_default_str();
   app.add_option("--repeats", repeats)->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--batches", batches, "batch evaluations per timing")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--rounds", rounds, "rounds of every chain per roof timing")->capture_default_str()->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
-  // The base scene's coefficients (data/scenes/zhou2001_base.toml): E = 2.16e6 Pa, nu = 0.3.
   sandpile::ContactParameters parameters;
-  parameters.effective_modulus = 2.16e6 / (2.0 * (1.0 - 0.3 * 0.3));
-  parameters.sliding_friction = 0.4;
-  parameters.rolling_friction_length = 5e-5;
-  parameters.damping = 0.4;
-  parameters.sliding_onset_ratio = 0.4 * (2.0 - 0.3) / (2.0 * (1.0 - 0.3));
-  const double time_step = 4.655e-5;
+  double time_step = 0.0, radius = 0.0, density = 0.0;
+  try {
+    const sandpile::Scene scene = sandpile::load_scene(scene_path);
+    const std::vector<sandpile::ParticleSpec> particles = sandpile::initial_particles(scene);
+    if (particles.empty()) throw std::runtime_error(scene_path + ": the scene has no spheres");
+    parameters = sandpile::ContactParameters::from(scene.material, scene.particle_particle);
+    time_step = sandpile::choose_time_step(scene, particles).time_step;
+    radius = 0.5 * particles.front().diameter;
+    density = scene.material.density;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
 
   std::mt19937_64 random(1);
   PairBatch batch;
-  fill(batch, random);
+  fill(batch, radius, density, random);
   const int lanes = batch.count;
   const double law_seconds = median_seconds(repeats, [&] {
     for (long b = 0; b < batches; ++b) {
