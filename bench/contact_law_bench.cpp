@@ -35,6 +35,13 @@ using sandpile::Vec3;
 // Eight doubles: one 512-bit register where the build has AVX-512, two 256-bit ones elsewhere.
 typedef double Lanes __attribute__((vector_size(64)));
 constexpr int kChains = 16;
+// Chains of Lanes held in registers: 16 fill half of AVX-512's 32; with 256-bit registers (16 of
+// them, two per Lanes) 6 leave room for the two constants, where 16 would spill to memory.
+#ifdef __AVX512F__
+constexpr int kRegisterChains = 16;
+#else
+constexpr int kRegisterChains = 6;
+#endif
 
 double median_seconds(int repeats, const std::function<void()>& timed) {
   std::vector<double> each;
@@ -47,9 +54,9 @@ double median_seconds(int repeats, const std::function<void()>& timed) {
   return each[each.size() / 2];
 }
 
-// kChains chains stepped `rounds` times. A local array indexed only by constants (the pack
-// expansion) is split into registers, and nothing else sees it until the end: no stores in the
-// loop. Without -ffast-math no round can be folded or skipped.
+// kRegisterChains chains stepped `rounds` times. A local array indexed only by constants (the
+// pack expansion) is split into registers, and nothing else sees it until the end: no stores in
+// the loop. Without -ffast-math no round can be folded or skipped.
 template <class Step, std::size_t... I>
 void step_chains(long rounds, Step step, Lanes* out, std::index_sequence<I...>) {
   Lanes x[sizeof...(I)] = {(Lanes{} + (1.5 + 0.01 * double(I)))...};
@@ -57,16 +64,16 @@ void step_chains(long rounds, Step step, Lanes* out, std::index_sequence<I...>) 
   ((out[I] = x[I]), ...);
 }
 
-// Nanoseconds per lane of one operation, timed over kChains independent chains of it held in
-// registers (GCC's vector extensions).
+// Nanoseconds per lane of one operation, timed over kRegisterChains independent chains of it
+// held in registers (GCC's vector extensions).
 template <class Step>
 double ns_per_lane_in_registers(int repeats, long rounds, Step step) {
-  Lanes out[kChains];
+  Lanes out[kRegisterChains];
   const double seconds = median_seconds(repeats, [&] {
-    step_chains(rounds, step, out, std::make_index_sequence<kChains>());
+    step_chains(rounds, step, out, std::make_index_sequence<kRegisterChains>());
     asm volatile("" : : "r"(out) : "memory");
   });
-  return seconds / (double(rounds) * kChains * 8) * 1e9;
+  return seconds / (double(rounds) * kRegisterChains * 8) * 1e9;
 }
 
 // The same over an array in a `#pragma omp simd` loop, as the contact law is written: the form
@@ -85,6 +92,11 @@ double ns_per_lane_in_simd_loop(int repeats, long rounds, Step step) {
   return seconds / (double(rounds) * kChains * 8) * 1e9;
 }
 
+// Each square root's result is scaled by this (a multiply, on another unit), so the operands
+// settle near 1.7^2 = 2.89, a number of many mantissa bits: repeated alone, sqrt would reach 1.0
+// exactly within some fifty rounds, an operand a unit might finish early.
+constexpr double kRootScale = 1.7;
+
 // A square root and a division on every lane together, over two arrays in one loop: the two
 // alone summed if they wait for one unit, the slower alone if they run side by side.
 double ns_per_lane_of_both(int repeats, long rounds) {
@@ -94,7 +106,7 @@ double ns_per_lane_of_both(int repeats, long rounds) {
     for (long r = 0; r < rounds; ++r) {
 #pragma omp simd aligned(roots, quotients : 64)
       for (int i = 0; i < kChains * 8; ++i) {
-        roots[i] = std::sqrt(roots[i]);
+        roots[i] = std::sqrt(roots[i]) * kRootScale;
         quotients[i] = 1.000001 / quotients[i];
       }
       asm volatile("" : : "r"(roots), "r"(quotients) : "memory");
@@ -103,20 +115,24 @@ double ns_per_lane_of_both(int repeats, long rounds) {
   return seconds / (double(rounds) * kChains * 8) * 1e9;
 }
 
-// A bed-like batch: spheres of the scene's first size and density, centres a few
-// micrometres inside contact along random normals, relative velocities and spins of a slowly
-// creeping bed, and tangential histories below the sliding limit. Every lane touches, as in the
-// pair kernel, which settles a candidate that is surely apart before the batch (the law is
-// branchless, so which lanes touch would not change its cost anyway).
-void fill(PairBatch& batch, double radius, double density, std::mt19937_64& random) {
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+// A bed-like batch: spheres of the scene's first size and density, overlaps of tens of
+// micrometres (what a few layers' weight presses into these soft spheres) along random normals,
+// the relative velocities and spins of a slowly creeping bed, and tangential histories in the
+// tangent plane from none up to 1.3 times the sliding cap (most lanes stick, some slide; the cap
+// is sliding_onset_ratio times the overlap). Every lane touches, as in the pair kernel, which
+// settles a candidate that is surely apart before the batch (the law is branchless anyway).
+void fill(PairBatch& batch, double radius, double density, double sliding_onset_ratio, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
   const double mass = density * 4.0 / 3.0 * M_PI * radius * radius * radius;
   batch.count = 0;
   for (int k = 0; k < PairBatch::kCapacity; ++k) {
     Vec3 normal(unit(random), unit(random), unit(random));
     normal.normalize();
-    const double gap = -(2e-6 + 1e-5 * (0.5 + 0.5 * unit(random)));
-    const Vec3 delta = (2.0 * radius + gap) * normal;
+    const double overlap = 1e-5 + 9e-5 * fraction(random);
+    const Vec3 delta = (2.0 * radius - overlap) * normal;
+    Vec3 history(unit(random), unit(random), unit(random));
+    history -= history.dot(normal) * normal;
+    history *= 1.3 * fraction(random) * sliding_onset_ratio * overlap / history.norm();
     batch.count = k + 1;
     batch.contact[k] = std::uint32_t(k);
     batch.body_i[k] = std::uint32_t(k), batch.body_j[k] = std::uint32_t(k + 1);
@@ -126,7 +142,7 @@ void fill(PairBatch& batch, double radius, double density, std::mt19937_64& rand
     batch.vx[k] = 1e-3 * unit(random), batch.vy[k] = 1e-3 * unit(random), batch.vz[k] = 1e-3 * unit(random);
     batch.wix[k] = 0.1 * unit(random), batch.wiy[k] = 0.1 * unit(random), batch.wiz[k] = 0.1 * unit(random);
     batch.wjx[k] = 0.1 * unit(random), batch.wjy[k] = 0.1 * unit(random), batch.wjz[k] = 0.1 * unit(random);
-    batch.tx[k] = 1e-7 * unit(random), batch.ty[k] = 1e-7 * unit(random), batch.tz[k] = 1e-7 * unit(random);
+    batch.tx[k] = history.x(), batch.ty[k] = history.y(), batch.tz[k] = history.z();
   }
 }
 
@@ -161,14 +177,32 @@ int main(int argc, char** argv) {
 
   std::mt19937_64 random(1);
   PairBatch batch;
-  fill(batch, radius, density, random);
+  fill(batch, radius, density, parameters.sliding_onset_ratio, random);
   const int lanes = batch.count;
-  const double law_seconds = median_seconds(repeats, [&] {
+  // evaluate() writes each lane's new d_t over the old: left alone, every history would grow
+  // step by step to the sliding cap within a few hundred evaluations, and the timing would time
+  // sliding contacts only. So each evaluation starts from the same histories, a mix of sticking
+  // and sliding lanes; the copy back is timed on its own and taken off.
+  const std::vector<double> tx(batch.tx, batch.tx + lanes), ty(batch.ty, batch.ty + lanes), tz(batch.tz, batch.tz + lanes);
+  auto restore_histories = [&] {
+    std::copy(tx.begin(), tx.end(), batch.tx);
+    std::copy(ty.begin(), ty.end(), batch.ty);
+    std::copy(tz.begin(), tz.end(), batch.tz);
+  };
+  const double evaluate_and_restore_seconds = median_seconds(repeats, [&] {
     for (long b = 0; b < batches; ++b) {
+      restore_histories();
       batch.evaluate<true, true, true>(parameters, time_step);
       asm volatile("" : : "r"(&batch) : "memory");
     }
   });
+  const double restore_seconds = median_seconds(repeats, [&] {
+    for (long b = 0; b < batches; ++b) {
+      restore_histories();
+      asm volatile("" : : "r"(&batch) : "memory");
+    }
+  });
+  const double law_seconds = evaluate_and_restore_seconds - restore_seconds;
   double check = 0.0;  // the forces must be finite, or the timing timed something else
   for (int k = 0; k < lanes; ++k) check += std::abs(batch.fnx[k]) + std::abs(batch.ftx[k]);
   if (!std::isfinite(check) || check == 0.0) {
@@ -178,10 +212,13 @@ int main(int argc, char** argv) {
 
   const Lanes a = Lanes{} + 0.999999, b = Lanes{} + 1e-7;
   const double multiply_add = ns_per_lane_in_registers(repeats, rounds, [a, b](Lanes x) { return x * a + b; });
-  // sqrt(x) tends to 1 and 1.000001 / x swings between two values: neither leaves the normal range.
-  const double square_root = ns_per_lane_in_simd_loop(repeats, rounds / 4, [](double x) { return std::sqrt(x); });
-  const double division = ns_per_lane_in_simd_loop(repeats, rounds / 4, [](double x) { return 1.000001 / x; });
-  const double both = ns_per_lane_of_both(repeats, rounds / 4);
+  // 1.7 sqrt(x) tends to 2.89 and 1.000001 / x swings between two values: neither leaves the
+  // normal range, nor settles on a round number.
+  const long slow_rounds = std::max(1L, rounds / 4);
+  const double square_root =
+      ns_per_lane_in_simd_loop(repeats, slow_rounds, [](double x) { return std::sqrt(x) * kRootScale; });
+  const double division = ns_per_lane_in_simd_loop(repeats, slow_rounds, [](double x) { return 1.000001 / x; });
+  const double both = ns_per_lane_of_both(repeats, slow_rounds);
 
   std::printf("pair contact, kinematics and law, ns per contact: %.4g\n", law_seconds / (double(batches) * lanes) * 1e9);
   std::printf("multiply and add, flops per ns: %.4g\n", 2.0 / multiply_add);
