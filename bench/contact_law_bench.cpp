@@ -3,10 +3,9 @@
 // cache, evaluated over and over: the kinematics and the law (Hertz, damping, Mindlin tangential
 // with history, rolling friction), as the pair kernel runs them, without the gathers of the
 // spheres' state or the scatter of the forces. Beside it, this core's own roofs for the
-// operations the law is made of, each timed on 16 independent chains of 8 lanes: a multiply and
-// an add (the build contracts none into an FMA: -ffp-contract=off) on vectors held in registers,
-// and a square root, a division and both together in `#pragma omp simd` loops, as the law is
-// written. docs/PERFORMANCE.md ("Where the limit is") sets the law's time against the settled
+// operations the law is made of, each timed on independent chains: a multiply and an add (the
+// build contracts none into an FMA: -ffp-contract=off) on vectors held in registers, and a square
+// root, a division and both together in `#pragma omp simd` loops, as the law is written. docs/PERFORMANCE.md ("Where the limit is") sets the law's time against the settled
 // bed's step. Each is the median of --repeats timings. Writes one "name: value" line each
 // (performance_study keeps them in data/performance/law_cost.txt). Not part of the test run.
 #include <omp.h>
@@ -32,16 +31,17 @@ namespace {
 using sandpile::PairBatch;
 using sandpile::Vec3;
 
-// Eight doubles: one 512-bit register where the build has AVX-512, two 256-bit ones elsewhere.
-typedef double Lanes __attribute__((vector_size(64)));
-constexpr int kChains = 16;
-// Chains of Lanes held in registers: 16 fill half of AVX-512's 32; with 256-bit registers (16 of
-// them, two per Lanes) 6 leave room for the two constants, where 16 would spill to memory.
+// One register of doubles: 512 bits where the build has AVX-512, else 256, and as many chains of
+// them as leave room in the register file for the two constants (32 registers, or 16).
 #ifdef __AVX512F__
+typedef double Lanes __attribute__((vector_size(64)));
 constexpr int kRegisterChains = 16;
 #else
-constexpr int kRegisterChains = 6;
+typedef double Lanes __attribute__((vector_size(32)));
+constexpr int kRegisterChains = 12;
 #endif
+constexpr int kLanes = int(sizeof(Lanes) / sizeof(double));
+constexpr int kChains = 16;  // of 8 lanes, in the `omp simd` loops
 
 double median_seconds(int repeats, const std::function<void()>& timed) {
   std::vector<double> each;
@@ -73,7 +73,7 @@ double ns_per_lane_in_registers(int repeats, long rounds, Step step) {
     step_chains(rounds, step, out, std::make_index_sequence<kRegisterChains>());
     asm volatile("" : : "r"(out) : "memory");
   });
-  return seconds / (double(rounds) * kRegisterChains * 8) * 1e9;
+  return seconds / (double(rounds) * kRegisterChains * kLanes) * 1e9;
 }
 
 // The same over an array in a `#pragma omp simd` loop, as the contact law is written: the form
