@@ -5,9 +5,10 @@
 // spheres' state or the scatter of the forces. Beside it, this core's own roofs for the
 // operations the law is made of, each timed on independent chains: a multiply and an add (the
 // build contracts none into an FMA: -ffp-contract=off) on vectors held in registers, and a square
-// root, a division and both together in `#pragma omp simd` loops, as the law is written. docs/PERFORMANCE.md ("Where the limit is") sets the law's time against the settled
-// bed's step. Each is the median of --repeats timings. Writes one "name: value" line each
-// (performance_study keeps them in data/performance/law_cost.txt). Not part of the test run.
+// root, a division and both together in `#pragma omp simd` loops, as the law is written.
+// docs/PERFORMANCE.md ("Where the limit is") sets the law's time against the settled bed's step.
+// Each is the median of --repeats timings. Writes one "name: value" line each (performance_study
+// keeps them in data/performance/law_cost.txt). Not part of the test run.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -41,7 +42,7 @@ typedef double Lanes __attribute__((vector_size(32)));
 constexpr int kRegisterChains = 12;
 #endif
 constexpr int kLanes = int(sizeof(Lanes) / sizeof(double));
-constexpr int kChains = 16;  // of 8 lanes, in the `omp simd` loops
+constexpr int kSimdValues = 16 * 8;  // 16 chains of 8 lanes in the `omp simd` loops
 
 double median_seconds(int repeats, const std::function<void()>& timed) {
   std::vector<double> each;
@@ -80,16 +81,16 @@ double ns_per_lane_in_registers(int repeats, long rounds, Step step) {
 // in which GCC vectorises std::sqrt (a vector of Lanes has no square root of its own).
 template <class Step>
 double ns_per_lane_in_simd_loop(int repeats, long rounds, Step step) {
-  alignas(64) double chains[kChains * 8];
-  for (int i = 0; i < kChains * 8; ++i) chains[i] = 1.5 + 0.01 * i;
+  alignas(64) double chains[kSimdValues];
+  for (int i = 0; i < kSimdValues; ++i) chains[i] = 1.5 + 0.01 * i;
   const double seconds = median_seconds(repeats, [&] {
     for (long r = 0; r < rounds; ++r) {
 #pragma omp simd aligned(chains : 64)
-      for (int i = 0; i < kChains * 8; ++i) chains[i] = step(chains[i]);
+      for (int i = 0; i < kSimdValues; ++i) chains[i] = step(chains[i]);
       asm volatile("" : : "r"(chains) : "memory");
     }
   });
-  return seconds / (double(rounds) * kChains * 8) * 1e9;
+  return seconds / (double(rounds) * kSimdValues) * 1e9;
 }
 
 // Each square root's result is scaled by this (a multiply, on another unit), so the operands
@@ -100,19 +101,19 @@ constexpr double kRootScale = 1.7;
 // A square root and a division on every lane together, over two arrays in one loop: the two
 // alone summed if they wait for one unit, the slower alone if they run side by side.
 double ns_per_lane_of_both(int repeats, long rounds) {
-  alignas(64) double roots[kChains * 8], quotients[kChains * 8];
-  for (int i = 0; i < kChains * 8; ++i) roots[i] = quotients[i] = 1.5 + 0.01 * i;
+  alignas(64) double roots[kSimdValues], quotients[kSimdValues];
+  for (int i = 0; i < kSimdValues; ++i) roots[i] = quotients[i] = 1.5 + 0.01 * i;
   const double seconds = median_seconds(repeats, [&] {
     for (long r = 0; r < rounds; ++r) {
 #pragma omp simd aligned(roots, quotients : 64)
-      for (int i = 0; i < kChains * 8; ++i) {
+      for (int i = 0; i < kSimdValues; ++i) {
         roots[i] = std::sqrt(roots[i]) * kRootScale;
         quotients[i] = 1.000001 / quotients[i];
       }
       asm volatile("" : : "r"(roots), "r"(quotients) : "memory");
     }
   });
-  return seconds / (double(rounds) * kChains * 8) * 1e9;
+  return seconds / (double(rounds) * kSimdValues) * 1e9;
 }
 
 // A bed-like batch: spheres of the scene's first size and density, overlaps of tens of
@@ -156,8 +157,12 @@ int main(int argc, char** argv) {
   app.add_option("--scene", scene_path, "the particle-particle coefficients and the time step of this scene")
       ->capture_default_str();
   app.add_option("--repeats", repeats)->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--batches", batches, "batch evaluations per timing")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--rounds", rounds, "rounds of every chain per roof timing")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--batches", batches, "batch evaluations per timing")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rounds", rounds, "rounds of every chain per roof timing")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   sandpile::ContactParameters parameters;
@@ -183,7 +188,8 @@ int main(int argc, char** argv) {
   // step by step to the sliding cap within a few hundred evaluations, and the timing would time
   // sliding contacts only. So each evaluation starts from the same histories, a mix of sticking
   // and sliding lanes; the copy back is timed on its own and taken off.
-  const std::vector<double> tx(batch.tx, batch.tx + lanes), ty(batch.ty, batch.ty + lanes), tz(batch.tz, batch.tz + lanes);
+  const std::vector<double> tx(batch.tx, batch.tx + lanes), ty(batch.ty, batch.ty + lanes),
+      tz(batch.tz, batch.tz + lanes);
   auto restore_histories = [&] {
     std::copy(tx.begin(), tx.end(), batch.tx);
     std::copy(ty.begin(), ty.end(), batch.ty);
