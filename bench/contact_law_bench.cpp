@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   std::string scene_path = "data/scenes/zhou2001_base.toml";
   int repeats = 5;
   long batches = 200000, rounds = 2000000;
-  app.add_option("--scene", scene_path, "the particle-particle coefficients and the time step of this scene")
+  app.add_option("--scene", scene_path, "the particle-particle coefficients, time step, sphere size and density of this scene")
       ->capture_default_str();
   app.add_option("--repeats", repeats)->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--batches", batches, "batch evaluations per timing")
@@ -226,7 +226,8 @@ int main(int argc, char** argv) {
   const double division = ns_per_lane_in_simd_loop(repeats, slow_rounds, [](double x) { return 1.000001 / x; });
   const double both = ns_per_lane_of_both(repeats, slow_rounds);
 
-  std::printf("pair contact, kinematics and law, ns per contact: %.4g\n", law_seconds / (double(batches) * lanes) * 1e9);
+  std::printf("pair contact, kinematics and law, ns per contact: %.4g\n",
+              law_seconds / (double(batches) * lanes) * 1e9);
   std::printf("multiply and add, flops per ns: %.4g\n", 2.0 / multiply_add);
   std::printf("square root, ns per lane: %.4g\n", square_root);
   std::printf("division, ns per lane: %.4g\n", division);
