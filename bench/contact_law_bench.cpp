@@ -154,7 +154,8 @@ int main(int argc, char** argv) {
   std::string scene_path = "data/scenes/zhou2001_base.toml";
   int repeats = 5;
   long batches = 200000, rounds = 2000000;
-  app.add_option("--scene", scene_path, "the particle-particle coefficients, time step, sphere size and density of this scene")
+  app.add_option("--scene", scene_path,
+                 "the particle-particle coefficients, time step, sphere size and density of this scene")
       ->capture_default_str();
   app.add_option("--repeats", repeats)->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--batches", batches, "batch evaluations per timing")
