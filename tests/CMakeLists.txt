@@ -177,6 +177,12 @@ add_test(NAME mdanalysis_reads_run_file
 set_tests_properties(mdanalysis_reads_run_file PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run
                      SKIP_RETURN_CODE 77)
 
+# scripts/make-performance-doc: its interval for a median against an enumeration, and
+# docs/PERFORMANCE.md against what it makes of the committed data/performance/.
+add_test(NAME performance_doc_is_generated_from_its_data
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/performance_doc_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(performance_doc_is_generated_from_its_data PROPERTIES LABELS unit)
+
 # viz/paraview/load_run.py under pvpython (ParaView is not a dependency: skipped where absent).
 find_program(PVPYTHON pvpython)
 add_test(NAME paraview_loads_run
