@@ -13,6 +13,7 @@
 
 #include "sim/physics/contact/contact_parameters.hpp"
 #include "sim/physics/contact_list.hpp"
+#include "sim/physics/sum_row.hpp"
 
 namespace sandpile {
 
@@ -22,9 +23,7 @@ namespace sandpile {
 // rows [first, end) are summed here; a contact that touches a row outside them is stored as
 // well, for that row's gather (ForceComputation::sum_in_team).
 struct ForceSums {
-  Vec3* force;
-  Vec3* moment;
-  double* rolling;
+  SumRow* rows;
   std::uint32_t first, end;
   bool every_row;  // [first, end) holds every row (one thread): nothing is stored
   // Raised to the deepest overlap of the contacts summed (m): the run guard's look at a step
@@ -177,19 +176,19 @@ void ContactBatch::accumulate_lanes(const ForceSums& sums, ContactList& contacts
   for (int k = 0; k < count; ++k) {
     deepest = std::max(deepest, overlap[k]);
     // As the gather: F_n + F_t formed first, then added (or, to j, taken away).
-    const Vec3 force(fnx[k] + ftx[k], fny[k] + fty[k], fnz[k] + ftz[k]);
-    const Vec3 moment(mx[k], my[k], mz[k]);
+    const double fx = fnx[k] + ftx[k], fy = fny[k] + fty[k], fz = fnz[k] + ftz[k];
+    const SumLanes on_i = {fx, fy, fz, mx[k], my[k], mz[k], rolling[k], 0.0};
+    // x - y is x + (-y) to the bit, so j's sums take the same additions.
+    const SumLanes on_j = {-fx, -fy, -fz, mx[k], my[k], mz[k], rolling[k], 0.0};
     const std::uint32_t i = body_i[k], j = body_j[k];
     const bool i_here = kEveryRow || sums.has(i), j_here = kEveryRow || !pair || sums.has(j);
     if (i_here) {
-      sums.force[i] += force;
-      sums.moment[i] += moment;
-      sums.rolling[i] += rolling[k];
+      SumLanes* row = reinterpret_cast<SumLanes*>(sums.rows[i].value);
+      *row += on_i;
     }
     if (pair && j_here) {
-      sums.force[j] -= force;
-      sums.moment[j] += moment;
-      sums.rolling[j] += rolling[k];
+      SumLanes* row = reinterpret_cast<SumLanes*>(sums.rows[j].value);
+      *row += on_j;
     }
     if (!(i_here && j_here)) store_lane(contacts, k);
     if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);

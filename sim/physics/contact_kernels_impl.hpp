@@ -35,14 +35,14 @@ inline void add_to_sums(const ForceSums& sums, ContactList& contacts, std::size_
   const bool i_here = sums.has(i), j_here = !j || sums.has(*j);
   *sums.deepest_overlap = std::max(*sums.deepest_overlap, overlap);
   if (i_here) {
-    sums.force[i] += force;
-    sums.moment[i] += moment;
-    sums.rolling[i] += f.rolling_resistance;
+    double* row = sums.rows[i].value;
+    for (int a = 0; a < 3; ++a) row[a] += force[a], row[3 + a] += moment[a];
+    row[6] += f.rolling_resistance;
   }
   if (j && j_here) {
-    sums.force[*j] -= force;
-    sums.moment[*j] += moment;
-    sums.rolling[*j] += f.rolling_resistance;
+    double* row = sums.rows[*j].value;
+    for (int a = 0; a < 3; ++a) row[a] -= force[a], row[3 + a] += moment[a];
+    row[6] += f.rolling_resistance;
   }
   if (!(i_here && j_here)) store(contacts, c, f, normal, overlap);
 }

@@ -183,13 +183,11 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const RowShare own{reached, rows.end};  // the rows of the block that it sums whole
   const RowShare summed{own.begin, sums_into_next ? std::max(rows.end, reached_from(rows.end)) : rows.end};
   for (std::int64_t i = summed.begin; i < summed.end; ++i) {
-    p.force[i] = p.mass[i] * gravity_;
-    p.torque[i].setZero();  // the sum of n x F_t until the radius multiplies it below
-    p.rolling_resistance[i] = 0.0;
+    const Vec3 weight = p.mass[i] * gravity_;
+    p.sums[i] = SumRow{{weight.x(), weight.y(), weight.z(), 0.0, 0.0, 0.0, 0.0, 0.0}};
   }
   double deepest = 0.0;
-  const ForceSums sums{p.force.data(), p.torque.data(), p.rolling_resistance.data(),
-                       std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
+  const ForceSums sums{p.sums.data(), std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
   summed_.pair(particle_particle_, p, pairs, time_step, rows, &sums);
   summed_.wall(particle_wall_, p, wall_contacts, walls, time_step, rows, &sums);
   if (rank == 0) summed_step_ = true;
@@ -201,7 +199,12 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   }
   for (std::int64_t start = own.begin; start < own.end; start += kKickRows) {
     const RowShare block{start, std::min(start + kKickRows, own.end)};
-    for (std::int64_t i = block.begin; i < block.end; ++i) p.torque[i] = p.radius[i] * p.torque[i];
+    for (std::int64_t i = block.begin; i < block.end; ++i) {
+      const double* row = p.sums[i].value;
+      p.force[i] = Vec3(row[0], row[1], row[2]);
+      p.torque[i] = p.radius[i] * Vec3(row[3], row[4], row[5]);
+      p.rolling_resistance[i] = row[6];
+    }
     if (then_kick) kick_rows(p, block, *then_kick->scales, then_kick->rolling_friction);
   }
   // The work before the barrier, as the stored path reports its kernels: what the split balances.
@@ -214,7 +217,9 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const std::uint32_t from = pairs.by_particle[rows.begin];
   for (std::int64_t i = gathered.begin; i < gathered.end; ++i) {
     if (started_below) {
-      gather_from(p, pairs, wall_contacts, i, from, p.force[i], p.torque[i], p.rolling_resistance[i]);
+      const double* row = p.sums[i].value;
+      gather_from(p, pairs, wall_contacts, i, from, Vec3(row[0], row[1], row[2]), Vec3(row[3], row[4], row[5]),
+                  row[6]);
     } else {
       gather_one(p, pairs, wall_contacts, gravity_, i);
     }
