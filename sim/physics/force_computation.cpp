@@ -44,6 +44,23 @@ inline void gather_from(ParticleArrays& p, const ContactList& pairs, const Conta
 }
 
 // Particle i's whole sum: gravity, then every stored contact.
+// Rows' sums from their SumRows to the particle arrays, the moment times R_i as the torque.
+// The arrays in locals: each store could otherwise alias the vectors' own pointers, which the
+// compiler would then load again for every row.
+inline void unpack_sums(ParticleArrays& p, RowShare rows) {
+  const SumRow* const sums = p.sums.data();
+  const double* const radius = p.radius.data();
+  Vec3* const force = p.force.data();
+  Vec3* const torque = p.torque.data();
+  double* const rolling = p.rolling_resistance.data();
+  for (std::int64_t i = rows.begin; i < rows.end; ++i) {
+    const double* row = sums[i].value;
+    force[i] = Vec3(row[0], row[1], row[2]);
+    torque[i] = radius[i] * Vec3(row[3], row[4], row[5]);
+    rolling[i] = row[6];
+  }
+}
+
 inline void gather_one(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts,
                        const Vec3& gravity, std::int64_t i) {
   gather_from(p, pairs, wall_contacts, i, 0, p.mass[i] * gravity, Vec3::Zero(), 0.0);
@@ -182,9 +199,10 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const std::int64_t reached = rank == 0 ? rows.begin : std::clamp(reached_from(rows.begin), rows.begin, rows.end);
   const RowShare own{reached, rows.end};  // the rows of the block that it sums whole
   const RowShare summed{own.begin, sums_into_next ? std::max(rows.end, reached_from(rows.end)) : rows.end};
+  SumRow* const rows_summed = p.sums.data();
   for (std::int64_t i = summed.begin; i < summed.end; ++i) {
     const Vec3 weight = p.mass[i] * gravity_;
-    p.sums[i] = SumRow{{weight.x(), weight.y(), weight.z(), 0.0, 0.0, 0.0, 0.0, 0.0}};
+    rows_summed[i] = SumRow{{weight.x(), weight.y(), weight.z(), 0.0, 0.0, 0.0, 0.0, 0.0}};
   }
   double deepest = 0.0;
   const ForceSums sums{p.sums.data(), std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
@@ -199,12 +217,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   }
   for (std::int64_t start = own.begin; start < own.end; start += kKickRows) {
     const RowShare block{start, std::min(start + kKickRows, own.end)};
-    for (std::int64_t i = block.begin; i < block.end; ++i) {
-      const double* row = p.sums[i].value;
-      p.force[i] = Vec3(row[0], row[1], row[2]);
-      p.torque[i] = p.radius[i] * Vec3(row[3], row[4], row[5]);
-      p.rolling_resistance[i] = row[6];
-    }
+    unpack_sums(p, block);
     if (then_kick) kick_rows(p, block, *then_kick->scales, then_kick->rolling_friction);
   }
   // The work before the barrier, as the stored path reports its kernels: what the split balances.
