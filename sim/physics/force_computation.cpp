@@ -43,7 +43,6 @@ inline void gather_from(ParticleArrays& p, const ContactList& pairs, const Conta
   p.rolling_resistance[i] = rolling;
 }
 
-// Particle i's whole sum: gravity, then every stored contact.
 // Rows' sums from their SumRows to the particle arrays, the moment times R_i as the torque.
 // The arrays in locals: each store could otherwise alias the vectors' own pointers, which the
 // compiler would then load again for every row.
@@ -61,6 +60,7 @@ inline void unpack_sums(ParticleArrays& p, RowShare rows) {
   }
 }
 
+// Particle i's whole sum: gravity, then every stored contact.
 inline void gather_one(ParticleArrays& p, const ContactList& pairs, const ContactList& wall_contacts,
                        const Vec3& gravity, std::int64_t i) {
   gather_from(p, pairs, wall_contacts, i, 0, p.mass[i] * gravity, Vec3::Zero(), 0.0);
@@ -244,6 +244,10 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
                                const std::vector<Wall>& walls, double time_step, const Kick* then_kick,
                                bool keep_contact_results) {
   const int threads = team_size(p, pairs, wall_contacts);
+  // The rows sum_in_team forms the sums in: sized with the particles (add, reorder, a
+  // checkpoint), and here, outside the team, for particle arrays filled any other way. A step
+  // that keeps its lists does not change the count, so its team finds them sized.
+  p.sums.resize(p.size());
   if (fits_in_team()) {
     in_team(threads, [&] {
       compute_in_team(p, pairs, wall_contacts, walls, time_step, then_kick, keep_contact_results);
