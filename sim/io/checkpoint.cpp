@@ -271,7 +271,6 @@ Checkpoint read_file(const Reader& r) {
                            p.inertia.size(), s.positions_at_rebuild.size()}) {
     if (size != n) r.fail("/particles: its arrays disagree in length");
   }
-  p.sums.assign(n, SumRow{});
   for (std::uint32_t id : p.id) {
     if (id >= s.initial_count) r.fail("/particles/id: an id beyond the initial count");
   }

@@ -23,7 +23,7 @@ namespace sandpile {
 // rows [first, end) are summed here; a contact that touches a row outside them is stored as
 // well, for that row's gather (ForceComputation::sum_in_team).
 struct ForceSums {
-  SumRow* rows;
+  SumRow* rows;  // rows[i - first]: row i's sums
   std::uint32_t first, end;
   bool every_row;  // [first, end) holds every row (one thread): nothing is stored
   // Raised to the deepest overlap of the contacts summed (m): the run guard's look at a step
@@ -183,11 +183,11 @@ void ContactBatch::accumulate_lanes(const ForceSums& sums, ContactList& contacts
     const std::uint32_t i = body_i[k], j = body_j[k];
     const bool i_here = kEveryRow || sums.has(i), j_here = kEveryRow || !pair || sums.has(j);
     if (i_here) {
-      SumLanes* row = reinterpret_cast<SumLanes*>(sums.rows[i].value);
+      SumLanes* row = reinterpret_cast<SumLanes*>(sums.rows[i - sums.first].value);
       *row += on_i;
     }
     if (pair && j_here) {
-      SumLanes* row = reinterpret_cast<SumLanes*>(sums.rows[j].value);
+      SumLanes* row = reinterpret_cast<SumLanes*>(sums.rows[j - sums.first].value);
       *row += on_j;
     }
     if (!(i_here && j_here)) store_lane(contacts, k);

@@ -35,12 +35,12 @@ inline void add_to_sums(const ForceSums& sums, ContactList& contacts, std::size_
   const bool i_here = sums.has(i), j_here = !j || sums.has(*j);
   *sums.deepest_overlap = std::max(*sums.deepest_overlap, overlap);
   if (i_here) {
-    double* row = sums.rows[i].value;
+    double* row = sums.rows[i - sums.first].value;
     for (int a = 0; a < 3; ++a) row[a] += force[a], row[3 + a] += moment[a];
     row[6] += f.rolling_resistance;
   }
   if (j && j_here) {
-    double* row = sums.rows[*j].value;
+    double* row = sums.rows[*j - sums.first].value;
     for (int a = 0; a < 3; ++a) row[a] -= force[a], row[3 + a] += moment[a];
     row[6] += f.rolling_resistance;
   }

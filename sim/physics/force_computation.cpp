@@ -43,17 +43,16 @@ inline void gather_from(ParticleArrays& p, const ContactList& pairs, const Conta
   p.rolling_resistance[i] = rolling;
 }
 
-// Rows' sums from their SumRows to the particle arrays, the moment times R_i as the torque.
-// The arrays in locals: each store could otherwise alias the vectors' own pointers, which the
-// compiler would then load again for every row.
-inline void unpack_sums(ParticleArrays& p, RowShare rows) {
-  const SumRow* const sums = p.sums.data();
+// Rows' sums from their SumRows (sums[i - first] for row i) to the particle arrays, the moment
+// times R_i as the torque. The arrays in locals: each store could otherwise alias the vectors'
+// own pointers, which the compiler would then load again for every row.
+inline void unpack_sums(ParticleArrays& p, RowShare rows, const SumRow* sums, std::int64_t first) {
   const double* const radius = p.radius.data();
   Vec3* const force = p.force.data();
   Vec3* const torque = p.torque.data();
   double* const rolling = p.rolling_resistance.data();
   for (std::int64_t i = rows.begin; i < rows.end; ++i) {
-    const double* row = sums[i].value;
+    const double* row = sums[i - first].value;
     force[i] = Vec3(row[0], row[1], row[2]);
     torque[i] = radius[i] * Vec3(row[3], row[4], row[5]);
     rolling[i] = row[6];
@@ -199,13 +198,16 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const std::int64_t reached = rank == 0 ? rows.begin : std::clamp(reached_from(rows.begin), rows.begin, rows.end);
   const RowShare own{reached, rows.end};  // the rows of the block that it sums whole
   const RowShare summed{own.begin, sums_into_next ? std::max(rows.end, reached_from(rows.end)) : rows.end};
-  SumRow* const rows_summed = p.sums.data();
+  ThreadSums& mine = thread_sums_[rank];
+  mine.first = summed.begin;
+  if (mine.rows.size() < std::size_t(summed.end - summed.begin)) mine.rows.resize(summed.end - summed.begin);
+  SumRow* const rows_summed = mine.rows.data();
   for (std::int64_t i = summed.begin; i < summed.end; ++i) {
     const Vec3 weight = p.mass[i] * gravity_;
-    rows_summed[i] = SumRow{{weight.x(), weight.y(), weight.z(), 0.0, 0.0, 0.0, 0.0, 0.0}};
+    rows_summed[i - summed.begin] = SumRow{{weight.x(), weight.y(), weight.z(), 0.0, 0.0, 0.0, 0.0, 0.0}};
   }
   double deepest = 0.0;
-  const ForceSums sums{p.sums.data(), std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
+  const ForceSums sums{rows_summed, std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
   summed_.pair(particle_particle_, p, pairs, time_step, rows, &sums);
   summed_.wall(particle_wall_, p, wall_contacts, walls, time_step, rows, &sums);
   if (rank == 0) summed_step_ = true;
@@ -217,7 +219,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   }
   for (std::int64_t start = own.begin; start < own.end; start += kKickRows) {
     const RowShare block{start, std::min(start + kKickRows, own.end)};
-    unpack_sums(p, block);
+    unpack_sums(p, block, rows_summed, summed.begin);
     if (then_kick) kick_rows(p, block, *then_kick->scales, then_kick->rolling_friction);
   }
   // The work before the barrier, as the stored path reports its kernels: what the split balances.
@@ -230,7 +232,8 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const std::uint32_t from = pairs.by_particle[rows.begin];
   for (std::int64_t i = gathered.begin; i < gathered.end; ++i) {
     if (started_below) {
-      const double* row = p.sums[i].value;
+      const ThreadSums& below = thread_sums_[rank - 1];
+      const double* row = below.rows[i - below.first].value;
       gather_from(p, pairs, wall_contacts, i, from, Vec3(row[0], row[1], row[2]), Vec3(row[3], row[4], row[5]),
                   row[6]);
     } else {
@@ -244,10 +247,7 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
                                const std::vector<Wall>& walls, double time_step, const Kick* then_kick,
                                bool keep_contact_results) {
   const int threads = team_size(p, pairs, wall_contacts);
-  // The rows sum_in_team forms the sums in: sized with the particles (add, reorder, a
-  // checkpoint), and here, outside the team, for particle arrays filled any other way. A step
-  // that keeps its lists does not change the count, so its team finds them sized.
-  p.sums.resize(p.size());
+  size_thread_sums(threads);
   if (fits_in_team()) {
     in_team(threads, [&] {
       compute_in_team(p, pairs, wall_contacts, walls, time_step, then_kick, keep_contact_results);

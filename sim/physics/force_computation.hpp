@@ -17,6 +17,7 @@
 #include "sim/physics/effects.hpp"
 #include "sim/physics/integrator.hpp"
 #include "sim/physics/particles.hpp"
+#include "sim/physics/sum_row.hpp"
 #include "sim/physics/wall.hpp"
 #include "sim/physics/work_share.hpp"
 
@@ -55,6 +56,7 @@ class ForceComputation {
   // By one thread, before a step: re-splits the work from the last step's timings, and forgets
   // the last step's deepest overlap.
   void begin_step(int team) {
+    size_thread_sums(team);
     kernel_balance_.update(team);
     particle_balance_.update(team);
     forget_step();
@@ -96,6 +98,20 @@ class ForceComputation {
   // The kick follows the force sums a few dozen rows at a time: the rows it reads are still in
   // the core's first-level cache, and its vectorised loop has rows enough to fill the vectors.
   static constexpr std::int64_t kKickRows = 64;
+
+  // Each thread's force sums as sum_in_team forms them, rows [first, first + rows.size()), in
+  // memory that thread alone writes: the sums it forms ahead, for the first rows of the block
+  // above, pass to that block's thread once, when it reads them after the barrier (in arrays
+  // shared by the team, that thread would first have to give up its lines to the writer).
+  struct alignas(64) ThreadSums {
+    std::vector<SumRow> rows;
+    std::int64_t first = 0;
+  };
+  std::vector<ThreadSums> thread_sums_;
+  // Before a team: one ThreadSums for each of its threads (each sizes its own rows).
+  void size_thread_sums(int team) {
+    if (thread_sums_.size() < std::size_t(team)) thread_sums_.resize(team);
+  }
 
   ContactParameters particle_particle_, particle_wall_;
   Vec3 gravity_;

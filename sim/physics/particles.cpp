@@ -33,7 +33,6 @@ void ParticleArrays::add(std::uint32_t particle_id, const Vec3& x, const Vec3& v
   radius.push_back(r);
   mass.push_back(m);
   inertia.push_back(0.4 * m * r * r);
-  sums.emplace_back();
 }
 
 void ParticleArrays::reorder(const std::vector<std::uint32_t>& order) {
@@ -47,7 +46,6 @@ void ParticleArrays::reorder(const std::vector<std::uint32_t>& order) {
   reorder_one(radius, order);
   reorder_one(mass, order);
   reorder_one(inertia, order);
-  sums.resize(order.size());
 }
 
 }  // namespace sandpile

@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/physics/sum_row.hpp"
 #include "sim/physics/vector.hpp"
 
 namespace sandpile {
@@ -15,9 +14,6 @@ struct ParticleArrays {
   std::vector<Vec3> force, torque;         // from the last force computation
   std::vector<double> rolling_resistance;  // summed mu_r F_cn of all contacts (N m)
   std::vector<double> radius, mass, inertia;
-  // Scratch for a step's force sums as they are formed (ForceComputation::sum_in_team): one
-  // row per particle, its contents no state.
-  std::vector<SumRow> sums;
 
   std::size_t size() const { return id.size(); }
   void add(std::uint32_t particle_id, const Vec3& x, const Vec3& v, const Vec3& w, double r,
