@@ -100,9 +100,9 @@ class ForceComputation {
   static constexpr std::int64_t kKickRows = 64;
 
   // Each thread's force sums as sum_in_team forms them, rows [first, first + rows.size()), in
-  // memory that thread alone writes: the sums it forms ahead, for the first rows of the block
-  // above, pass to that block's thread once, when it reads them after the barrier (in arrays
-  // shared by the team, that thread would first have to give up its lines to the writer).
+  // memory that thread alone writes; the thread above reads the rows summed ahead for it after
+  // the barrier. Scratch of the computation, not state of the particles. (One array shared by the
+  // team ran as fast: "Optimisations tried" in docs/PERFORMANCE.md.)
   struct alignas(64) ThreadSums {
     std::vector<SumRow> rows;
     std::int64_t first = 0;
