@@ -12,7 +12,7 @@ class Backoff {
  public:
   void operator()() {
     if (++spins_ < kSpinsBeforeYield) {
-      asm volatile("" ::: "memory");  // experiment: no PAUSE (a pause loop can exit to the hypervisor)
+      _mm_pause();
     } else {
       std::this_thread::yield();
     }
