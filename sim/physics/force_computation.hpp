@@ -99,10 +99,11 @@ class ForceComputation {
   // the core's first-level cache, and its vectorised loop has rows enough to fill the vectors.
   static constexpr std::int64_t kKickRows = 64;
 
-  // Each thread's force sums as sum_in_team forms them, rows [first, first + rows.size()), in
-  // memory that thread alone writes; the thread above reads the rows summed ahead for it after
-  // the barrier. Scratch of the computation, not state of the particles. (One array shared by the
-  // team ran as fast: "Optimisations tried" in docs/PERFORMANCE.md.)
+  // Each thread's force sums as sum_in_team forms them: row first + k in rows[k], for the rows
+  // it sums this step (rows only grows, so its tail may be stale), in memory that thread alone
+  // writes; the thread above reads the rows summed ahead for it after the barrier. Scratch of
+  // the computation, not state of the particles. (One array shared by the team ran as fast:
+  // "Optimisations tried" in docs/PERFORMANCE.md.)
   struct alignas(64) ThreadSums {
     std::vector<SumRow> rows;
     std::int64_t first = 0;
