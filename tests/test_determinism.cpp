@@ -125,3 +125,39 @@ TEST(Determinism, AKeptStepAfterUnkeptOnesHasEveryContactsOwnResults) {
     EXPECT_GT(touching, 100u);  // the fill has landed: there is something to compare
   }
 }
+
+// One step that adds each contact into the sums as it goes gives every row the force, torque and
+// rolling resistance that the same step's store and gather give, row by row and to the bit, on
+// one thread and on whole teams (whose blocks' first rows are summed in two parts, the part from
+// the block below read from that thread's rows after the barrier). A wrong lane or row is named
+// here, where the whole-run tests above only see a later state differ.
+TEST(Determinism, ASummedStepGivesEveryRowTheGathersSums) {
+  const Scene scene = base_scene();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    Simulation settled(scene, initial_particles(scene), 4e-5);
+    settled.run_whole_team_always();
+    for (int k = 0; k < 3000; ++k) settled.advance(true);
+    // Steps that keep their lists: a rebuild would take the step out of the summing team.
+    Simulation gathered = settled, summed = settled;
+    std::size_t steps_compared = 0;
+    for (int k = 0; k < 40 && steps_compared < 10; ++k) {
+      gathered.advance(true);
+      summed.advance(false);
+      const ParticleArrays &a = gathered.particles(), &b = summed.particles();
+      ASSERT_EQ(a.size(), b.size());
+      if (summed.contact_results_current()) continue;  // this step rebuilt: it stored and gathered
+      ++steps_compared;
+      std::size_t pressed = 0;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a.id[i], b.id[i]);
+        EXPECT_EQ(a.force[i], b.force[i]) << threads << " threads, row " << i;
+        EXPECT_EQ(a.torque[i], b.torque[i]) << threads << " threads, row " << i;
+        EXPECT_EQ(a.rolling_resistance[i], b.rolling_resistance[i]) << threads << " threads, row " << i;
+        pressed += a.rolling_resistance[i] > 0.0;
+      }
+      EXPECT_GT(pressed, a.size() / 4);  // the fill has landed: most rows have contacts to sum
+    }
+    EXPECT_EQ(steps_compared, 10u) << threads << " threads";
+  }
+}
