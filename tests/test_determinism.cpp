@@ -138,7 +138,7 @@ TEST(Determinism, ASummedStepGivesEveryRowTheGathersSums) {
     Simulation settled(scene, initial_particles(scene), 4e-5);
     settled.run_whole_team_always();
     for (int k = 0; k < 3000; ++k) settled.advance(true);
-    // Steps that keep their lists: a rebuild would take the step out of the summing team.
+    // Two copies of the same state, one step ahead at a time: one stores and gathers, the other sums.
     Simulation gathered = settled, summed = settled;
     std::size_t steps_compared = 0;
     for (int k = 0; k < 40 && steps_compared < 10; ++k) {
@@ -146,7 +146,7 @@ TEST(Determinism, ASummedStepGivesEveryRowTheGathersSums) {
       summed.advance(false);
       const ParticleArrays &a = gathered.particles(), &b = summed.particles();
       ASSERT_EQ(a.size(), b.size());
-      if (summed.contact_results_current()) continue;  // this step rebuilt: it stored and gathered
+      if (summed.contact_results_current()) continue;  // this step stored and gathered after all
       ++steps_compared;
       std::size_t pressed = 0;
       for (std::size_t i = 0; i < a.size(); ++i) {
