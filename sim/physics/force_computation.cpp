@@ -52,10 +52,10 @@ inline void unpack_sums(ParticleArrays& p, RowShare rows, const SumRow* sums, st
   Vec3* const torque = p.torque.data();
   double* const rolling = p.rolling_resistance.data();
   for (std::int64_t i = rows.begin; i < rows.end; ++i) {
-    const double* row = sums[i - first].value;
-    force[i] = Vec3(row[0], row[1], row[2]);
-    torque[i] = radius[i] * Vec3(row[3], row[4], row[5]);
-    rolling[i] = row[6];
+    const SumRow& row = sums[i - first];
+    force[i] = row.force();
+    torque[i] = radius[i] * row.moment();
+    rolling[i] = row.rolling();
   }
 }
 
@@ -203,8 +203,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   if (mine.rows.size() < std::size_t(summed.end - summed.begin)) mine.rows.resize(summed.end - summed.begin);
   SumRow* const rows_summed = mine.rows.data();
   for (std::int64_t i = summed.begin; i < summed.end; ++i) {
-    const Vec3 weight = p.mass[i] * gravity_;
-    rows_summed[i - summed.begin] = SumRow{{weight.x(), weight.y(), weight.z(), 0.0, 0.0, 0.0, 0.0, 0.0}};
+    rows_summed[i - summed.begin] = SumRow::starting_with(p.mass[i] * gravity_);
   }
   double deepest = 0.0;
   const ForceSums sums{rows_summed, std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
@@ -233,9 +232,8 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   for (std::int64_t i = gathered.begin; i < gathered.end; ++i) {
     if (started_below) {
       const ThreadSums& below = thread_sums_[rank - 1];
-      const double* row = below.rows[i - below.first].value;
-      gather_from(p, pairs, wall_contacts, i, from, Vec3(row[0], row[1], row[2]), Vec3(row[3], row[4], row[5]),
-                  row[6]);
+      const SumRow& row = below.rows[i - below.first];
+      gather_from(p, pairs, wall_contacts, i, from, row.force(), row.moment(), row.rolling());
     } else {
       gather_one(p, pairs, wall_contacts, gravity_, i);
     }
