@@ -182,14 +182,8 @@ void ContactBatch::accumulate_lanes(const ForceSums& sums, ContactList& contacts
     const SumLanes on_j = {-fx, -fy, -fz, mx[k], my[k], mz[k], rolling[k], 0.0};
     const std::uint32_t i = body_i[k], j = body_j[k];
     const bool i_here = kEveryRow || sums.has(i), j_here = kEveryRow || !pair || sums.has(j);
-    if (i_here) {
-      SumLanes* row = reinterpret_cast<SumLanes*>(sums.rows[i - sums.first].value);
-      *row += on_i;
-    }
-    if (pair && j_here) {
-      SumLanes* row = reinterpret_cast<SumLanes*>(sums.rows[j - sums.first].value);
-      *row += on_j;
-    }
+    if (i_here) sums.rows[i - sums.first].lanes() += on_i;
+    if (pair && j_here) sums.rows[j - sums.first].lanes() += on_j;
     if (!(i_here && j_here)) store_lane(contacts, k);
     if (has_history) contacts.tangential_displacement[contact[k]] = Vec3(tx[k], ty[k], tz[k]);
   }

@@ -7,8 +7,15 @@
 
 namespace sandpile {
 
+// The eight lanes of a SumRow as one vector (GCC's vector extension).
+typedef double SumLanes __attribute__((vector_size(64)));
+
 struct alignas(64) SumRow {
   double value[8];
+
+  // The row as one vector, for a contact's one add. GCC lets a vector type alias its element
+  // type, so this view of value[] is sound there (not in ISO C++).
+  SumLanes& lanes() { return *reinterpret_cast<SumLanes*>(value); }
 
   // A row's sums before its contacts: the weight, no moment, no rolling resistance.
   static SumRow starting_with(const Vec3& weight) {
@@ -18,7 +25,5 @@ struct alignas(64) SumRow {
   Vec3 moment() const { return Vec3(value[3], value[4], value[5]); }  // the sum of n x F_t
   double rolling() const { return value[6]; }
 };
-// The eight lanes of a SumRow as one vector (GCC's vector extension).
-typedef double SumLanes __attribute__((vector_size(64)));
 
 }  // namespace sandpile
