@@ -60,34 +60,77 @@ TEST(WorkShare, OutsideATeamTheShareIsEveryRow) {
   EXPECT_EQ(s.end, 57);
 }
 
+// One window of steps, each thread reporting busy(t) for every step.
+template <class Busy>
+void run_window(TeamBalance& b, int team, Busy busy) {
+  for (int step = 0; step < TeamBalance::kWindow; ++step) {
+    for (int t = 0; t < team; ++t) b.report(t, team, busy(t, step));
+    b.update(team);
+  }
+}
+
 TEST(TeamBalance, StartsEvenAndMovesWorkToTheFasterThread) {
   TeamBalance b;
   b.update(2);  // a new team: even parts
   EXPECT_DOUBLE_EQ(b.start(1, 2), 0.5);
   // Thread 1 takes 3 times as long for the same work: its speed is a third of thread 0's, so
-  // the parts that finish together are 3/4 and 1/4; each update moves a quarter of the way.
+  // the parts that finish together are 3/4 and 1/4; each window moves half the way there.
+  const double speed0 = 1.0, speed1 = 1.0 / 3.0;
   double part0 = 0.5;
-  for (int step = 0; step < 200; ++step) {
-    const double speed0 = 1.0, speed1 = 1.0 / 3.0;
-    b.report(0, 2, part0 / speed0);
-    b.report(1, 2, (1.0 - part0) / speed1);
-    b.update(2);
+  for (int window = 0; window < 40; ++window) {
+    run_window(b, 2, [&](int t, int) { return t == 0 ? part0 / speed0 : (1.0 - part0) / speed1; });
     const double next = b.start(1, 2);
-    EXPECT_GE(next, part0 - 1e-12);  // moves one way only, towards the fixed point
+    EXPECT_NEAR(next, part0 + 0.5 * (0.75 - part0), 1e-12);  // half the way to the fixed point
     part0 = next;
   }
-  EXPECT_NEAR(part0, 0.75, 1e-6);
+  EXPECT_NEAR(part0, 0.75, 1e-9);
   // The rows follow: with 1000 even rows thread 0 now takes 750.
   const auto s = shares(std::vector<int>(1000, 1), 2, &b);
   EXPECT_NEAR(double(s[0].end), 750.0, 1.0);
 }
 
+TEST(TeamBalance, TheSplitMovesOnlyAtTheEndOfAWindow) {
+  TeamBalance b;
+  b.update(2);
+  for (int step = 0; step + 1 < TeamBalance::kWindow; ++step) {
+    b.report(0, 2, 1.0);
+    b.report(1, 2, 3.0);  // thread 1 three times slower
+    b.update(2);
+    EXPECT_DOUBLE_EQ(b.start(1, 2), 0.5);
+  }
+  b.report(0, 2, 1.0);
+  b.report(1, 2, 3.0);
+  b.update(2);
+  EXPECT_NEAR(b.start(1, 2), 0.625, 1e-12);  // half the way from 1/2 to 3/4
+}
+
+TEST(TeamBalance, OneStepsNoiseDoesNotMoveTheSplit) {
+  // Equal cores whose timings swing +-50% from step to step: the window's means are equal, so
+  // the parts stay even (a split that followed each step would swing with them).
+  TeamBalance b;
+  b.update(2);
+  for (int window = 0; window < 10; ++window) {
+    run_window(b, 2, [](int t, int step) { return t == 0 ? (step % 2 == 0 ? 0.5 : 1.5) : 1.0; });
+    EXPECT_DOUBLE_EQ(b.start(1, 2), 0.5);
+  }
+}
+
 TEST(TeamBalance, AMissingReportKeepsTheSplit) {
   TeamBalance b;
   b.update(2);
-  b.report(0, 2, 1.0);
-  b.update(2);  // thread 1 never reported
+  for (int step = 0; step < TeamBalance::kWindow; ++step) {
+    b.report(0, 2, 1.0);  // thread 1 never reports
+    b.update(2);
+  }
   EXPECT_DOUBLE_EQ(b.start(1, 2), 0.5);
+  // Reports from a smaller team say nothing of this one's split.
+  for (int step = 0; step < TeamBalance::kWindow; ++step) {
+    b.report(0, 1, 1.0);
+    b.report(0, 2, 1.0);
+    b.report(1, 2, 3.0);
+    b.update(2);
+  }
+  EXPECT_NEAR(b.start(1, 2), 0.625, 1e-12);
   // A team of another size starts even again.
   b.update(3);
   EXPECT_DOUBLE_EQ(b.start(1, 3), 1.0 / 3.0);
@@ -97,10 +140,8 @@ TEST(TeamBalance, AMissingReportKeepsTheSplit) {
 TEST(TeamBalance, NoPartFallsBelowATenthOfAnEvenOne) {
   TeamBalance b;
   b.update(2);
-  for (int step = 0; step < 500; ++step) {
-    b.report(0, 2, 1e-9);  // thread 0 all but infinitely fast
-    b.report(1, 2, 1.0);
-    b.update(2);
+  for (int window = 0; window < 100; ++window) {
+    run_window(b, 2, [](int t, int) { return t == 0 ? 1e-9 : 1.0; });  // thread 0 all but infinitely fast
   }
   // The floor is 0.05; normalising the parts (whose sum is at most 1.05) can shrink it only to 0.05 / 1.05.
   const double part1 = 1.0 - b.start(1, 2);

@@ -20,11 +20,15 @@ struct RowShare {
 
 // How the work of each step is split over a team: thread t takes the part of it from start(t)
 // to start(t + 1), fractions of the whole. Parts start equal and follow the measured speed of
-// each thread: after a step, each thread reports how long its part kept it busy, and update()
-// moves the parts towards those that would have finished together.
+// each thread: after a step, each thread reports how long its part kept it busy, and every
+// kWindow steps update() moves the parts half the way towards those that would have finished
+// together over that window. A split that moved every step, after one step's timing (noisy by
+// several percent), handed a few rows a step back and forth between the threads, and each row
+// that changes thread passes its state and contacts to the other core's cache.
 class TeamBalance {
  public:
   static constexpr int kMaxTeam = 64;  // larger teams are split evenly
+  static constexpr int kWindow = 32;   // steps whose busy times one update averages
 
   double start(int t, int team) const {
     if (team != team_ || team > kMaxTeam) return double(t) / double(team);
@@ -32,7 +36,10 @@ class TeamBalance {
   }
   // Called by each thread of a team of `team` after its step's work.
   void report(int t, int team, double busy_seconds) {
-    if (team == team_ && t < team) busy_[t] = busy_seconds;  // a step on fewer threads says nothing of the split
+    if (team == team_ && t < team) {  // a step on fewer threads says nothing of the split
+      busy_[t] += busy_seconds;
+      ++reports_[t];
+    }
   }
   // Called by one thread, between steps.
   void update(int team);
@@ -41,6 +48,8 @@ class TeamBalance {
   int team_ = 0;
   std::array<double, kMaxTeam + 1> start_{};
   std::array<double, kMaxTeam> busy_{};
+  std::array<int, kMaxTeam> reports_{};
+  int steps_ = 0;
 };
 
 inline void TeamBalance::update(int team) {
@@ -49,29 +58,37 @@ inline void TeamBalance::update(int team) {
     team_ = team;
     for (int t = 0; t <= team; ++t) start_[t] = double(t) / double(team);
     busy_.fill(0.0);
+    reports_.fill(0);
+    steps_ = 0;
     return;
   }
-  // A thread's speed is its part over its busy time; the parts that would have finished
-  // together are proportional to the speeds. Move a quarter of the way there each step, so
-  // one noisy timing cannot swing the split, and keep every part above a tenth of an even one.
+  if (++steps_ < kWindow) return;
+  steps_ = 0;
+  // A thread's speed is its part over its mean busy time; the parts that would have finished
+  // together are proportional to the speeds. Keep every part above a tenth of an even one. A
+  // thread that did not report in the window (a window on fewer threads) keeps the split.
   std::array<double, kMaxTeam> speed{};
   double total = 0.0;
-  for (int t = 0; t < team; ++t) {
-    if (!(busy_[t] > 0.0)) return;  // someone did not report: keep the split
-    speed[t] = (start_[t + 1] - start_[t]) / busy_[t];
-    total += speed[t];
+  bool all_reported = true;
+  for (int t = 0; t < team; ++t) all_reported = all_reported && reports_[t] > 0 && busy_[t] > 0.0;
+  if (all_reported) {
+    for (int t = 0; t < team; ++t) {
+      speed[t] = (start_[t + 1] - start_[t]) / (busy_[t] / reports_[t]);
+      total += speed[t];
+    }
+    const double floor = 0.1 / double(team);
+    double sum = 0.0;
+    std::array<double, kMaxTeam> part{};
+    for (int t = 0; t < team; ++t) {
+      const double now = start_[t + 1] - start_[t];
+      part[t] = std::max(floor, 0.5 * now + 0.5 * speed[t] / total);
+      sum += part[t];
+    }
+    for (int t = 0; t < team; ++t) start_[t + 1] = start_[t] + part[t] / sum;
+    start_[team] = 1.0;
   }
-  const double floor = 0.1 / double(team);
-  double sum = 0.0;
-  std::array<double, kMaxTeam> part{};
-  for (int t = 0; t < team; ++t) {
-    const double now = start_[t + 1] - start_[t];
-    part[t] = std::max(floor, 0.75 * now + 0.25 * speed[t] / total);
-    sum += part[t];
-  }
-  for (int t = 0; t < team; ++t) start_[t + 1] = start_[t] + part[t] / sum;
-  start_[team] = 1.0;
   busy_.fill(0.0);
+  reports_.fill(0);
 }
 
 // Where part t of [0, n) starts in a team of `team` (t = 0 .. team; part `team` starts at n),
