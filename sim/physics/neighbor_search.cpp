@@ -64,9 +64,9 @@ CellIndex sort_by_cell(ParticleArrays& particles, double cell_size, const std::v
 
 namespace {
 
-// Runs find(row, i_out, j_out) for every row in parallel, each thread over one contiguous block
-// of rows into its own buffers, then joins the buffers in block order: the list is the one a
-// single thread would build, whatever the thread count.
+// Runs find(begin, end, i_out, j_out) over every row in parallel, each thread over one
+// contiguous block of rows [begin, end) into its own buffers, then joins the buffers in block
+// order: the list is the one a single thread would build, whatever the thread count.
 template <class Find>
 void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
   out.clear();
@@ -78,9 +78,7 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
     // Filled in this thread's own vectors, moved to the shared ones at the end: the shared
     // vectors' ends lie in one cache line, which every append would pass between the cores.
     std::vector<std::uint32_t> own_firsts, own_seconds;
-    for (std::int64_t row = n * rank / team; row < n * (rank + 1) / team; ++row) {
-      find(std::uint32_t(row), own_firsts, own_seconds);
-    }
+    find(std::uint32_t(n * rank / team), std::uint32_t(n * (rank + 1) / team), own_firsts, own_seconds);
     firsts[rank] = std::move(own_firsts);
     seconds[rank] = std::move(own_seconds);
   });
@@ -98,6 +96,16 @@ void collect_in_row_order(std::size_t rows, ContactList& out, Find find) {
   });
 }
 
+// Room for `more` entries past `used` in both vectors, grown geometrically: the search writes
+// through pointers and counts what it keeps, so the vectors' sizes are only their capacity.
+inline void make_room(std::vector<std::uint32_t>& firsts, std::vector<std::uint32_t>& seconds, std::size_t used,
+                      std::size_t more) {
+  if (used + more <= seconds.size()) return;
+  const std::size_t size = std::max(2 * seconds.size(), used + more + 1024);
+  firsts.resize(size);
+  seconds.resize(size);
+}
+
 }  // namespace
 
 void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs) {
@@ -106,38 +114,63 @@ void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cell
   // run axis are neighbours in the numbering, so the three cells at r - 1, r, r + 1 of one (m, s)
   // (middle and slow axes) are one run of rows. Only runs that can hold a row above i are
   // visited: (m, s), (m + 1, s) and the three of s + 1, in increasing cell order, which makes each
-  // row's candidates come out sorted.
+  // row's candidates come out sorted. The runs are those of the row's cell, found once per cell
+  // from the index (every row of a cell shares them) rather than from each row's position.
   constexpr std::array<std::array<std::int64_t, 2>, 5> kRunsAbove{{{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}}};
   const int r = grid.run_axis, m = grid.middle_axis, s = grid.slow_axis;
   const Vec3* position = particles.position.data();
   const double* radius = particles.radius.data();
-  collect_in_row_order(particles.size(), pairs, [&](std::uint32_t i, std::vector<std::uint32_t>& firsts,
+  const std::uint32_t* const cell_start = cells.cell_start.data();
+  collect_in_row_order(particles.size(), pairs, [&](std::uint32_t begin, std::uint32_t end,
+                                                    std::vector<std::uint32_t>& firsts,
                                                     std::vector<std::uint32_t>& seconds) {
-    const Vec3 centre = position[i];
-    const double own_reach = radius[i] + skin;
-    const auto c = grid.coordinates(centre);
-    auto low = c, high = c;
-    low[r] = std::max<std::int64_t>(c[r] - 1, 0), high[r] = std::min(c[r] + 1, grid.dims[r] - 1);
-    for (const auto& [dm, ds] : kRunsAbove) {
-      low[m] = high[m] = c[m] + dm, low[s] = high[s] = c[s] + ds;
-      if (low[m] < 0 || low[m] >= grid.dims[m] || low[s] >= grid.dims[s]) continue;
-      const std::uint32_t run_begin = std::max(cells.cell_start[grid.index(low)], i + 1);
-      const std::uint32_t run_end = cells.cell_start[grid.index(high) + 1];
-      if (run_begin >= run_end) continue;
-      // Every row of the run is written, and only the near ones are counted: no branch on the
-      // test, which a few in seven pass at random.
-      const std::size_t filled = seconds.size();
-      seconds.resize(filled + (run_end - run_begin));
-      std::uint32_t* out = seconds.data() + filled;
-      std::size_t near = 0;
-      for (std::uint32_t j = run_begin; j < run_end; ++j) {
-        const double reach = own_reach + radius[j];
-        out[near] = j;
-        near += (position[j] - centre).squaredNorm() < reach * reach ? 1 : 0;
+    if (begin >= end) return;
+    // The cell of row `begin`: the last one that starts at or before it (empty cells start where
+    // the next one does).
+    std::int64_t cell = std::upper_bound(cells.cell_start.begin(), cells.cell_start.end(), begin) -
+                        cells.cell_start.begin() - 1;
+    std::size_t used = 0;
+    for (std::uint32_t i = begin; i < end; ++cell) {
+      const std::uint32_t cell_end = std::min(cell_start[cell + 1], end);
+      if (i >= cell_end) continue;
+      std::array<std::int64_t, 3> c;
+      c[r] = cell % grid.dims[r];
+      c[m] = (cell / grid.dims[r]) % grid.dims[m];
+      c[s] = cell / grid.dims[r] / grid.dims[m];
+      auto low = c, high = c;
+      low[r] = std::max<std::int64_t>(c[r] - 1, 0), high[r] = std::min(c[r] + 1, grid.dims[r] - 1);
+      std::array<std::uint32_t, 5> run_begin{}, run_end{};
+      std::size_t longest = 0;  // the most rows one row of this cell can take
+      for (std::size_t k = 0; k < kRunsAbove.size(); ++k) {
+        const auto [dm, ds] = kRunsAbove[k];
+        low[m] = high[m] = c[m] + dm, low[s] = high[s] = c[s] + ds;
+        if (low[m] < 0 || low[m] >= grid.dims[m] || low[s] >= grid.dims[s]) continue;  // run_end 0: empty
+        run_begin[k] = cell_start[grid.index(low)];
+        run_end[k] = cell_start[grid.index(high) + 1];
+        longest += run_end[k] - std::min(run_begin[k], run_end[k]);
       }
-      seconds.resize(filled + near);
+      for (; i < cell_end; ++i) {
+        make_room(firsts, seconds, used, longest);
+        std::uint32_t* const out_i = firsts.data() + used;
+        std::uint32_t* const out_j = seconds.data() + used;
+        const Vec3 centre = position[i];
+        const double own_reach = radius[i] + skin;
+        std::size_t near = 0;
+        for (std::size_t k = 0; k < kRunsAbove.size(); ++k) {
+          // Every row of the run is written, and only the near ones are counted: no branch on
+          // the test, which a few in seven pass at random.
+          for (std::uint32_t j = std::max(run_begin[k], i + 1); j < run_end[k]; ++j) {
+            const double reach = own_reach + radius[j];
+            out_i[near] = i;
+            out_j[near] = j;
+            near += (position[j] - centre).squaredNorm() < reach * reach ? 1 : 0;
+          }
+        }
+        used += near;
+      }
     }
-    firsts.resize(seconds.size(), i);
+    firsts.resize(used);
+    seconds.resize(used);
   });
 }
 
@@ -157,27 +190,30 @@ void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wal
   for (std::uint32_t w = 0; w < walls.size(); ++w) {
     if (is_active(walls[w], time)) active.push_back(w);
   }
-  collect_in_row_order(particles.size(), wall_contacts, [&](std::uint32_t p, std::vector<std::uint32_t>& firsts,
+  collect_in_row_order(particles.size(), wall_contacts, [&](std::uint32_t begin, std::uint32_t end,
+                                                            std::vector<std::uint32_t>& firsts,
                                                             std::vector<std::uint32_t>& seconds) {
-    const Vec3& centre = particles.position[p];
-    const double reach = particles.radius[p] + skin;
-    const auto within_reach = [&](const Wall& wall) {
-      const double to_plane = (centre - wall.point).dot(wall.normal);
-      // A plane's closest point is the foot of this distance: no call needed.
-      if (wall.shape == WallShape::plane) return to_plane < reach;
-      // A plate is no nearer than its plane: one dot product settles the many spheres far from
-      // it, without the closest point's square root. The margin keeps every sphere the full
-      // search would take (one a rounding away from the reach could never touch before the
-      // next rebuild anyway).
-      if (std::abs(to_plane) > reach * (1.0 + 1e-9)) return false;
-      // Edge cover is ignored here: it can change before the next rebuild.
-      const auto touch = closest_point(wall, centre, false);
-      return touch && touch->distance < reach;
-    };
-    for (const std::uint32_t w : active) {
-      if (within_reach(walls[w])) {
-        firsts.push_back(p);
-        seconds.push_back(w);
+    for (std::uint32_t p = begin; p < end; ++p) {
+      const Vec3& centre = particles.position[p];
+      const double reach = particles.radius[p] + skin;
+      const auto within_reach = [&](const Wall& wall) {
+        const double to_plane = (centre - wall.point).dot(wall.normal);
+        // A plane's closest point is the foot of this distance: no call needed.
+        if (wall.shape == WallShape::plane) return to_plane < reach;
+        // A plate is no nearer than its plane: one dot product settles the many spheres far from
+        // it, without the closest point's square root. The margin keeps every sphere the full
+        // search would take (one a rounding away from the reach could never touch before the
+        // next rebuild anyway).
+        if (std::abs(to_plane) > reach * (1.0 + 1e-9)) return false;
+        // Edge cover is ignored here: it can change before the next rebuild.
+        const auto touch = closest_point(wall, centre, false);
+        return touch && touch->distance < reach;
+      };
+      for (const std::uint32_t w : active) {
+        if (within_reach(walls[w])) {
+          firsts.push_back(p);
+          seconds.push_back(w);
+        }
       }
     }
   });
