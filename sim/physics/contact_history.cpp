@@ -22,18 +22,21 @@ void carry_history(const ContactList& old_list, const std::vector<std::uint32_t>
   const bool rolling = !old_list.rolling_spring.empty() && !fresh.rolling_spring.empty();
   const bool twisting = !old_list.rolling_twist.empty() && !fresh.rolling_twist.empty();
   if (!tangential && !rolling) return;
+  // Old row -> new row once per row, not twice per contact through the id.
+  std::vector<std::uint32_t> new_row(old_ids.size());
+  for (std::size_t r = 0; r < old_ids.size(); ++r) new_row[r] = row_of_id[old_ids[r]];
   const std::int64_t n = std::int64_t(old_list.size());
   parallel_for(n, [&](std::int64_t c) {
     const Vec3 d = tangential ? old_list.tangential_displacement[c] : Vec3::Zero();
     const Vec3 m = rolling ? old_list.rolling_spring[c] : Vec3::Zero();
     const double t = twisting ? old_list.rolling_twist[c] : 0.0;
     if (d.isZero(0.0) && m.isZero(0.0) && t == 0.0) return;
-    const std::uint32_t a = row_of_id[old_ids[old_list.particle[c]]];
+    const std::uint32_t a = new_row[old_list.particle[c]];
     if (a == kGone) return;
     std::uint32_t row = a, partner = old_list.other[c];  // walls keep their index
     bool reversed = false;
     if (pairs) {
-      const std::uint32_t b = row_of_id[old_ids[old_list.other[c]]];
+      const std::uint32_t b = new_row[old_list.other[c]];
       if (b == kGone) return;
       reversed = b < a;
       row = reversed ? b : a;
