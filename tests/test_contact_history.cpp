@@ -3,6 +3,9 @@
 // sign of the quantities on `particle` flipped when the pair comes back the other way round.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <tuple>
 #include <vector>
 
 #include "sim/physics/contact_history.hpp"
@@ -90,6 +93,66 @@ TEST(ContactHistory, WallContactsKeepTheirWallAndNeverFlip) {
   EXPECT_TRUE(fresh.tangential_displacement[0].isZero(0.0));  // id 3 on wall 2: another contact
   EXPECT_TRUE(fresh.tangential_displacement[1].isZero(0.0));  // id 7 on wall 0
   EXPECT_EQ(fresh.tangential_displacement[2], Vec3(1e-6, -2e-6, 0));
+}
+
+TEST(ContactHistory, OnlyATwistIsStillCarried) {
+  ContactList old = list_of({{0, 1}}, 2);
+  old.rolling_twist[0] = 2e-7;  // d_t and M_k zero
+  const std::vector<std::uint32_t> ids = {4, 5};
+  ContactList fresh = list_of({{0, 1}}, 2);
+  carry_history(old, ids, rows_of_ids(ids, ids), fresh, true);
+  EXPECT_EQ(fresh.rolling_twist[0], 2e-7);
+}
+
+// Many contacts, half of them with a d_t, over rows shuffled and partly dropped, with only d_t
+// held (sliding friction without the EPSD springs): each lands on the pair of the same two ids,
+// signed by which id is `particle` now, as a search by ids over the whole new list finds it.
+TEST(ContactHistory, ShuffledRowsCarryEachHistoryToThePairOfTheSameIds) {
+  ContactEffects sliding;
+  sliding.tangential = true;
+  const std::uint32_t n = 300;
+  std::mt19937 rng(3);
+  std::vector<std::uint32_t> old_ids(n);
+  for (std::uint32_t r = 0; r < n; ++r) old_ids[r] = 1000 + r;
+  std::vector<std::uint32_t> new_ids;  // a shuffle of the ids, every seventh dropped
+  for (std::uint32_t r = 0; r < n; ++r) {
+    if (r % 7 != 3) new_ids.push_back(old_ids[r]);
+  }
+  std::shuffle(new_ids.begin(), new_ids.end(), rng);
+  // The same id pairs in both lists: each row with the 4 rows after it (a half list by row).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> id_pairs;
+  for (std::uint32_t r = 0; r + 4 < n; ++r) {
+    for (std::uint32_t k = 1; k <= 4; ++k) id_pairs.emplace_back(1000 + r, 1000 + r + k);
+  }
+  ContactList old;
+  for (const auto& [a, b] : id_pairs) old.particle.push_back(a - 1000), old.other.push_back(b - 1000);
+  old.prepare(sliding);
+  std::uniform_real_distribution<double> u(-1e-6, 1e-6);
+  for (std::size_t c = 0; c < old.size(); ++c) {
+    if (c % 2 == 0) old.tangential_displacement[c] = Vec3(u(rng), u(rng), u(rng));
+  }
+  const auto row_of_id = rows_of_ids(new_ids, old_ids);
+  ContactList fresh;
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, std::size_t>> by_row;  // (lower row, higher row, pair)
+  for (std::size_t k = 0; k < id_pairs.size(); ++k) {
+    const std::uint32_t a = row_of_id[id_pairs[k].first], b = row_of_id[id_pairs[k].second];
+    if (a == kGone || b == kGone) continue;
+    by_row.emplace_back(std::min(a, b), std::max(a, b), k);
+  }
+  std::sort(by_row.begin(), by_row.end());
+  for (const auto& [lo, hi, k] : by_row) fresh.particle.push_back(lo), fresh.other.push_back(hi);
+  fresh.prepare(sliding);
+  fresh.index_by_particle(new_ids.size());
+  carry_history(old, old_ids, row_of_id, fresh, true);
+  int carried = 0;
+  for (std::size_t c = 0; c < fresh.size(); ++c) {
+    const auto& [lo, hi, k] = by_row[c];
+    const Vec3 before = old.tangential_displacement[k];  // old contact k is id pair k, in id order
+    const bool flipped = new_ids[lo] != id_pairs[k].first;
+    EXPECT_EQ(fresh.tangential_displacement[c], flipped ? Vec3(-before) : before) << "contact " << c;
+    carried += before.isZero(0.0) ? 0 : 1;
+  }
+  EXPECT_GT(carried, 200);
 }
 
 TEST(ContactHistory, TakeHistoryLeavesTheResultStorageBehind) {

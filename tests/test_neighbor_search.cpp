@@ -96,6 +96,30 @@ TEST(PairSearch, OneCellAndTwoSpheres) {
   expect_same_as_brute_force(two, 0.003);
 }
 
+// The search walks the cells of the index, not the spheres' positions: the rows a rebuild drops
+// (sunk spheres, here those below a height and every fifth of the rest) leave cells empty, and
+// a thread's block of rows may begin in the middle of a cell (teams of up to seven threads).
+TEST(PairSearch, RowsDroppedByTheSortAndBlocksStartingInsideACellLoseNoPair) {
+  ParticleArrays p = random_spheres(2000, Vec3(0.25, 0.04, 0.12), 0.004, 0.005, 11);
+  std::vector<bool> keep(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) keep[i] = p.position[i].z() > 0.03 && i % 5 != 0;
+  const double skin = 0.003;
+  const CellIndex cells = sort_by_cell(p, 2.0 * 0.005 + skin, keep);
+  ASSERT_LT(p.size(), 1400u);  // the rows were dropped
+  const PairList expected = brute_force(p, skin);
+  ASSERT_GT(expected.size(), 1000u);
+  for (int threads : {1, 2, 3, 4, 5, 7}) {
+    ContactList pairs;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    find_pair_candidates(p, cells, skin, pairs);
+    omp_set_num_threads(saved);
+    PairList found;
+    for (std::size_t c = 0; c < pairs.size(); ++c) found.emplace_back(pairs.particle[c], pairs.other[c]);
+    EXPECT_EQ(found, expected) << threads << " thread(s)";
+  }
+}
+
 // A thread team takes the sorted rows in contiguous blocks, so the rows must run along the
 // longest axis of the bed: then two blocks meet across its smallest cross-section. Whichever
 // axis is longest, the first half of the rows lies (to within a cell) before the second along it.
