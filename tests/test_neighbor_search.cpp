@@ -39,11 +39,8 @@ PairList brute_force(const ParticleArrays& p, double skin) {
   return out;
 }
 
-// Sorts the rows by cell and searches, as a rebuild does; returns the list as (particle, other).
-PairList cell_search(ParticleArrays& p, double skin, int threads) {
-  double largest = 0.0;
-  for (double r : p.radius) largest = std::max(largest, r);
-  const CellIndex cells = sort_by_cell(p, 2.0 * largest + skin, std::vector<bool>(p.size(), true));
+// The search of rows already sorted into `cells`, on `threads` threads, as (particle, other).
+PairList search_sorted(const ParticleArrays& p, const CellIndex& cells, double skin, int threads) {
   ContactList pairs;
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
@@ -52,6 +49,14 @@ PairList cell_search(ParticleArrays& p, double skin, int threads) {
   PairList out;
   for (std::size_t c = 0; c < pairs.size(); ++c) out.emplace_back(pairs.particle[c], pairs.other[c]);
   return out;
+}
+
+// Sorts the rows by cell and searches, as a rebuild does.
+PairList cell_search(ParticleArrays& p, double skin, int threads) {
+  double largest = 0.0;
+  for (double r : p.radius) largest = std::max(largest, r);
+  const CellIndex cells = sort_by_cell(p, 2.0 * largest + skin, std::vector<bool>(p.size(), true));
+  return search_sorted(p, cells, skin, threads);
 }
 
 void expect_same_as_brute_force(ParticleArrays p, double skin) {
@@ -109,14 +114,7 @@ TEST(PairSearch, RowsDroppedByTheSortAndBlocksStartingInsideACellLoseNoPair) {
   const PairList expected = brute_force(p, skin);
   ASSERT_GT(expected.size(), 1000u);
   for (int threads : {1, 2, 3, 4, 5, 7}) {
-    ContactList pairs;
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    find_pair_candidates(p, cells, skin, pairs);
-    omp_set_num_threads(saved);
-    PairList found;
-    for (std::size_t c = 0; c < pairs.size(); ++c) found.emplace_back(pairs.particle[c], pairs.other[c]);
-    EXPECT_EQ(found, expected) << threads << " thread(s)";
+    EXPECT_EQ(search_sorted(p, cells, skin, threads), expected) << threads << " thread(s)";
   }
 }
 
