@@ -104,6 +104,32 @@ TEST(ContactHistory, OnlyATwistIsStillCarried) {
   EXPECT_EQ(fresh.rolling_twist[0], 2e-7);
 }
 
+// A history whose only non-zero component is one axis (sliding along a vertical wall leaves
+// d_t with a z alone) is a history, for a pair kept in its order, a pair stored the other way
+// round, and a wall contact.
+TEST(ContactHistory, AHistoryOnOneAxisAloneIsCarried) {
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 d = Vec3::Zero(), m = Vec3::Zero();
+    d[axis] = 3e-7, m[axis] = -2e-7;
+    for (const bool flip : {false, true}) {
+      ContactList old = list_of({{0, 1}}, 2);
+      old.tangential_displacement[0] = d;
+      old.rolling_spring[0] = m;
+      const std::vector<std::uint32_t> old_ids = {3, 7}, new_ids = flip ? std::vector<std::uint32_t>{7, 3} : old_ids;
+      ContactList fresh = list_of({{0, 1}}, 2);
+      carry_history(old, old_ids, rows_of_ids(new_ids, old_ids), fresh, true);
+      EXPECT_EQ(fresh.tangential_displacement[0], flip ? Vec3(-d) : d) << "axis " << axis;
+      EXPECT_EQ(fresh.rolling_spring[0], flip ? Vec3(-m) : m) << "axis " << axis;
+    }
+    ContactList old_wall = list_of({{0, 0}}, 1);
+    old_wall.tangential_displacement[0] = d;
+    ContactList fresh_wall = list_of({{0, 0}}, 1);
+    const std::vector<std::uint32_t> ids = {5};
+    carry_history(old_wall, ids, rows_of_ids(ids, ids), fresh_wall, false);
+    EXPECT_EQ(fresh_wall.tangential_displacement[0], d) << "axis " << axis;
+  }
+}
+
 // Many contacts, half of them with a d_t, over rows shuffled and partly dropped, with only d_t
 // held (sliding friction without the EPSD springs): each lands on the pair of the same two ids,
 // signed by which id is `particle` now, as a search by ids over the whole new list finds it.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <random>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -118,6 +119,14 @@ TEST(PairSearch, RowsDroppedByTheSortAndBlocksStartingInsideACellLoseNoPair) {
   }
 }
 
+TEST(PairSearch, AnIndexOfOtherRowsIsRefused) {
+  ParticleArrays p = random_spheres(300, Vec3(0.1, 0.1, 0.1), 0.004, 0.005, 12);
+  const CellIndex cells = sort_by_cell(p, 0.013, std::vector<bool>(p.size(), true));
+  p.add(300, Vec3(0.05, 0.05, 0.05), Vec3::Zero(), Vec3::Zero(), 0.005, 2500.0);  // a row the index lacks
+  ContactList pairs;
+  EXPECT_THROW(find_pair_candidates(p, cells, 0.003, pairs), std::invalid_argument);
+}
+
 // A thread team takes the sorted rows in contiguous blocks, so the rows must run along the
 // longest axis of the bed: then two blocks meet across its smallest cross-section. Whichever
 // axis is longest, the first half of the rows lies (to within a cell) before the second along it.
@@ -200,6 +209,30 @@ TEST(WallSearch, FindsEverySphereWithinReachOfEveryActiveWall) {
     const int saved = omp_get_max_threads();
     omp_set_num_threads(threads);
     find_wall_candidates(p, walls, time, skin, found);
+    omp_set_num_threads(saved);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> got;
+    for (std::size_t c = 0; c < found.size(); ++c) got.emplace_back(found.particle[c], found.other[c]);
+    EXPECT_EQ(got, expected) << threads << " thread(s)";
+  }
+}
+
+// Every row of every thread's block a candidate of one wall (a plane above them all: a half-space
+// holds whatever lies behind it), on teams of 1 to 7 threads: the rows at the ends of the blocks
+// are searched like the others.
+TEST(WallSearch, TheRowsAtEachBlocksEndsAreSearchedOnAnyTeam) {
+  const std::vector<Wall> walls{Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ()),
+                                Wall::plane("above all", Vec3(0.0, 0.0, 1.0), Vec3::UnitZ())};
+  const ParticleArrays p = random_spheres(997, Vec3(0.2, 0.05, 0.2), 0.004, 0.006, 31);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> expected;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    if (p.position[i].z() < p.radius[i] + 0.003) expected.emplace_back(i, 0);
+    expected.emplace_back(i, 1);
+  }
+  for (int threads : {1, 2, 3, 5, 7}) {
+    ContactList found;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    find_wall_candidates(p, walls, 0.0, 0.003, found);
     omp_set_num_threads(saved);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> got;
     for (std::size_t c = 0; c < found.size(); ++c) got.emplace_back(found.particle[c], found.other[c]);

@@ -137,6 +137,25 @@ TEST(TeamBalance, AMissingReportKeepsTheSplit) {
   EXPECT_DOUBLE_EQ(b.start(2, 3), 2.0 / 3.0);
 }
 
+TEST(TeamBalance, ANewTeamStartsAWholeWindow) {
+  TeamBalance b;
+  b.update(2);
+  for (int step = 0; step < 10; ++step) {  // part of a window on two threads
+    b.report(0, 2, 1.0);
+    b.report(1, 2, 1.0);
+    b.update(2);
+  }
+  b.update(3);  // a team of three: even parts, and a window of its own
+  for (int step = 0; step + 1 < TeamBalance::kWindow; ++step) {
+    for (int t = 0; t < 3; ++t) b.report(t, 3, t == 0 ? 1.0 : 2.0);
+    b.update(3);
+    EXPECT_DOUBLE_EQ(b.start(1, 3), 1.0 / 3.0);
+  }
+  for (int t = 0; t < 3; ++t) b.report(t, 3, t == 0 ? 1.0 : 2.0);
+  b.update(3);
+  EXPECT_GT(b.start(1, 3), 1.0 / 3.0);  // thread 0, twice as fast, takes more
+}
+
 TEST(TeamBalance, NoPartFallsBelowATenthOfAnEvenOne) {
   TeamBalance b;
   b.update(2);

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <omp.h>
@@ -109,6 +111,11 @@ inline void make_room(std::vector<std::uint32_t>& firsts, std::vector<std::uint3
 }  // namespace
 
 void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs) {
+  if (cells.cell_start.empty() || cells.cell_start.back() != particles.size()) {
+    throw std::invalid_argument("find_pair_candidates: the cell index holds " +
+                                std::to_string(cells.cell_start.empty() ? 0 : cells.cell_start.back()) +
+                                " rows, the particles " + std::to_string(particles.size()));
+  }
   const CellGrid& grid = cells.grid;
   // The rows of a cell are contiguous after sort_by_cell, and cells that differ only along the
   // run axis are neighbours in the numbering, so the three cells at r - 1, r, r + 1 of one (m, s)

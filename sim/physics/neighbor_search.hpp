@@ -45,7 +45,9 @@ struct CellIndex {
 CellIndex sort_by_cell(ParticleArrays& particles, double cell_size, const std::vector<bool>& keep);
 
 // Half list: each touching-or-near pair once, with particle < other (row indices). The index's
-// cells must be at least the largest diameter plus the skin wide.
+// cells must be at least the largest diameter plus the skin wide, and `particles` must be the
+// rows the index sorted (sort_by_cell's result, unmoved): the search walks the index's cells, not
+// the particles' positions. Throws std::invalid_argument when the row counts differ.
 void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cells, double skin, ContactList& pairs);
 
 // Fills pairs.touching_before: how many candidates before each one touch now (the kernel's
