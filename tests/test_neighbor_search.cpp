@@ -127,6 +127,13 @@ TEST(PairSearch, AnIndexOfOtherRowsIsRefused) {
   EXPECT_THROW(find_pair_candidates(p, cells, 0.003, pairs), std::invalid_argument);
 }
 
+TEST(CellGrid, CoordinatesOfACellUndoItsIndex) {
+  const ParticleArrays p = random_spheres(400, Vec3(0.3, 0.05, 0.12), 0.004, 0.005, 13);
+  const CellGrid grid(p.position, 0.013);
+  ASSERT_GT(grid.count(), 50);
+  for (std::int64_t cell = 0; cell < grid.count(); ++cell) EXPECT_EQ(grid.index(grid.coordinates_of(cell)), cell);
+}
+
 // A thread team takes the sorted rows in contiguous blocks, so the rows must run along the
 // longest axis of the bed: then two blocks meet across its smallest cross-section. Whichever
 // axis is longest, the first half of the rows lies (to within a cell) before the second along it.

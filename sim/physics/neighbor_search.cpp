@@ -140,10 +140,7 @@ void find_pair_candidates(const ParticleArrays& particles, const CellIndex& cell
     for (std::uint32_t i = begin; i < end; ++cell) {
       const std::uint32_t cell_end = std::min(cell_start[cell + 1], end);
       if (i >= cell_end) continue;
-      std::array<std::int64_t, 3> c;
-      c[r] = cell % grid.dims[r];
-      c[m] = (cell / grid.dims[r]) % grid.dims[m];
-      c[s] = cell / grid.dims[r] / grid.dims[m];
+      const auto c = grid.coordinates_of(cell);
       auto low = c, high = c;
       low[r] = std::max<std::int64_t>(c[r] - 1, 0), high[r] = std::min(c[r] + 1, grid.dims[r] - 1);
       std::array<std::uint32_t, 5> run_begin{}, run_end{};

@@ -31,6 +31,14 @@ struct CellGrid {
   std::int64_t index(const std::array<std::int64_t, 3>& c) const {
     return c[run_axis] + dims[run_axis] * (c[middle_axis] + dims[middle_axis] * c[slow_axis]);
   }
+  // The coordinates of cell `cell` (the inverse of index()).
+  std::array<std::int64_t, 3> coordinates_of(std::int64_t cell) const {
+    std::array<std::int64_t, 3> c;
+    c[run_axis] = cell % dims[run_axis];
+    c[middle_axis] = (cell / dims[run_axis]) % dims[middle_axis];
+    c[slow_axis] = cell / dims[run_axis] / dims[middle_axis];
+    return c;
+  }
   std::int64_t count() const { return dims[0] * dims[1] * dims[2]; }
 };
 
