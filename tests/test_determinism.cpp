@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "sim/scene/random_fill.hpp"
@@ -130,7 +131,8 @@ TEST(Determinism, AKeptStepAfterUnkeptOnesHasEveryContactsOwnResults) {
 // rolling resistance that the same step's store and gather give, row by row and to the bit, on
 // one thread and on whole teams (whose blocks' first rows are summed in two parts, the part from
 // the block below read from that thread's rows after the barrier). A wrong lane or row is named
-// here, where the whole-run tests above only see a later state differ.
+// here, where the whole-run tests above only see a later state differ. The deepest overlap the
+// threads noted is the deepest stored.
 TEST(Determinism, ASummedStepGivesEveryRowTheGathersSums) {
   const Scene scene = base_scene();
   for (int threads : {1, 2, 3}) {
@@ -157,6 +159,13 @@ TEST(Determinism, ASummedStepGivesEveryRowTheGathersSums) {
         pressed += a.rolling_resistance[i] > 0.0;
       }
       EXPECT_GT(pressed, a.size() / 4);  // the fill has landed: most rows have contacts to sum
+      // The deepest overlap the summing threads noted (the guard's look at a summed step) is the
+      // deepest of the overlaps the same step stored.
+      double deepest_stored = 0.0;
+      for (const ContactList* list : {&gathered.pair_contacts(), &gathered.wall_contacts()}) {
+        for (double overlap : list->overlap) deepest_stored = std::max(deepest_stored, overlap);
+      }
+      EXPECT_EQ(summed.deepest_summed_overlap(), deepest_stored) << threads << " threads";
     }
     EXPECT_EQ(steps_compared, 10u) << threads << " threads";
   }

@@ -209,13 +209,8 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const ForceSums sums{rows_summed, std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
   summed_.pair(particle_particle_, p, pairs, time_step, rows, &sums);
   summed_.wall(particle_wall_, p, wall_contacts, walls, time_step, rows, &sums);
-  if (rank == 0) summed_step_ = true;
-  // Once per thread and step, so the compare-exchange is no cost; the team's end orders it
-  // before anyone reads the result.
-  std::atomic<double>& shared = deepest_summed_overlap_.value;
-  double seen = shared.load(std::memory_order_relaxed);
-  while (deepest > seen && !shared.compare_exchange_weak(seen, deepest, std::memory_order_relaxed)) {
-  }
+  if (rank == 0) summed_step_ = true, summed_team_ = team;
+  mine.deepest_overlap = deepest;  // the team's end orders it before anyone reads it
   for (std::int64_t start = own.begin; start < own.end; start += kKickRows) {
     const RowShare block{start, std::min(start + kKickRows, own.end)};
     unpack_sums(p, block, rows_summed, summed.begin);

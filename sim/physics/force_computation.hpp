@@ -8,7 +8,7 @@
 // sum its thread forms: all rows on one thread, all but the first few of each block in a team
 // (those that a lower block's pairs reach: the block below adds its pairs into them, and their
 // own thread the rest after a barrier; sum_in_team).
-#include <atomic>
+#include <algorithm>
 #include <vector>
 
 #include "sim/physics/contact/contact_parameters.hpp"
@@ -64,14 +64,18 @@ class ForceComputation {
   // As if no step had been computed yet (a state put back from a checkpoint has stored contacts).
   void forget_step() {
     summed_step_ = false;
-    deepest_summed_overlap_.value.store(0.0, std::memory_order_relaxed);
+    summed_team_ = 0;
   }
   // Whether this step's contacts went straight into the force sums (sum_in_team): the lists then
   // hold the forces and overlaps of an earlier step, and deepest_summed_overlap() stands in for
   // their overlaps.
   bool summed_step() const { return summed_step_; }
   // The deepest overlap of this step's summed contacts, pairs and walls (m; 0 if none touches).
-  double deepest_summed_overlap() const { return deepest_summed_overlap_.value.load(std::memory_order_relaxed); }
+  double deepest_summed_overlap() const {
+    double deepest = 0.0;
+    for (int t = 0; t < summed_team_; ++t) deepest = std::max(deepest, thread_sums_[t].deepest_overlap);
+    return deepest;
+  }
   // The calling thread's share of the particle rows in the gather and kicks, by their work and
   // the thread's speed there; a step kicks, drifts and gathers the same rows on the same thread.
   RowShare particle_share(const ParticleArrays& particles, const ContactList& pairs,
@@ -107,6 +111,7 @@ class ForceComputation {
   struct alignas(64) ThreadSums {
     std::vector<SumRow> rows;
     std::int64_t first = 0;
+    double deepest_overlap = 0.0;  // of the contacts it summed this step (m)
   };
   std::vector<ThreadSums> thread_sums_;
   // Before a team: one ThreadSums for each of its threads (each sizes its own rows).
@@ -120,17 +125,10 @@ class ForceComputation {
   contact_kernels::Kernels summed_;  // and adding them into the force sums (sum_in_team)
   bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
   TeamBalance kernel_balance_, particle_balance_;  // how the rows are split over the team in each phase
-  bool summed_step_ = false;  // written by rank 0 of the team
-  // Raised once by each thread of a summing team; a copy (of a Simulation) takes its value.
-  struct SharedMax {
-    std::atomic<double> value{0.0};
-    SharedMax() = default;
-    SharedMax(const SharedMax& o) : value(o.value.load()) {}
-    SharedMax& operator=(const SharedMax& o) {
-      value.store(o.value.load());
-      return *this;
-    }
-  } deepest_summed_overlap_;
+  // Written by rank 0 of the team: whether the step summed, and on how many threads (each noted
+  // its deepest overlap in its own ThreadSums, so no line is shared while the team works).
+  bool summed_step_ = false;
+  int summed_team_ = 0;
 };
 
 }  // namespace sandpile

@@ -37,8 +37,8 @@ class TeamBalance {
   // Called by each thread of a team of `team` after its step's work.
   void report(int t, int team, double busy_seconds) {
     if (team == team_ && t < team) {  // a step on fewer threads says nothing of the split
-      busy_[t] += busy_seconds;
-      ++reports_[t];
+      reported_[t].busy += busy_seconds;
+      ++reported_[t].reports;
     }
   }
   // Called by one thread, between steps.
@@ -47,8 +47,13 @@ class TeamBalance {
  private:
   int team_ = 0;
   std::array<double, kMaxTeam + 1> start_{};
-  std::array<double, kMaxTeam> busy_{};
-  std::array<int, kMaxTeam> reports_{};
+  // Each thread's sums on a cache line of their own: every thread adds to its own each step, and
+  // sums that shared a line would pass it between the cores at every report.
+  struct alignas(64) Reported {
+    double busy = 0.0;
+    int reports = 0;
+  };
+  std::array<Reported, kMaxTeam> reported_{};
   int steps_ = 0;
 };
 
@@ -57,8 +62,7 @@ inline void TeamBalance::update(int team) {
   if (team != team_) {  // a new team: even parts, nothing measured yet
     team_ = team;
     for (int t = 0; t <= team; ++t) start_[t] = double(t) / double(team);
-    busy_.fill(0.0);
-    reports_.fill(0);
+    reported_.fill(Reported{});
     steps_ = 0;
     return;
   }
@@ -70,10 +74,10 @@ inline void TeamBalance::update(int team) {
   std::array<double, kMaxTeam> speed{};
   double total = 0.0;
   bool all_reported = true;
-  for (int t = 0; t < team; ++t) all_reported = all_reported && reports_[t] > 0 && busy_[t] > 0.0;
+  for (int t = 0; t < team; ++t) all_reported = all_reported && reported_[t].reports > 0 && reported_[t].busy > 0.0;
   if (all_reported) {
     for (int t = 0; t < team; ++t) {
-      speed[t] = (start_[t + 1] - start_[t]) / (busy_[t] / reports_[t]);
+      speed[t] = (start_[t + 1] - start_[t]) / (reported_[t].busy / reported_[t].reports);
       total += speed[t];
     }
     const double floor = 0.1 / double(team);
@@ -87,8 +91,7 @@ inline void TeamBalance::update(int team) {
     for (int t = 0; t < team; ++t) start_[t + 1] = start_[t] + part[t] / sum;
     start_[team] = 1.0;
   }
-  busy_.fill(0.0);
-  reports_.fill(0);
+  reported_.fill(Reported{});
 }
 
 // Where part t of [0, n) starts in a team of `team` (t = 0 .. team; part `team` starts at n),
