@@ -8,15 +8,17 @@
 namespace sandpile {
 namespace {
 
-// Rows are copied by the team, each thread its block, so each core's cache holds the rows it
-// will step next (a copy by one thread alone would leave the other core to fetch its half).
+// One array's rows in the new order: the copy is made by reorder()'s team, block by block.
 template <class T>
-void reorder_one(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out(order.size());
-  const std::int64_t n = std::int64_t(order.size());
-  parallel_for(n, [&](std::int64_t k) { out[k] = values[order[k]]; });
-  values.swap(out);
-}
+struct Reordered {
+  std::vector<T>& values;
+  std::vector<T> out;
+  Reordered(std::vector<T>& v, std::size_t n) : values(v), out(n) {}
+  void copy(const std::uint32_t* order, std::int64_t begin, std::int64_t end) {
+    for (std::int64_t k = begin; k < end; ++k) out[k] = values[order[k]];
+  }
+  void finish() { values.swap(out); }
+};
 
 }  // namespace
 
@@ -36,16 +38,25 @@ void ParticleArrays::add(std::uint32_t particle_id, const Vec3& x, const Vec3& v
 }
 
 void ParticleArrays::reorder(const std::vector<std::uint32_t>& order) {
-  reorder_one(id, order);
-  reorder_one(position, order);
-  reorder_one(velocity, order);
-  reorder_one(angular_velocity, order);
-  reorder_one(force, order);
-  reorder_one(torque, order);
-  reorder_one(rolling_resistance, order);
-  reorder_one(radius, order);
-  reorder_one(mass, order);
-  reorder_one(inertia, order);
+  const std::size_t n = order.size();
+  Reordered<std::uint32_t> ids(id, n);
+  Reordered<Vec3> positions(position, n), velocities(velocity, n), spins(angular_velocity, n), forces(force, n),
+      torques(torque, n);
+  Reordered<double> resistances(rolling_resistance, n), radii(radius, n), masses(mass, n), inertias(inertia, n);
+  // Rows are copied by the team, each thread its block, so each core's cache holds the rows it
+  // will step next (a copy by one thread alone would leave the other core to fetch its half).
+  // Every array in one pass: a pass per array woke the team ten times, which on a few hundred
+  // rows cost more than the copies.
+  parallel_blocks(std::int64_t(n), [&](std::int64_t begin, std::int64_t end) {
+    const std::uint32_t* const rows = order.data();
+    ids.copy(rows, begin, end);
+    positions.copy(rows, begin, end), velocities.copy(rows, begin, end), spins.copy(rows, begin, end);
+    forces.copy(rows, begin, end), torques.copy(rows, begin, end);
+    resistances.copy(rows, begin, end), radii.copy(rows, begin, end), masses.copy(rows, begin, end);
+    inertias.copy(rows, begin, end);
+  });
+  ids.finish(), positions.finish(), velocities.finish(), spins.finish(), forces.finish(), torques.finish();
+  resistances.finish(), radii.finish(), masses.finish(), inertias.finish();
 }
 
 }  // namespace sandpile
