@@ -38,7 +38,7 @@ std::size_t touching(const ContactList& contacts) {
 // FNV-1a over the bits of positions, velocities and spins: equal fingerprints, equal states.
 std::uint64_t fingerprint(const ParticleArrays& p) {
   std::uint64_t hash = 1469598103934665603ull;
-  auto mix = [&](const std::vector<Vec3>& values) {
+  auto mix = [&](const RowVector<Vec3>& values) {
     const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
     for (std::size_t b = 0; b < values.size() * sizeof(Vec3); ++b) hash = (hash ^ bytes[b]) * 1099511628211ull;
   };

@@ -102,7 +102,7 @@ void Simulation::compute_forces(bool moved_half_skin, const ForceComputation::Ki
 
 void Simulation::rebuild() {
   // The old rows and histories stay until they are carried into the new lists.
-  const std::vector<std::uint32_t> old_ids = particles_.id;
+  const RowVector<std::uint32_t> old_ids = particles_.id;
   const ContactList old_pairs = pairs_.take_history(), old_wall_contacts = wall_contacts_.take_history();
 
   std::vector<bool> keep(particles_.size(), true);

@@ -27,7 +27,7 @@ struct SimulationState {
   bool rebuild_requested = false;
   ParticleArrays particles;
   ContactList pairs, wall_contacts;
-  std::vector<Vec3> positions_at_rebuild;
+  RowVector<Vec3> positions_at_rebuild;
   std::vector<std::uint8_t> wall_removed;  // per scene wall: 1 once it is gone (gates opened)
 };
 
@@ -91,7 +91,7 @@ class Simulation {
   std::vector<Wall> walls_;
   ParticleArrays particles_;
   ContactList pairs_, wall_contacts_;
-  std::vector<Vec3> positions_at_rebuild_;
+  RowVector<Vec3> positions_at_rebuild_;
   TeamSizeTuner team_tuner_;  // the whole team or one thread, by measured step time
   ResidentTeamSlot resident_team_;  // the threads of its steps on a team, awake between steps
   KickScales kick_scales_;  // of the rows as the last rebuild (or restore) left them

@@ -32,7 +32,8 @@ ContactList list_of(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& 
 }
 
 TEST(ContactHistory, RowsOfIdsFollowTheNewOrderAndMarkTheDropped) {
-  const auto row = rows_of_ids({5, 2}, {2, 9, 5});
+  const std::vector<std::uint32_t> ids = {5, 2}, old_ids = {2, 9, 5};
+  const auto row = rows_of_ids(ids, old_ids);
   ASSERT_EQ(row.size(), 10u);
   EXPECT_EQ(row[5], 0u);
   EXPECT_EQ(row[2], 1u);

@@ -317,7 +317,7 @@ TEST(EpsdRollingRun, SavedTwistKeepsItsSignWhenThePairIsStoredTheOtherWayRound) 
   // After a re-sort the same pair is found as (id 3, id 7), rows (0, 1) of the re-sorted particles:
   // the spring, a torque on `particle`, flips; the twist, a size along the normal from
   // `particle` to `other`, does not.
-  const std::vector<std::uint32_t> old_ids = p.id;  // {7, 3}
+  const RowVector<std::uint32_t> old_ids = p.id;  // {7, 3}
   const std::vector<std::uint32_t> new_ids = {3, 7};
   ContactList after;
   after.particle = {0};

@@ -107,7 +107,7 @@ TEST(Integrator, KickDriftAndTestMatchesKickThenDriftAndFindsTheOneRowThatMoved)
   scales.compute(start, half_step);
   // Every row ends exactly at its reference but row 38, which ends 1 mm from it.
   for (bool one_moved : {true, false}) {
-    std::vector<Vec3> reference = expected.position;
+    RowVector<Vec3> reference = expected.position;
     if (one_moved) reference[38] += Vec3(0.0, 0.0, 1e-3);
     ParticleArrays vectorised = start;
     bool any_moved = false;

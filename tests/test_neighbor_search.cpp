@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -125,6 +126,35 @@ TEST(PairSearch, AnIndexOfOtherRowsIsRefused) {
   p.add(300, Vec3(0.05, 0.05, 0.05), Vec3::Zero(), Vec3::Zero(), 0.005, 2500.0);  // a row the index lacks
   ContactList pairs;
   EXPECT_THROW(find_pair_candidates(p, cells, 0.003, pairs), std::invalid_argument);
+}
+
+// The row arrays start on a cache line (row_vector.hpp) as the rows are added, after the sort
+// reorders them, and in the lists the search and prepare() fill: two threads' blocks of rows,
+// split at multiples of kRowsPerLine, then write no line in common.
+TEST(PairSearch, TheRowArraysStartOnACacheLine) {
+  const auto on_a_line = [](const auto& array) {
+    return reinterpret_cast<std::uintptr_t>(array.data()) % kCacheLine == 0;
+  };
+  ParticleArrays p = random_spheres(300, Vec3(0.05, 0.05, 0.05), 0.004, 0.005, 11);
+  const auto all_on_lines = [&](const ParticleArrays& q) {
+    return on_a_line(q.id) && on_a_line(q.position) && on_a_line(q.velocity) && on_a_line(q.angular_velocity) &&
+           on_a_line(q.force) && on_a_line(q.torque) && on_a_line(q.rolling_resistance) && on_a_line(q.radius) &&
+           on_a_line(q.mass) && on_a_line(q.inertia);
+  };
+  EXPECT_TRUE(all_on_lines(p));
+  std::vector<bool> keep(p.size(), true);
+  keep[7] = false;
+  const CellIndex cells = sort_by_cell(p, 0.013, keep);
+  EXPECT_TRUE(all_on_lines(p));
+  ContactList pairs;
+  find_pair_candidates(p, cells, 0.003, pairs);
+  ContactEffects effects;
+  effects.tangential = true;
+  pairs.prepare(effects);
+  ASSERT_GT(pairs.size(), 0u);
+  EXPECT_TRUE(on_a_line(pairs.particle) && on_a_line(pairs.other) && on_a_line(pairs.tangential_displacement) &&
+              on_a_line(pairs.normal_force) && on_a_line(pairs.tangential_force) &&
+              on_a_line(pairs.tangential_moment) && on_a_line(pairs.overlap) && on_a_line(pairs.rolling_resistance));
 }
 
 TEST(CellGrid, CoordinatesOfACellUndoItsIndex) {

@@ -60,7 +60,7 @@ void expect_batch_matches_law() {
   ContactEffects effects;
   effects.tangential = kTangential;
   list.prepare(effects);
-  if (kTangential) list.tangential_displacement = pairs.history;
+  if (kTangential) list.tangential_displacement.assign(pairs.history.begin(), pairs.history.end());
   PairBatch batch;
   for (int k = 0; k < count; ++k) {
     const Vec3 delta = p.position[2 * k + 1] - p.position[2 * k];

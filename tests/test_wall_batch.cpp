@@ -65,7 +65,7 @@ void expect_batch_matches_law() {
   ContactEffects effects;
   effects.tangential = kTangential;
   list.prepare(effects);
-  if (kTangential) list.tangential_displacement = history;
+  if (kTangential) list.tangential_displacement.assign(history.begin(), history.end());
   WallBatch batch;
   for (int c = 0; c < count; ++c) {
     batch.add(c, cases[c].particle, p, cases[c].normal, cases[c].overlap,

@@ -13,7 +13,8 @@ namespace sandpile {
 namespace {
 
 // Each thread's share of n rows of the given per-row work, found inside a team of `team`.
-std::vector<RowShare> shares(const std::vector<int>& work, int team, const TeamBalance* balance = nullptr) {
+std::vector<RowShare> shares(const std::vector<int>& work, int team, const TeamBalance* balance = nullptr,
+                             std::int64_t multiple = 1) {
   std::vector<long> before(work.size() + 1, 0);
   for (std::size_t k = 0; k < work.size(); ++k) before[k + 1] = before[k] + work[k];
   std::vector<RowShare> out(team);
@@ -21,7 +22,7 @@ std::vector<RowShare> shares(const std::vector<int>& work, int team, const TeamB
   {
     EXPECT_EQ(omp_get_num_threads(), team);
     out[omp_get_thread_num()] =
-        share_by_work(std::int64_t(work.size()), [&](std::int64_t k) { return before[k]; }, balance);
+        share_by_work(std::int64_t(work.size()), [&](std::int64_t k) { return before[k]; }, balance, multiple);
   }
   return out;
 }
@@ -52,6 +53,27 @@ TEST(WorkShare, UnevenRowsAreSplitByTheirWork) {
   // Three threads: 600 each, to within one row's work.
   const auto three = shares(work, 3);
   for (const RowShare& r : three) EXPECT_NEAR(double(work_of(work, r)), 600.0, 9.0);
+}
+
+// Particle rows are split at multiples of kRowsPerLine, so that two threads' blocks write no cache
+// line in common: every block but the first starts at one, the blocks still tile the rows, and
+// each holds its even share of the work to within the rows moved.
+TEST(WorkShare, SharesSplitAtAMultipleStartThereAndStillTileTheRows) {
+  std::vector<int> work(203);
+  for (std::size_t k = 0; k < work.size(); ++k) work[k] = 1 + int(k % 5);
+  const long total = work_of(work, RowShare{0, std::int64_t(work.size())});
+  for (int team : {2, 3, 7}) {
+    const auto s = shares(work, team, nullptr, 8);
+    EXPECT_EQ(s.front().begin, 0);
+    EXPECT_EQ(s.back().end, std::int64_t(work.size()));
+    for (int t = 0; t < team; ++t) {
+      if (t > 0) {
+        EXPECT_EQ(s[t].begin % 8, 0) << team << " threads, block " << t;
+        EXPECT_EQ(s[t].begin, s[t - 1].end);
+      }
+      EXPECT_NEAR(double(work_of(work, s[t])), double(total) / team, 8 * 5 + 5) << team << " threads, block " << t;
+    }
+  }
 }
 
 TEST(WorkShare, OutsideATeamTheShareIsEveryRow) {

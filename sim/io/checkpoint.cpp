@@ -26,11 +26,12 @@ template <> hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 template <> hid_t native_type<std::uint64_t>() { return H5T_NATIVE_UINT64; }
 template <> hid_t native_type<std::int32_t>() { return H5T_NATIVE_INT32; }
 
-template <class T>
-void write_array(hid_t group, const std::string& name, const std::vector<T>& values) {
+template <class T, class Allocator>
+void write_array(hid_t group, const std::string& name, const std::vector<T, Allocator>& values) {
   fixed_dataset(group, name, native_type<T>(), {hsize_t(values.size())}, values.data());
 }
-void write_array(hid_t group, const std::string& name, const std::vector<Vec3>& values) {
+template <class Allocator>
+void write_array(hid_t group, const std::string& name, const std::vector<Vec3, Allocator>& values) {
   std::vector<double> flat;
   flat.reserve(3 * values.size());
   for (const Vec3& v : values) flat.insert(flat.end(), {v.x(), v.y(), v.z()});
@@ -194,22 +195,28 @@ class Reader {
   File file_;
 };
 
+// A dataset read into an array of the state, whatever that array's allocator.
+template <class T, class Allocator>
+void read_into(std::vector<T, Allocator>& to, const std::vector<T>& from) {
+  to.assign(from.begin(), from.end());
+}
+
 ContactList read_contacts(const Reader& r, const std::string& name) {
   ContactList c;
-  c.particle = r.array<std::uint32_t>(name + "/particle", 1);
-  c.other = r.array<std::uint32_t>(name + "/other", 1);
-  c.tangential_displacement = r.vectors(name + "/tangential_displacement");
-  c.rolling_spring = r.vectors(name + "/rolling_spring");
-  c.rolling_torque = r.vectors(name + "/rolling_torque");
-  c.rolling_twist = r.array<double>(name + "/rolling_twist", 1);
-  c.normal_force = r.vectors(name + "/normal_force");
-  c.tangential_force = r.vectors(name + "/tangential_force");
-  c.tangential_moment = r.vectors(name + "/tangential_moment");
-  c.overlap = r.array<double>(name + "/overlap", 1);
-  c.rolling_resistance = r.array<double>(name + "/rolling_resistance", 1);
-  c.by_particle = r.array<std::uint32_t>(name + "/by_particle", 1);
-  c.by_other = r.array<std::uint32_t>(name + "/by_other", 1);
-  c.by_other_entries = r.array<std::uint32_t>(name + "/by_other_entries", 1);
+  read_into(c.particle, r.array<std::uint32_t>(name + "/particle", 1));
+  read_into(c.other, r.array<std::uint32_t>(name + "/other", 1));
+  read_into(c.tangential_displacement, r.vectors(name + "/tangential_displacement"));
+  read_into(c.rolling_spring, r.vectors(name + "/rolling_spring"));
+  read_into(c.rolling_torque, r.vectors(name + "/rolling_torque"));
+  read_into(c.rolling_twist, r.array<double>(name + "/rolling_twist", 1));
+  read_into(c.normal_force, r.vectors(name + "/normal_force"));
+  read_into(c.tangential_force, r.vectors(name + "/tangential_force"));
+  read_into(c.tangential_moment, r.vectors(name + "/tangential_moment"));
+  read_into(c.overlap, r.array<double>(name + "/overlap", 1));
+  read_into(c.rolling_resistance, r.array<double>(name + "/rolling_resistance", 1));
+  read_into(c.by_particle, r.array<std::uint32_t>(name + "/by_particle", 1));
+  read_into(c.by_other, r.array<std::uint32_t>(name + "/by_other", 1));
+  read_into(c.by_other_entries, r.array<std::uint32_t>(name + "/by_other_entries", 1));
   const std::size_t n = c.size();
   if (c.other.size() != n || c.normal_force.size() != n || c.tangential_force.size() != n ||
       c.tangential_moment.size() != n || c.overlap.size() != n || c.rolling_resistance.size() != n ||
@@ -254,17 +261,17 @@ Checkpoint read_file(const Reader& r) {
   loop.impact_speed = r.scalar<double>("impact_speed");
 
   ParticleArrays& p = s.particles;
-  p.id = r.array<std::uint32_t>("particles/id", 1);
-  p.position = r.vectors("particles/position");
-  p.velocity = r.vectors("particles/velocity");
-  p.angular_velocity = r.vectors("particles/angular_velocity");
-  p.force = r.vectors("particles/force");
-  p.torque = r.vectors("particles/torque");
-  p.rolling_resistance = r.array<double>("particles/rolling_resistance", 1);
-  p.radius = r.array<double>("particles/radius", 1);
-  p.mass = r.array<double>("particles/mass", 1);
-  p.inertia = r.array<double>("particles/inertia", 1);
-  s.positions_at_rebuild = r.vectors("particles/position_at_rebuild");
+  read_into(p.id, r.array<std::uint32_t>("particles/id", 1));
+  read_into(p.position, r.vectors("particles/position"));
+  read_into(p.velocity, r.vectors("particles/velocity"));
+  read_into(p.angular_velocity, r.vectors("particles/angular_velocity"));
+  read_into(p.force, r.vectors("particles/force"));
+  read_into(p.torque, r.vectors("particles/torque"));
+  read_into(p.rolling_resistance, r.array<double>("particles/rolling_resistance", 1));
+  read_into(p.radius, r.array<double>("particles/radius", 1));
+  read_into(p.mass, r.array<double>("particles/mass", 1));
+  read_into(p.inertia, r.array<double>("particles/inertia", 1));
+  read_into(s.positions_at_rebuild, r.vectors("particles/position_at_rebuild"));
   const std::size_t n = p.size();
   for (std::size_t size : {p.position.size(), p.velocity.size(), p.angular_velocity.size(), p.force.size(),
                            p.torque.size(), p.rolling_resistance.size(), p.radius.size(), p.mass.size(),

@@ -7,7 +7,7 @@
 
 namespace sandpile {
 
-std::vector<std::uint32_t> rows_of_ids(const std::vector<std::uint32_t>& ids, const std::vector<std::uint32_t>& old_ids) {
+std::vector<std::uint32_t> rows_of_ids(std::span<const std::uint32_t> ids, std::span<const std::uint32_t> old_ids) {
   std::uint32_t largest = 0;
   for (std::uint32_t id : old_ids) largest = std::max(largest, id);
   for (std::uint32_t id : ids) largest = std::max(largest, id);
@@ -69,7 +69,7 @@ void carry_block(const ContactList& old_list, const std::uint32_t* new_row, Cont
 
 }  // namespace
 
-void carry_history(const ContactList& old_list, const std::vector<std::uint32_t>& old_ids,
+void carry_history(const ContactList& old_list, std::span<const std::uint32_t> old_ids,
                    const std::vector<std::uint32_t>& row_of_id, ContactList& fresh, bool pairs) {
   const bool tangential = !old_list.tangential_displacement.empty() && !fresh.tangential_displacement.empty();
   const bool rolling = !old_list.rolling_spring.empty() && !fresh.rolling_spring.empty();

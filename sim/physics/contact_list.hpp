@@ -6,26 +6,27 @@
 #include <vector>
 
 #include "sim/physics/effects.hpp"
+#include "sim/physics/row_vector.hpp"
 #include "sim/physics/vector.hpp"
 
 namespace sandpile {
 
 struct ContactList {
-  std::vector<std::uint32_t> particle;  // row of particle i
-  std::vector<std::uint32_t> other;     // row of particle j (pairs) or wall index (walls)
+  RowVector<std::uint32_t> particle;  // row of particle i
+  RowVector<std::uint32_t> other;     // row of particle j (pairs) or wall index (walls)
   // d_t of each contact; empty when the pairing has no tangential friction.
-  std::vector<Vec3> tangential_displacement;
+  RowVector<Vec3> tangential_displacement;
   // The EPSD rolling spring torque M_k on `particle`; empty unless the scene's rolling model is "epsd".
-  std::vector<Vec3> rolling_spring;
+  RowVector<Vec3> rolling_spring;
   // Its twisting spring M_tw (along the normal i -> j), only under rolling_model = "epsd_torsion".
-  std::vector<double> rolling_twist;
+  RowVector<double> rolling_twist;
 
   // Results of the last force computation, forces being those on `particle`.
-  std::vector<Vec3> normal_force, tangential_force;
-  std::vector<Vec3> tangential_moment;       // n x F_t: torque on a body is its radius times this
-  std::vector<double> overlap;               // <= 0 when the candidate is not touching
-  std::vector<double> rolling_resistance;    // mu_r F_cn; for EPSD the size of rolling_torque
-  std::vector<Vec3> rolling_torque;          // EPSD only: the torque on `particle` (the other body gets -M)
+  RowVector<Vec3> normal_force, tangential_force;
+  RowVector<Vec3> tangential_moment;       // n x F_t: torque on a body is its radius times this
+  RowVector<double> overlap;               // <= 0 when the candidate is not touching
+  RowVector<double> rolling_resistance;    // mu_r F_cn; for EPSD the size of rolling_torque
+  RowVector<Vec3> rolling_torque;          // EPSD only: the torque on `particle` (the other body gets -M)
 
   // Contacts of particle row p are [by_particle[p], by_particle[p + 1]).
   std::vector<std::uint32_t> by_particle;

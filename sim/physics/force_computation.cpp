@@ -88,7 +88,7 @@ RowShare ForceComputation::particle_share(const ParticleArrays& p, const Contact
                           wall_contacts.indexed_by_particle(p.size());
   return share_by_work(n, [&](std::int64_t i) {
     return rows_known ? 2 * i + pairs.by_particle[i] + pairs.by_other[i] + wall_contacts.by_particle[i] : i;
-  }, &particle_balance_);
+  }, &particle_balance_, kRowsPerLine);
 }
 
 std::int64_t ForceComputation::kernel_share_start(int t, int team, const ParticleArrays& p, const ContactList& pairs,
@@ -104,7 +104,7 @@ std::int64_t ForceComputation::kernel_share_start(int t, int team, const Particl
     const std::int64_t own = pairs.by_particle[i];
     return own + (counted ? 5 * std::int64_t(pairs.touching_before[own]) : 0) +
            3 * std::int64_t(wall_contacts.by_particle[i]);
-  }, &kernel_balance_);
+  }, &kernel_balance_, kRowsPerLine);
 }
 
 RowShare ForceComputation::kernel_share(const ParticleArrays& p, const ContactList& pairs,

@@ -59,7 +59,7 @@ void kick_rows_with(ParticleArrays& p, RowShare rows, const KickScales& scales) 
 
 template <bool kRolling>
 bool kick_drift_and_test_rows(ParticleArrays& p, RowShare rows, const KickScales& scales, double time_step,
-                              const std::vector<Vec3>& reference, double squared_limit) {
+                              const RowVector<Vec3>& reference, double squared_limit) {
   const KickArrays a(p, scales);
   Vec3* const position = p.position.data();
   const Vec3* const from = reference.data();
@@ -95,7 +95,7 @@ void kick(ParticleArrays& p, const KickScales& scales, bool rolling_friction) {
 }
 
 bool kick_drift_and_test_in_team(ParticleArrays& p, RowShare share, const KickScales& scales, double time_step,
-                                 bool rolling_friction, const std::vector<Vec3>& reference, double squared_limit,
+                                 bool rolling_friction, const RowVector<Vec3>& reference, double squared_limit,
                                  bool& any_moved) {
   const bool moved = rolling_friction
                          ? kick_drift_and_test_rows<true>(p, share, scales, time_step, reference, squared_limit)

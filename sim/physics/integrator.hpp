@@ -15,7 +15,7 @@ namespace sandpile {
 // rather than twice a step; the same quotients, so the same kicks to the bit.
 struct KickScales {
   double half_step = 0.0;
-  std::vector<double> per_mass, per_inertia;
+  RowVector<double> per_mass, per_inertia;
   void compute(const ParticleArrays& particles, double half_step);
 };
 
@@ -33,7 +33,7 @@ void kick(ParticleArrays& particles, const KickScales& scales, bool rolling_fric
 // team), each on its share of the particles; each thread gets the answer for all of them.
 // `any_moved` is shared by the team and starts false.
 bool kick_drift_and_test_in_team(ParticleArrays& particles, RowShare share, const KickScales& scales, double time_step,
-                                 bool rolling_friction, const std::vector<Vec3>& reference, double squared_limit,
+                                 bool rolling_friction, const RowVector<Vec3>& reference, double squared_limit,
                                  bool& any_moved);
 
 }  // namespace sandpile

@@ -13,7 +13,7 @@
 #include "sim/physics/parallel.hpp"
 
 namespace sandpile {
-CellGrid::CellGrid(const std::vector<Vec3>& positions, double min_cell_size) {
+CellGrid::CellGrid(std::span<const Vec3> positions, double min_cell_size) {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   if (!positions.empty()) lo = hi = positions.front();
   for (const Vec3& x : positions) {

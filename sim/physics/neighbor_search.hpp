@@ -3,6 +3,7 @@
 // plus the skin, so the list stays valid until some particle has moved half the skin.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sim/physics/contact_list.hpp"
@@ -26,7 +27,7 @@ struct CellGrid {
   std::array<std::int64_t, 3> dims{1, 1, 1};
   int run_axis = 0, middle_axis = 1, slow_axis = 2;
 
-  CellGrid(const std::vector<Vec3>& positions, double min_cell_size);
+  CellGrid(std::span<const Vec3> positions, double min_cell_size);
   std::array<std::int64_t, 3> coordinates(const Vec3& x) const;
   std::int64_t index(const std::array<std::int64_t, 3>& c) const {
     return c[run_axis] + dims[run_axis] * (c[middle_axis] + dims[middle_axis] * c[slow_axis]);

@@ -9,11 +9,11 @@ namespace sandpile {
 namespace {
 
 // One array's rows in the new order: the copy is made by reorder()'s team, block by block.
-template <class T>
+template <class Array>
 struct Reordered {
-  std::vector<T>& values;
-  std::vector<T> out;
-  Reordered(std::vector<T>& v, std::size_t n) : values(v), out(n) {}
+  Array& values;
+  Array out;
+  Reordered(Array& v, std::size_t n) : values(v), out(n) {}
   void copy(const std::uint32_t* order, std::int64_t begin, std::int64_t end) {
     for (std::int64_t k = begin; k < end; ++k) out[k] = values[order[k]];
   }
@@ -39,10 +39,11 @@ void ParticleArrays::add(std::uint32_t particle_id, const Vec3& x, const Vec3& v
 
 void ParticleArrays::reorder(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
-  Reordered<std::uint32_t> ids(id, n);
-  Reordered<Vec3> positions(position, n), velocities(velocity, n), spins(angular_velocity, n), forces(force, n),
-      torques(torque, n);
-  Reordered<double> resistances(rolling_resistance, n), radii(radius, n), masses(mass, n), inertias(inertia, n);
+  Reordered<RowVector<std::uint32_t>> ids(id, n);
+  Reordered<RowVector<Vec3>> positions(position, n), velocities(velocity, n), spins(angular_velocity, n),
+      forces(force, n), torques(torque, n);
+  Reordered<RowVector<double>> resistances(rolling_resistance, n), radii(radius, n), masses(mass, n),
+      inertias(inertia, n);
   // Rows are copied by the team, each thread its block, so each core's cache holds the rows it
   // will step next (a copy by one thread alone would leave the other core to fetch its half).
   // Every array in one pass: a pass per array woke the team ten times, which on a few hundred

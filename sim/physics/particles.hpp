@@ -4,16 +4,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/physics/row_vector.hpp"
 #include "sim/physics/vector.hpp"
 
 namespace sandpile {
 
 struct ParticleArrays {
-  std::vector<std::uint32_t> id;
-  std::vector<Vec3> position, velocity, angular_velocity;
-  std::vector<Vec3> force, torque;         // from the last force computation
-  std::vector<double> rolling_resistance;  // summed mu_r F_cn of all contacts (N m)
-  std::vector<double> radius, mass, inertia;
+  RowVector<std::uint32_t> id;
+  RowVector<Vec3> position, velocity, angular_velocity;
+  RowVector<Vec3> force, torque;         // from the last force computation
+  RowVector<double> rolling_resistance;  // summed mu_r F_cn of all contacts (N m)
+  RowVector<double> radius, mass, inertia;
 
   std::size_t size() const { return id.size(); }
   void add(std::uint32_t particle_id, const Vec3& x, const Vec3& v, const Vec3& w, double r,

@@ -96,10 +96,12 @@ inline void TeamBalance::update(int team) {
 
 // Where part t of [0, n) starts in a team of `team` (t = 0 .. team; part `team` starts at n),
 // where work_before(k) (non-decreasing, k = 0 .. n) is the work of rows [0, k), split by
-// `balance` (even parts when null): the first row whose preceding work reaches the part's start.
+// `balance` (even parts when null): the first row whose preceding work reaches the part's start,
+// rounded down to a multiple of `multiple` (particle rows: kRowsPerLine, so that two threads'
+// blocks share no cache line of the row arrays).
 template <class WorkBefore>
 std::int64_t share_start(int t, int team, std::int64_t n, WorkBefore work_before,
-                         const TeamBalance* balance = nullptr) {
+                         const TeamBalance* balance = nullptr, std::int64_t multiple = 1) {
   if (t <= 0) return 0;
   if (t >= team) return n;
   const double target = double(work_before(n)) * (balance ? balance->start(t, team) : double(t) / double(team));
@@ -112,16 +114,18 @@ std::int64_t share_start(int t, int team, std::int64_t n, WorkBefore work_before
       hi = mid;
     }
   }
-  return lo;
+  return lo / multiple * multiple;
 }
 
 // The calling thread's rows of [0, n), split as share_start() says. Outside a parallel region
 // the share is all of [0, n).
 template <class WorkBefore>
-RowShare share_by_work(std::int64_t n, WorkBefore work_before, const TeamBalance* balance = nullptr) {
+RowShare share_by_work(std::int64_t n, WorkBefore work_before, const TeamBalance* balance = nullptr,
+                       std::int64_t multiple = 1) {
   const int team = team_size(), rank = team_rank();
   if (team == 1) return {0, n};
-  return {share_start(rank, team, n, work_before, balance), share_start(rank + 1, team, n, work_before, balance)};
+  return {share_start(rank, team, n, work_before, balance, multiple),
+          share_start(rank + 1, team, n, work_before, balance, multiple)};
 }
 
 }  // namespace sandpile

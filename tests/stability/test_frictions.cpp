@@ -178,7 +178,7 @@ TEST(Frictions, PileInASlotComesToRestWithSpinsExactlyZero) {
   Simulation sim(scene, spheres, dt.time_step);
   StepChecks checks(sim, 1e-9, 3 * sphere_mass(scene, kDiameter) * kG * kDiameter);
   ASSERT_TRUE(run_checked(sim, std::uint64_t(0.5 / dt.time_step), checks));
-  std::vector<Vec3> spins_before = sim.particles().angular_velocity;
+  const RowVector<Vec3> spins_before = sim.particles().angular_velocity;
   for (const Vec3& w : spins_before) EXPECT_EQ(w.norm(), 0.0);
   ASSERT_TRUE(run_checked(sim, 2000, checks));
   for (std::size_t i = 0; i < 3; ++i) {
