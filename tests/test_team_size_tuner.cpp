@@ -28,10 +28,22 @@ TEST(TeamSizeTuner, KeepsTheWholeTeamWhereItIsFaster) {
   const std::uint64_t steps = 10 * TeamSizeTuner::kPeriod;
   const std::uint64_t on_whole = run(tuner, steps, 1.0e-5, 1.8e-5);
   EXPECT_TRUE(tuner.whole_team());
-  // One thread only for the trials: kTrial steps in each period, fewer as the periods grow.
-  EXPECT_GE(on_whole, steps - 11 * TeamSizeTuner::kTrial);
-  EXPECT_LE(on_whole, steps - 3 * TeamSizeTuner::kTrial);
+  // One thread only in the trials, and there only kEarlyLook steps each, one thread being clearly
+  // slower: three trials fit (at the start, then after waits of 2 and 4 periods).
   EXPECT_EQ(tuner.steps_on_one_thread(), steps - on_whole);
+  EXPECT_GE(steps - on_whole, 2 * TeamSizeTuner::kEarlyLook);
+  EXPECT_LE(steps - on_whole, 4 * TeamSizeTuner::kEarlyLook);
+}
+
+TEST(TeamSizeTuner, ACloseCallGetsTheWholeTrial) {
+  // One thread 10% slower, under kClearlySlower: each trial times kTrial steps of it, and the team stays.
+  static_assert(1.1 < TeamSizeTuner::kClearlySlower);
+  TeamSizeTuner tuner;
+  const std::uint64_t steps = 10 * TeamSizeTuner::kPeriod;
+  const std::uint64_t on_whole = run(tuner, steps, 1.0e-5, 1.1e-5);
+  EXPECT_TRUE(tuner.whole_team());
+  EXPECT_EQ((steps - on_whole) % TeamSizeTuner::kTrial, 0u);
+  EXPECT_GE(steps - on_whole, 2 * TeamSizeTuner::kTrial);
 }
 
 TEST(TeamSizeTuner, TakesOneThreadWhereThatIsFaster) {

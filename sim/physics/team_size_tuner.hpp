@@ -18,6 +18,12 @@ class TeamSizeTuner {
   static constexpr std::uint64_t kLongestPeriod = 4 * kPeriod;  // doubled after each that changes nothing
   static constexpr std::uint64_t kTrial = 512;    // steps timed for each choice in a trial
   static constexpr double kMargin = 0.03;         // the other choice must save this fraction to win
+  // A trial's second half ends early, after kEarlyLook steps at least, once it costs over
+  // kClearlySlower times the first half: a settled bed on two threads ran 1024 of its 20 000 steps
+  // on one thread in its first two trials, each step about twice as long, though the team was
+  // never in doubt. A closer call still gets the whole trial.
+  static constexpr std::uint64_t kEarlyLook = 64;
+  static constexpr double kClearlySlower = 1.25;
 
   // The team for the next step, given the largest worth waking (ForceComputation::team_size).
   int team(int largest) {
@@ -45,6 +51,12 @@ class TeamSizeTuner {
     Timing& t = phase_ == Phase::timing_current ? current_ : other_;
     (rebuilt ? t.rebuild_seconds : t.plain_seconds) += seconds;
     ++(rebuilt ? t.rebuilds : t.plain_steps);
+    if (phase_ == Phase::timing_other && steps_ >= kEarlyLook &&
+        other_.cost(rebuild_share()) > kClearlySlower * current_.cost(rebuild_share())) {
+      period_ = std::min(2 * period_, kLongestPeriod);
+      start(Phase::waiting);
+      return;
+    }
     if (steps_ < kTrial) return;
     if (phase_ == Phase::timing_current) {
       start(Phase::timing_other);
