@@ -108,7 +108,7 @@ class ForceComputation {
   // writes; the thread above reads the rows summed ahead for it after the barrier. Scratch of
   // the computation, not state of the particles. (One array shared by the team ran as fast:
   // "Optimisations tried" in docs/PERFORMANCE.md.)
-  struct alignas(64) ThreadSums {
+  struct alignas(kCacheLine) ThreadSums {
     std::vector<SumRow> rows;
     std::int64_t first = 0;
     double deepest_overlap = 0.0;  // of the contacts it summed this step (m)

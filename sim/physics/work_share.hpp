@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "sim/physics/parallel.hpp"
+#include "sim/physics/row_vector.hpp"
 
 namespace sandpile {
 
@@ -49,7 +50,7 @@ class TeamBalance {
   std::array<double, kMaxTeam + 1> start_{};
   // Each thread's sums on a cache line of their own: every thread adds to its own each step, and
   // sums that shared a line would pass it between the cores at every report.
-  struct alignas(64) Reported {
+  struct alignas(kCacheLine) Reported {
     double busy = 0.0;
     int reports = 0;
   };
