@@ -27,16 +27,8 @@ Scene base_scene() {
   return load_scene(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_base.toml");
 }
 
-// The 2000-sphere reference container (large enough for every loop to run in parallel); by
-// 0.23 s the lower part of the fill has landed on the plate and is colliding.
-// `whole_team`: every step on all the threads, none left to the team-size trials on one.
-std::vector<double> state_after(int threads, int steps, Keep keep = Keep::every_step,
-                                const Scene& scene = base_scene(), bool whole_team = false) {
-  omp_set_num_threads(threads);
-  Simulation sim(scene, initial_particles(scene), 4e-5);
-  if (whole_team) sim.run_whole_team_always();
-  for (int k = 0; k < steps; ++k) sim.advance(keeps(keep, k));
-  // Ordered by id: rows are an implementation detail.
+// Positions and spins ordered by id: rows are an implementation detail.
+std::vector<double> state_of(const Simulation& sim) {
   std::vector<double> out(6 * sim.initial_count(), 0.0);
   const ParticleArrays& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -46,6 +38,18 @@ std::vector<double> state_after(int threads, int steps, Keep keep = Keep::every_
     }
   }
   return out;
+}
+
+// The 2000-sphere reference container (large enough for every loop to run in parallel); by
+// 0.23 s the lower part of the fill has landed on the plate and is colliding.
+// `whole_team`: every step on all the threads, none left to the team-size trials on one.
+std::vector<double> state_after(int threads, int steps, Keep keep = Keep::every_step,
+                                const Scene& scene = base_scene(), bool whole_team = false) {
+  omp_set_num_threads(threads);
+  Simulation sim(scene, initial_particles(scene), 4e-5);
+  if (whole_team) sim.run_whole_team_always();
+  for (int k = 0; k < steps; ++k) sim.advance(keeps(keep, k));
+  return state_of(sim);
 }
 
 bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
@@ -169,4 +173,30 @@ TEST(Determinism, ASummedStepGivesEveryRowTheGathersSums) {
     }
     EXPECT_EQ(steps_compared, 10u) << threads << " threads";
   }
+}
+
+// A team's blocks of rows start at multiples of 8 rows (row_vector.hpp), so a team with more
+// threads than 8-row groups has empty blocks, and blocks whose reached rows begin below their
+// start. 130 spheres (just enough for a team) on teams of up to 24 give the bits of one thread.
+TEST(Determinism, TeamsWithEmptyBlocksGiveTheBitsOfOneThread) {
+  Scene scene = base_scene();
+  ASSERT_TRUE(scene.fill);
+  scene.fill->count = 130;
+  omp_set_num_threads(1);
+  Simulation settled(scene, initial_particles(scene), 4e-5);
+  for (int k = 0; k < 7000; ++k) settled.advance(k == 6999);  // landed on the plate by now; the last step keeps its contacts
+  std::size_t touching = 0;
+  for (double overlap : settled.pair_contacts().overlap) touching += overlap > 0.0;
+  for (double overlap : settled.wall_contacts().overlap) touching += overlap > 0.0;
+  ASSERT_GT(touching, 20u);
+  const auto after = [&](int threads) {
+    omp_set_num_threads(threads);
+    Simulation sim = settled;
+    sim.run_whole_team_always();
+    for (int k = 0; k < 150; ++k) sim.advance(k % 7 == 0);
+    return state_of(sim);
+  };
+  const auto one = after(1);
+  for (int threads : {2, 5, 17, 24}) EXPECT_TRUE(bit_identical(one, after(threads))) << threads << " threads";
+  omp_set_num_threads(1);
 }

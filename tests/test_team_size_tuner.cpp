@@ -66,7 +66,7 @@ TEST(TeamSizeTuner, FollowsTheSceneBackToTheWholeTeam) {
   // A heap that drains to a few hundred spheres goes to one thread; a scene that grows again
   // (or a core that recovers) brings the team back at a later trial.
   TeamSizeTuner tuner;
-  run(tuner, 4 * TeamSizeTuner::kPeriod, 5.0e-5, 4.0e-5);
+  run(tuner, 4 * TeamSizeTuner::kPeriod, 5.0e-5, 3.5e-5);  // the team then clearly slower (x1.43)
   ASSERT_FALSE(tuner.whole_team());
   run(tuner, TeamSizeTuner::kLongestPeriod + 2 * TeamSizeTuner::kTrial, 2.0e-5, 4.0e-5);  // within the longest wait
   EXPECT_TRUE(tuner.whole_team());

@@ -3,9 +3,10 @@
 // starts on a cache line. With the 16-byte alignment of the default allocator, the vector loops
 // loaded across line boundaries, and the line at the split between two threads' blocks of rows
 // held rows of both, which each wrote every step: that line then passed between the cores.
-// Aligned, and with the blocks split at multiples of kRowsPerLine (work_share.hpp), two threads
-// write no line of the particle arrays in common (the contact arrays still meet mid-line, at the
-// first contact of the block's first row). What it gained: docs/PERFORMANCE.md, "Optimisations
+// Aligned, and with the step's blocks split at multiples of kRowsPerLine (work_share.hpp), two
+// threads' kernels and kicks write no line of the particle arrays in common (the contact arrays
+// still meet mid-line, at the first contact of a block's first row; the rebuild's even passes
+// and the EPSD gather split rows anywhere). What it gained: docs/PERFORMANCE.md, "Optimisations
 // tried".
 #include <cstddef>
 #include <cstdint>

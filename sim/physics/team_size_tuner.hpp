@@ -5,8 +5,9 @@
 // threads' rows passes cache lines between their cores (docs/PERFORMANCE.md). Where that
 // balance lies depends on the machine and on the scene as it evolves (2000 spheres falling
 // into the box, a few hundred left on the plate), so it is measured: from time to time the
-// tuner times a few hundred steps of the current choice, then as many of the other, and keeps
-// the faster. Results do not depend on it: any thread count gives the same bits.
+// tuner times a few hundred steps of the current choice, then as many of the other (fewer, once
+// the other is clearly slower), and keeps the faster. Results do not depend on it: any thread
+// count gives the same bits.
 #include <algorithm>
 #include <cstdint>
 
@@ -18,7 +19,7 @@ class TeamSizeTuner {
   static constexpr std::uint64_t kLongestPeriod = 4 * kPeriod;  // doubled after each that changes nothing
   static constexpr std::uint64_t kTrial = 512;    // steps timed for each choice in a trial
   static constexpr double kMargin = 0.03;         // the other choice must save this fraction to win
-  // A trial's second half ends early, after kEarlyLook steps at least, once it costs over
+  // A trial's second half ends early, after kEarlyLook plain steps at least, once it costs over
   // kClearlySlower times the first half: a settled bed on two threads ran 1024 of its 20 000 steps
   // on one thread in its first two trials, each step about twice as long, though the team was
   // never in doubt. A closer call still gets the whole trial.
@@ -51,7 +52,8 @@ class TeamSizeTuner {
     Timing& t = phase_ == Phase::timing_current ? current_ : other_;
     (rebuilt ? t.rebuild_seconds : t.plain_seconds) += seconds;
     ++(rebuilt ? t.rebuilds : t.plain_steps);
-    if (phase_ == Phase::timing_other && steps_ >= kEarlyLook &&
+    // Plain steps: a half of rebuilds alone would be costed by them against the first half's mix.
+    if (phase_ == Phase::timing_other && other_.plain_steps >= kEarlyLook &&
         other_.cost(rebuild_share()) > kClearlySlower * current_.cost(rebuild_share())) {
       period_ = std::min(2 * period_, kLongestPeriod);
       start(Phase::waiting);
