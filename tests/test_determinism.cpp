@@ -184,7 +184,8 @@ TEST(Determinism, TeamsWithEmptyBlocksGiveTheBitsOfOneThread) {
   scene.fill->count = 130;
   omp_set_num_threads(1);
   Simulation settled(scene, initial_particles(scene), 4e-5);
-  for (int k = 0; k < 7000; ++k) settled.advance(k == 6999);  // landed on the plate by now; the last step keeps its contacts
+  // Landed on the plate by now; the last step keeps its contacts, for the count below.
+  for (int k = 0; k < 7000; ++k) settled.advance(k == 6999);
   std::size_t touching = 0;
   for (double overlap : settled.pair_contacts().overlap) touching += overlap > 0.0;
   for (double overlap : settled.wall_contacts().overlap) touching += overlap > 0.0;
