@@ -209,7 +209,7 @@ void ForceComputation::sum_in_team(ParticleArrays& p, ContactList& pairs, Contac
   const ForceSums sums{rows_summed, std::uint32_t(summed.begin), std::uint32_t(summed.end), team == 1, &deepest};
   summed_.pair(particle_particle_, p, pairs, time_step, rows, &sums);
   summed_.wall(particle_wall_, p, wall_contacts, walls, time_step, rows, &sums);
-  if (rank == 0) summed_step_ = true, summed_team_ = team;
+  if (rank == 0) summed_team_ = team;
   mine.deepest_overlap = deepest;  // the team's end orders it before anyone reads it
   for (std::int64_t start = own.begin; start < own.end; start += kKickRows) {
     const RowShare block{start, std::min(start + kKickRows, own.end)};

@@ -63,13 +63,12 @@ class ForceComputation {
   }
   // As if no step had been computed yet (a state put back from a checkpoint has stored contacts).
   void forget_step() {
-    summed_step_ = false;
     summed_team_ = 0;
   }
   // Whether this step's contacts went straight into the force sums (sum_in_team): the lists then
   // hold the forces and overlaps of an earlier step, and deepest_summed_overlap() stands in for
   // their overlaps.
-  bool summed_step() const { return summed_step_; }
+  bool summed_step() const { return summed_team_ > 0; }
   // The deepest overlap of this step's summed contacts, pairs and walls (m; 0 if none touches).
   double deepest_summed_overlap() const {
     double deepest = 0.0;
@@ -125,9 +124,8 @@ class ForceComputation {
   contact_kernels::Kernels summed_;  // and adding them into the force sums (sum_in_team)
   bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
   TeamBalance kernel_balance_, particle_balance_;  // how the rows are split over the team in each phase
-  // Written by rank 0 of the team: whether the step summed, and on how many threads (each noted
-  // its deepest overlap in its own ThreadSums, so no line is shared while the team works).
-  bool summed_step_ = false;
+  // Written by rank 0 of the team: how many threads summed this step's contacts (0: none did).
+  // Each noted its deepest overlap in its own ThreadSums, so no line is shared while the team works.
   int summed_team_ = 0;
 };
 
