@@ -62,7 +62,7 @@ void Simulation::advance(bool keep_contact_results) {
   const int team = whole_team_always_ ? allowed : team_tuner_.team(allowed);
   const ThreadCap cap(team);  // the whole step, a rebuild too, on that team
   const InstalledTeam installed(team > 1 ? resident_team_.get(team) : nullptr);
-  forces_.begin_step(team);
+  forces_.begin_step(team, particles_, pairs_, wall_contacts_);
   in_team(team, [&] {
     const RowShare mine = forces_.first_pass_share(particles_, pairs_, wall_contacts_, keep_contact_results);
     const bool moved_here = kick_drift_and_test_in_team(particles_, mine, kick_scales_, time_step_, rolling_friction_,

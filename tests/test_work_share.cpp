@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "sim/physics/parallel.hpp"
@@ -112,18 +113,24 @@ TEST(TeamBalance, StartsEvenAndMovesWorkToTheFasterThread) {
 }
 
 TEST(TeamBalance, TheSplitMovesOnlyAtTheEndOfAWindow) {
+  // changes() counts the moves too: a split found from start() is kept while it stays the same
+  // (ForceComputation's KernelSplit).
   TeamBalance b;
+  const std::uint64_t before = b.changes();
   b.update(2);
+  EXPECT_EQ(b.changes(), before + 1);  // a new team
   for (int step = 0; step + 1 < TeamBalance::kWindow; ++step) {
     b.report(0, 2, 1.0);
     b.report(1, 2, 3.0);  // thread 1 three times slower
     b.update(2);
     EXPECT_DOUBLE_EQ(b.start(1, 2), 0.5);
+    EXPECT_EQ(b.changes(), before + 1);
   }
   b.report(0, 2, 1.0);
   b.report(1, 2, 3.0);
   b.update(2);
   EXPECT_NEAR(b.start(1, 2), 0.625, 1e-12);  // half the way from 1/2 to 3/4
+  EXPECT_EQ(b.changes(), before + 2);
 }
 
 TEST(TeamBalance, OneStepsNoiseDoesNotMoveTheSplit) {

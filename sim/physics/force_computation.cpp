@@ -93,6 +93,24 @@ RowShare ForceComputation::particle_share(const ParticleArrays& p, const Contact
 
 std::int64_t ForceComputation::kernel_share_start(int t, int team, const ParticleArrays& p, const ContactList& pairs,
                                                  const ContactList& wall_contacts) const {
+  if (t <= 0) return 0;
+  if (t >= team) return std::int64_t(p.size());
+  if (kernel_split_.fits(team, p, pairs, wall_contacts, kernel_balance_)) return kernel_split_.start[t];
+  return search_kernel_share_start(t, team, p, pairs, wall_contacts);
+}
+
+void ForceComputation::split_kernel_rows(int team, const ParticleArrays& p, const ContactList& pairs,
+                                         const ContactList& wall_contacts) {
+  kernel_split_.team = 0;  // searched for below, not looked up
+  if (team < 2 || team > TeamBalance::kMaxTeam) return;
+  KernelSplit split{team, std::int64_t(p.size()), pairs.size(), wall_contacts.size(), kernel_balance_.changes(), {}};
+  for (int t = 0; t <= team; ++t) split.start[t] = search_kernel_share_start(t, team, p, pairs, wall_contacts);
+  kernel_split_ = split;
+}
+
+std::int64_t ForceComputation::search_kernel_share_start(int t, int team, const ParticleArrays& p,
+                                                        const ContactList& pairs,
+                                                        const ContactList& wall_contacts) const {
   // A particle row's work in the contact kernels, in units of a distant candidate's test: its own
   // pair candidates (1 each, and 5 more each touching one) and its wall candidates (3 each: the
   // closest-point search and the law).
@@ -241,6 +259,7 @@ void ForceComputation::compute(ParticleArrays& p, ContactList& pairs, ContactLis
                                bool keep_contact_results) {
   const int threads = team_size(p, pairs, wall_contacts);
   size_thread_sums(threads);
+  split_kernel_rows(threads, p, pairs, wall_contacts);  // the lists may be new (a rebuild)
   if (fits_in_team()) {
     in_team(threads, [&] {
       compute_in_team(p, pairs, wall_contacts, walls, time_step, then_kick, keep_contact_results);

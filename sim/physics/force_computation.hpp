@@ -9,6 +9,9 @@
 // (those that a lower block's pairs reach: the block below adds its pairs into them, and their
 // own thread the rest after a barrier; sum_in_team).
 #include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "sim/physics/contact/contact_parameters.hpp"
@@ -55,10 +58,14 @@ class ForceComputation {
                        bool keep_contact_results = true);
   // By one thread, before a step: re-splits the work from the last step's timings, and forgets
   // the last step's deepest overlap.
-  void begin_step(int team) {
+  void begin_step(int team, const ParticleArrays& particles, const ContactList& pairs,
+                  const ContactList& wall_contacts) {
     size_thread_sums(team);
     kernel_balance_.update(team);
     particle_balance_.update(team);
+    if (!kernel_split_.fits(team, particles, pairs, wall_contacts, kernel_balance_)) {
+      split_kernel_rows(team, particles, pairs, wall_contacts);
+    }
     forget_step();
   }
   // As if no step had been computed yet (a state put back from a checkpoint has stored contacts).
@@ -86,7 +93,8 @@ class ForceComputation {
   // Its share of the rows whose contacts it evaluates, balanced for the contact kernels.
   RowShare kernel_share(const ParticleArrays& particles, const ContactList& pairs,
                         const ContactList& wall_contacts) const;
-  // Where block t of the rows kernel_share() splits over a team of `team` starts (t = 0 .. team).
+  // Where block t of the rows kernel_share() splits over a team of `team` starts (t = 0 .. team):
+  // as split_kernel_rows() left it for this team and these lists, else searched for.
   std::int64_t kernel_share_start(int t, int team, const ParticleArrays& particles, const ContactList& pairs,
                                   const ContactList& wall_contacts) const;
   // The team compute() wakes: one thread for a handful of rows, where waking more costs more.
@@ -124,6 +132,31 @@ class ForceComputation {
   contact_kernels::Kernels summed_;  // and adding them into the force sums (sum_in_team)
   bool pair_rolling_springs_, wall_rolling_springs_;  // the EPSD rolling model (rolling_springs.hpp)
   TeamBalance kernel_balance_, particle_balance_;  // how the rows are split over the team in each phase
+
+  // The block starts of kernel_share(), found once by one thread when the split or the lists
+  // change (every kWindow steps, and at a rebuild) rather than by every thread twice a step: each
+  // start is a binary search over the rows' work, and on 450 spheres on two threads the searches
+  // held each thread some 4% of its step. A split that went stale (lists rebuilt to the same sizes
+  // without split_kernel_rows) would still tile the rows, and any tiling gives the same bits.
+  struct KernelSplit {
+    int team = 0;  // 0: none kept
+    std::int64_t rows = 0;
+    std::size_t pairs = 0, wall_contacts = 0;
+    std::uint64_t balance_changes = 0;
+    std::array<std::int64_t, TeamBalance::kMaxTeam + 1> start{};
+    bool fits(int team_size, const ParticleArrays& particles, const ContactList& pair_list,
+              const ContactList& wall_list, const TeamBalance& balance) const {
+      return team == team_size && rows == std::int64_t(particles.size()) && pairs == pair_list.size() &&
+             wall_contacts == wall_list.size() && balance_changes == balance.changes();
+    }
+  };
+  KernelSplit kernel_split_;
+  // By one thread, outside the team: kernel_split_ for a team of `team` on these lists.
+  void split_kernel_rows(int team, const ParticleArrays& particles, const ContactList& pairs,
+                         const ContactList& wall_contacts);
+  // The search itself.
+  std::int64_t search_kernel_share_start(int t, int team, const ParticleArrays& particles, const ContactList& pairs,
+                                         const ContactList& wall_contacts) const;
   // Written by rank 0 of the team: how many threads summed this step's contacts (0: none did).
   // Each noted its deepest overlap in its own ThreadSums, so no line is shared while the team works.
   int summed_team_ = 0;

@@ -44,6 +44,9 @@ class TeamBalance {
   }
   // Called by one thread, between steps.
   void update(int team);
+  // How many times update() has set new parts (or started a new team): a split computed from
+  // start() stays right while this and the team stay the same.
+  std::uint64_t changes() const { return changes_; }
 
  private:
   int team_ = 0;
@@ -56,6 +59,7 @@ class TeamBalance {
   };
   std::array<Reported, kMaxTeam> reported_{};
   int steps_ = 0;
+  std::uint64_t changes_ = 0;
 };
 
 inline void TeamBalance::update(int team) {
@@ -65,6 +69,7 @@ inline void TeamBalance::update(int team) {
     for (int t = 0; t <= team; ++t) start_[t] = double(t) / double(team);
     reported_.fill(Reported{});
     steps_ = 0;
+    ++changes_;
     return;
   }
   if (++steps_ < kWindow) return;
@@ -91,6 +96,7 @@ inline void TeamBalance::update(int team) {
     }
     for (int t = 0; t < team; ++t) start_[t + 1] = start_[t] + part[t] / sum;
     start_[team] = 1.0;
+    ++changes_;
   }
   reported_.fill(Reported{});
 }
