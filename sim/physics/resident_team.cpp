@@ -42,7 +42,7 @@ ResidentTeam::~ResidentTeam() {
 
 void ResidentTeam::run_erased(Call call, void* body) noexcept {
   call_ = call, body_ = body;
-  finished_.store(0, std::memory_order_relaxed);
+  finished_expected_ += std::uint64_t(size_ - 1);
   job_.fetch_add(1);  // seq_cst: ordered before the sleepers_ load below
   if (sleepers_.load() > 0) {
     // A member that counted itself a sleeper checks job_ under the mutex before it waits, so
@@ -52,7 +52,7 @@ void ResidentTeam::run_erased(Call call, void* body) noexcept {
   }
   call(body, 0);
   Backoff backoff;
-  while (finished_.load(std::memory_order_acquire) != size_ - 1) backoff();
+  while (finished_.load(std::memory_order_acquire) < finished_expected_) backoff();
 }
 
 std::uint64_t ResidentTeam::wait_for_job(std::uint64_t seen) {

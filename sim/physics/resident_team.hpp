@@ -55,11 +55,18 @@ class ResidentTeam {
   std::uint64_t wait_for_job(std::uint64_t seen);
 
   const int size_;
-  Call call_ = nullptr;  // the current job, written before job_ moves on
-  void* body_ = nullptr;
   bool stopping_ = false;
   alignas(64) std::atomic<std::uint64_t> job_{0};  // the number of the latest job
-  alignas(64) std::atomic<int> finished_{0};       // workers (not rank 0) done with it
+  // The current job, written before job_ moves on, in job_'s cache line: a member that sees the
+  // new number has them in the same transfer from the other core, not in a second one after it.
+  Call call_ = nullptr;
+  void* body_ = nullptr;
+  // How many times a worker (not rank 0) has finished a job, over the team's life: rank 0 waits
+  // for its count to reach size - 1 more, and never writes the line the workers count in (a
+  // reset to 0 with each job took it back from the last worker's core, a round trip before the
+  // job could even be posted).
+  alignas(64) std::atomic<std::uint64_t> finished_{0};
+  alignas(64) std::uint64_t finished_expected_ = 0;  // rank 0's own, on a line no worker reads
   alignas(64) std::atomic<int> arrived_{0};        // members at the current barrier
   alignas(64) std::atomic<std::uint64_t> barrier_round_{0};
   alignas(64) std::atomic<int> sleepers_{0};
