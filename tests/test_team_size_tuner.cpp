@@ -86,6 +86,38 @@ TEST(TeamSizeTuner, RebuildStepsCountByTheirShare) {
   EXPECT_FALSE(tuner.whole_team());
 }
 
+TEST(TeamSizeTuner, ABurstOfSlowStepsDoesNotDecideATrial) {
+  // The team is x1.8 faster, but the host takes a core away for 150 of the first half's 512
+  // steps, each then 100 times as long: the half's mean (3.0e-4 s) is far above one thread's
+  // 1.8e-5 s, its median is not. The team stays, and one thread runs only until it is seen to be
+  // clearly slower.
+  TeamSizeTuner tuner;
+  for (std::uint64_t k = 0; k < TeamSizeTuner::kPeriod; ++k) {
+    const int team = tuner.team(2);
+    const bool burst = k >= 100 && k < 250;
+    tuner.record(team == 2 ? (burst ? 1.0e-3 : 1.0e-5) : 1.8e-5);
+  }
+  EXPECT_TRUE(tuner.whole_team());
+  EXPECT_LE(tuner.steps_on_one_thread(), TeamSizeTuner::kEarlyLook + 8);
+}
+
+TEST(TeamSizeTuner, ASwitchIsCheckedSoon) {
+  // The core is away for the whole first half (every team step 100 times as long), so the trial
+  // rightly picks one thread; then the core is back. The next trial comes kConfirmPeriod steps
+  // later, not kPeriod, and takes the team back: one thread ran that period and two halves.
+  TeamSizeTuner tuner;
+  std::uint64_t k = 0;
+  for (; k < TeamSizeTuner::kTrial; ++k) tuner.record(tuner.team(2) == 2 ? 1.0e-3 : 1.8e-5);
+  for (; k < 2 * TeamSizeTuner::kTrial; ++k) tuner.record(tuner.team(2) == 2 ? 1.0e-5 : 1.8e-5);
+  ASSERT_FALSE(tuner.whole_team());
+  for (; k < TeamSizeTuner::kPeriod && !tuner.whole_team(); ++k) {
+    tuner.record(tuner.team(2) == 2 ? 1.0e-5 : 1.8e-5);
+  }
+  EXPECT_TRUE(tuner.whole_team());
+  EXPECT_EQ(k, 4 * TeamSizeTuner::kTrial + TeamSizeTuner::kConfirmPeriod);
+  EXPECT_EQ(tuner.steps_on_one_thread(), 2 * TeamSizeTuner::kTrial + TeamSizeTuner::kConfirmPeriod);
+}
+
 TEST(TeamSizeTuner, ATeamOfOneIsAlwaysOneThread) {
   TeamSizeTuner tuner;
   for (int k = 0; k < 1000; ++k) {
