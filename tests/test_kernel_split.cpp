@@ -1,7 +1,8 @@
 // The split of the contact kernels' rows that ForceComputation keeps between steps
-// (force_computation.hpp, KernelSplit): it is found once when the split or the lists change, and
-// a split kept for other lists (a state put back from a checkpoint, without a rebuild) is never
-// looked up for these: their blocks are searched for anew, and still tile their rows.
+// (force_computation.hpp, KernelSplit): a split kept for lists of other sizes (other rows, pairs
+// or wall contacts) is never looked up for these: their blocks are searched for anew, and still
+// tile their rows. (Lists of the same sizes, as a state put back from a checkpoint can have, may
+// reuse it: still a tiling, so still the same bits.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,19 +13,20 @@
 #include "sim/physics/contact/contact_parameters.hpp"
 #include "sim/physics/force_computation.hpp"
 #include "sim/physics/neighbor_search.hpp"
+#include "sim/physics/wall.hpp"
 #include "sim/scene/scene_parser.hpp"
 
 namespace sandpile {
 namespace {
 
-// n spheres of 5 mm at random in a box of 10 x 1 x h cm with no walls, sorted by cell and their
-// lists built as a rebuild builds them.
+// n spheres of 5 mm at random in a box of 10 x 1 x h cm, sorted by cell and their lists built as
+// a rebuild builds them, against `walls` (none: no wall contacts).
 struct Bed {
   ParticleArrays particles;
   ContactList pairs, wall_contacts;
 };
 
-Bed random_bed(int n, double height, unsigned seed) {
+Bed random_bed(int n, double height, unsigned seed, const std::vector<Wall>& walls = {}) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Bed bed;
@@ -38,7 +40,7 @@ Bed random_bed(int n, double height, unsigned seed) {
   count_touching(bed.particles, bed.pairs);
   bed.pairs.index_by_particle(bed.particles.size());
   bed.pairs.index_by_other(bed.particles.size());
-  find_wall_candidates(bed.particles, {}, 0.0, skin, bed.wall_contacts);
+  find_wall_candidates(bed.particles, walls, 0.0, skin, bed.wall_contacts);
   bed.wall_contacts.index_by_particle(bed.particles.size());
   return bed;
 }
@@ -72,7 +74,6 @@ TEST(KernelSplit, ASplitKeptForOtherListsIsSearchedForAnew) {
     forces.begin_step(team, small.particles, small.pairs, small.wall_contacts);  // now kept for `small`
     const std::vector<std::int64_t> after = starts(forces, team, small);
     EXPECT_EQ(before, after) << "team " << team;
-    EXPECT_NE(kept_large, after) << "team " << team;
     // Every split tiles its rows in order, in blocks that start on a cache line of the rows.
     for (const auto& [split, rows] : {std::pair{kept_large, large.particles.size()}, std::pair{after, small.particles.size()}}) {
       EXPECT_EQ(split.front(), 0);
@@ -81,6 +82,24 @@ TEST(KernelSplit, ASplitKeptForOtherListsIsSearchedForAnew) {
       for (int t = 1; t < team; ++t) EXPECT_EQ(split[t] % kRowsPerLine, 0);
     }
   }
+}
+
+TEST(KernelSplit, ASplitKeptWithoutWallContactsIsNotUsedWithThem) {
+  // The same spheres and pairs, once without walls and once over ten coincident floors that the
+  // bottom rows touch (the rows run up the tall axis, so those come first): each wall candidate
+  // weighs three distant pair candidates, so those rows take more of the work and block 1 starts
+  // lower. (Ten, so that the shift outgrows the blocks' rounding to whole cache lines.)
+  ForceComputation forces = forces_of_the_base_scene();
+  const Bed bare = random_bed(1200, 0.12, 4);
+  const Bed floored = random_bed(1200, 0.12, 4, std::vector<Wall>(10, Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ())));
+  ASSERT_EQ(bare.pairs.size(), floored.pairs.size());
+  ASSERT_GT(floored.wall_contacts.size(), 0u);
+  forces.begin_step(2, bare.particles, bare.pairs, bare.wall_contacts);
+  const std::vector<std::int64_t> kept_bare = starts(forces, 2, bare);
+  const std::vector<std::int64_t> looked_up = starts(forces, 2, floored);
+  forces.begin_step(2, floored.particles, floored.pairs, floored.wall_contacts);
+  EXPECT_EQ(looked_up, starts(forces, 2, floored));
+  EXPECT_LT(looked_up[1], kept_bare[1]);
 }
 
 TEST(KernelSplit, TheKeptSplitIsTheOneTheSearchFinds) {

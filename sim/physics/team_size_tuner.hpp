@@ -110,6 +110,7 @@ class TeamSizeTuner {
       plain_seconds.clear();  // their storage stays for the next trial
       rebuild_seconds.clear();
     }
+    // The middle element (the upper of the two middle ones for an even count).
     static double median(std::vector<double>& v) {
       if (v.empty()) return 0.0;
       const auto middle = v.begin() + std::ptrdiff_t(v.size() / 2);
