@@ -75,7 +75,8 @@ TEST(KernelSplit, ASplitKeptForOtherListsIsSearchedForAnew) {
     const std::vector<std::int64_t> after = starts(forces, team, small);
     EXPECT_EQ(before, after) << "team " << team;
     // Every split tiles its rows in order, in blocks that start on a cache line of the rows.
-    for (const auto& [split, rows] : {std::pair{kept_large, large.particles.size()}, std::pair{after, small.particles.size()}}) {
+    for (const auto& [split, rows] :
+         {std::pair{kept_large, large.particles.size()}, std::pair{after, small.particles.size()}}) {
       EXPECT_EQ(split.front(), 0);
       EXPECT_EQ(split.back(), std::int64_t(rows));
       EXPECT_TRUE(std::is_sorted(split.begin(), split.end()));
@@ -91,7 +92,8 @@ TEST(KernelSplit, ASplitKeptWithoutWallContactsIsNotUsedWithThem) {
   // lower. (Ten, so that the shift outgrows the blocks' rounding to whole cache lines.)
   ForceComputation forces = forces_of_the_base_scene();
   const Bed bare = random_bed(1200, 0.12, 4);
-  const Bed floored = random_bed(1200, 0.12, 4, std::vector<Wall>(10, Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ())));
+  const std::vector<Wall> floors(10, Wall::plane("floor", Vec3::Zero(), Vec3::UnitZ()));
+  const Bed floored = random_bed(1200, 0.12, 4, floors);
   ASSERT_EQ(bare.pairs.size(), floored.pairs.size());
   ASSERT_GT(floored.wall_contacts.size(), 0u);
   forces.begin_step(2, bare.particles, bare.pairs, bare.wall_contacts);

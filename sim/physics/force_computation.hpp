@@ -135,9 +135,9 @@ class ForceComputation {
 
   // The block starts of kernel_share(), found by one thread when the split or the lists may have
   // changed (when TeamBalance moves the split, every kWindow steps; a new team; every compute():
-  // after each rebuild, and each step of the EPSD path) rather than by every thread twice a step: each
-  // start is a binary search over the rows' work, and on 450 spheres on two threads the searches
-  // held each thread some 4% of its step. A split that went stale (lists rebuilt to the same sizes
+  // after each rebuild, and each step of the EPSD path) rather than by every thread twice a
+  // step: each start is a binary search over the rows' work, and on 450 spheres on two threads
+  // the searches held each thread some 4% of its step. A split that went stale (lists rebuilt to the same sizes
   // without split_kernel_rows) would still tile the rows, and any tiling gives the same bits.
   struct KernelSplit {
     int team = 0;  // 0: none kept
