@@ -22,6 +22,8 @@
 #include <thread>
 #include <vector>
 
+#include "sim/physics/row_vector.hpp"  // kCacheLine
+
 namespace sandpile {
 
 class ResidentTeam {
@@ -56,7 +58,7 @@ class ResidentTeam {
 
   const int size_;
   bool stopping_ = false;
-  alignas(64) std::atomic<std::uint64_t> job_{0};  // the number of the latest job
+  alignas(kCacheLine) std::atomic<std::uint64_t> job_{0};  // the number of the latest job
   // The current job, written before job_ moves on, in job_'s cache line: a member that sees the
   // new number has them in the same transfer from the other core, not in a second one after it.
   Call call_ = nullptr;
@@ -65,11 +67,11 @@ class ResidentTeam {
   // for its count to reach size - 1 more, and never writes the line the workers count in (a
   // reset to 0 with each job took it back from the last worker's core, a round trip before the
   // job could even be posted).
-  alignas(64) std::atomic<std::uint64_t> finished_{0};
-  alignas(64) std::uint64_t finished_expected_ = 0;  // rank 0's own, on a line no worker reads
-  alignas(64) std::atomic<int> arrived_{0};        // members at the current barrier
-  alignas(64) std::atomic<std::uint64_t> barrier_round_{0};
-  alignas(64) std::atomic<int> sleepers_{0};
+  alignas(kCacheLine) std::atomic<std::uint64_t> finished_{0};
+  alignas(kCacheLine) std::uint64_t finished_expected_ = 0;  // rank 0's own, on a line no worker reads
+  alignas(kCacheLine) std::atomic<int> arrived_{0};  // members at the current barrier
+  alignas(kCacheLine) std::atomic<std::uint64_t> barrier_round_{0};
+  alignas(kCacheLine) std::atomic<int> sleepers_{0};
   std::mutex sleep_mutex_;
   std::condition_variable wake_;
   std::vector<std::thread> workers_;
