@@ -11,6 +11,11 @@ namespace sandpile {
 namespace {
 
 constexpr std::size_t kMinimumPoints = 3;
+// Bin centres lie on odd multiples of half the bin width, and margins and spans given in whole
+// diameters meet them exactly but for rounding: a point on a window's boundary is inside it, up to
+// this fraction of the length compared (without it, 16.5 d <= 19.5 d - 3 d and a neighbour
+// exactly 2 d away were in or out by the last bit of their sums).
+constexpr double kOnTheBoundary = 1e-9;
 
 double highest(const std::vector<ProfilePoint>& side) {
   double h = 0.0;
@@ -102,8 +107,9 @@ PointRange slope_run_range(const std::vector<ProfilePoint>& side, double fractio
   std::vector<double> local(n);
   for (std::size_t k = 0; k < n; ++k) {
     std::size_t a = k, b = k + 1;
-    while (a > 0 && side[k].distance_from_edge - side[a - 1].distance_from_edge <= 0.5 * span) --a;
-    while (b < n && side[b].distance_from_edge - side[k].distance_from_edge <= 0.5 * span) ++b;
+    const double reach = 0.5 * span * (1.0 + kOnTheBoundary);
+    while (a > 0 && side[k].distance_from_edge - side[a - 1].distance_from_edge <= reach) --a;
+    while (b < n && side[b].distance_from_edge - side[k].distance_from_edge <= reach) ++b;
     local[k] = slope_of(side, a, b);
   }
   PointRange run{0, n};
@@ -210,9 +216,9 @@ PointRange fit_range(const std::vector<ProfilePoint>& side, AngleMethod method, 
       return range_where(side, [&](const ProfilePoint& q) { return q.height >= p.a * h && q.height <= p.b * h; });
     }
     case AngleMethod::apex_distance: {
-      const double apex = apex_distance(side);
+      const double apex = apex_distance(side), slack = kOnTheBoundary * diameter;
       return range_where(side, [&](const ProfilePoint& q) {
-        return q.distance_from_edge >= p.a * diameter && q.distance_from_edge <= apex - p.b * diameter;
+        return q.distance_from_edge >= p.a * diameter - slack && q.distance_from_edge <= apex - p.b * diameter + slack;
       });
     }
     case AngleMethod::foot_layer: return foot_layer_range(side, p.a * diameter, p.b * diameter);
