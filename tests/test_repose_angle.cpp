@@ -3,6 +3,7 @@
 // and heaps the fit cannot use give clear answers, not NaN.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -159,4 +160,49 @@ TEST(SurfaceProfile, HighestSphereTopPerBinFromEachEdge) {
   ASSERT_EQ(p.right.size(), 1u);
   EXPECT_NEAR(p.right[0].height, 0.01, 1e-12);
   EXPECT_EQ(p.heap_particles, 3u);
+}
+
+// A staircase heap on a simple cubic lattice (spacing d, 4 rows between the front and rear
+// walls): the column centred (j + 1/2) d from each edge holds j + 1 spheres, so the free surface
+// is a 45 degree slope and the exposed spheres are exactly the top sphere of every column in every
+// row, its top at (j + 1) d. The sphere beside a column's top, under the next column's top, fills
+// the step's corner (the corner's tetrahedra have circumradius sqrt(3)/2 d < the 1 d probe) and is
+// not surface; the risers face sideways (beyond 60 degrees of vertical) and add none.
+TEST(AlphaShape, LatticeStaircaseExposesExactlyEachColumnsTopSphere) {
+  PlateGeometry p = plate();
+  p.x_min = -0.15, p.x_max = 0.15;  // 15 columns a side
+  Frame f;
+  std::vector<std::pair<double, double>> expected;  // (distance from the edge, height), the left side
+  for (int j = 0; j < 15; ++j) {
+    for (int side = 0; side < 2; ++side) {
+      const double x = side == 0 ? p.x_min + (j + 0.5) * kDiameter : p.x_max - (j + 0.5) * kDiameter;
+      for (int row = 0; row < 4; ++row) {
+        for (int m = 0; m <= j; ++m) {
+          f.id.push_back(std::int64_t(f.id.size()));
+          f.position.emplace_back(x, (row + 0.5) * kDiameter, p.top + (m + 0.5) * kDiameter);
+          f.velocity.push_back(Vec3::Zero());
+          f.angular_velocity.push_back(Vec3::Zero());
+          f.radius.push_back(0.5 * kDiameter);
+        }
+        if (side == 0) expected.emplace_back((j + 0.5) * kDiameter, (j + 1) * kDiameter);
+      }
+    }
+  }
+  const SurfaceProfile profile = alpha_shape_profile(f, p, kDiameter);
+  for (const std::vector<ProfilePoint>* found : {&profile.left, &profile.right}) {
+    std::vector<std::pair<double, double>> points;
+    for (const ProfilePoint& q : *found) points.emplace_back(q.distance_from_edge, q.height);
+    std::sort(points.begin(), points.end());
+    ASSERT_EQ(points.size(), expected.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      EXPECT_NEAR(points[k].first, expected[k].first, 1e-12) << k;
+      EXPECT_NEAR(points[k].second, expected[k].second, 1e-12) << k;
+    }
+  }
+  // Every exposed top lies on h = s + d/2: the fit is exactly 45 degrees with no error.
+  const AngleResult r = repose_angle(profile, FitWindow{});
+  ASSERT_TRUE(r.ok) << r.problem;
+  EXPECT_NEAR(r.angle_degrees, 45.0, 1e-9);
+  EXPECT_NEAR(r.angle_error_degrees, 0.0, 1e-6);
+  EXPECT_EQ(profile.heap_particles, f.size());
 }
