@@ -191,6 +191,7 @@ void add_angle_commands(CLI::App& app) {
       const SurfaceProfile p = *method == "alpha" ? alpha_shape_profile(frame, plate, profile_args->alpha_probe * d)
                                                   : surface_profile(frame, plate, profile_args->bin * d);
       std::ostringstream csv;
+      csv.precision(17);  // every digit: a user refitting these points gets the fit `sandpile angle` reports
       csv << "side,distance_from_edge_m,x_m,height_m\n";
       for (const auto& [name, side] : {std::pair{"left", &p.left}, std::pair{"right", &p.right}}) {
         for (const ProfilePoint& q : *side) csv << name << "," << q.distance_from_edge << "," << q.x << "," << q.height << "\n";

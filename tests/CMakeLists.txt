@@ -239,3 +239,9 @@ add_test(NAME bad_inputs_are_refused
          COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_cases.py $<TARGET_FILE:sandpile>
                  ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
 set_tests_properties(bad_inputs_are_refused PROPERTIES LABELS integration TIMEOUT 900)
+
+# Every number `sandpile angle` and `sandpile fit-thickness` report, recomputed from their input.
+add_test(NAME angle_report_is_recomputed
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/angle_report_check.py $<TARGET_FILE:sandpile>
+                 ${CMAKE_CURRENT_BINARY_DIR}/angle_report)
+set_tests_properties(angle_report_is_recomputed PROPERTIES LABELS integration)
