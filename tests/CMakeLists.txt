@@ -240,6 +240,11 @@ add_test(NAME bad_inputs_are_refused
                  ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
 set_tests_properties(bad_inputs_are_refused PROPERTIES LABELS integration TIMEOUT 900)
 
+# The study tables' seed statistics (viz/figures/study_fits.py) against numbers worked out by hand.
+add_test(NAME study_seed_statistics
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/study_statistics_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(study_seed_statistics PROPERTIES LABELS unit)
+
 # Every number `sandpile angle` and `sandpile fit-thickness` report, recomputed from their input.
 add_test(NAME angle_report_is_recomputed
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/angle_report_check.py $<TARGET_FILE:sandpile>

@@ -1,6 +1,7 @@
 """The committed thickness fits of the study (stdlib only: scripts/make-study-doc reads them too,
 in an interpreter that may lack matplotlib)."""
 import json
+import math
 import re
 
 
@@ -13,3 +14,35 @@ def thickness_fits(data):
         if m and "k" in fit:
             fits.append((float(m.group(1)), fit))
     return sorted(fits, key=lambda f: f[0])
+
+
+def seed_statistics(values):
+    """The statistics of one study point's seeds, as STUDY.md reports them: the mean, the
+    seed-to-seed standard deviation (n - 1 in the denominator) and the standard error of the mean
+    (that deviation over sqrt(n)). The spread and the error are nan for a single seed."""
+    values = [float(v) for v in values]
+    n = len(values)
+    mean = sum(values) / n
+    spread = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1)) if n > 1 else float("nan")
+    return {"seeds": n, "mean": mean, "spread": spread, "standard_error": spread / math.sqrt(n)}
+
+
+def difference_error(a, b):
+    """The standard error of mean(b) - mean(a) for independent seeds: sqrt(s_a^2 / n_a + s_b^2 / n_b)."""
+    sa, sb = seed_statistics(a), seed_statistics(b)
+    return math.sqrt(sa["spread"] ** 2 / sa["seeds"] + sb["spread"] ** 2 / sb["seeds"])
+
+
+def thickness_points(table):
+    """(w, mean angle, standard error of the mean) per thickness of a results table, for the
+    points with two or more finished seeds: the rows `sandpile fit-thickness` is given."""
+    groups = {}
+    for r in table:
+        if r["status"] == "ok" and r["angle_mean_degrees"]:
+            groups.setdefault(float(r["w_d"]), []).append(float(r["angle_mean_degrees"]))
+    points = []
+    for w, angles in sorted(groups.items()):
+        if len(angles) > 1:
+            s = seed_statistics(angles)
+            points.append((w, s["mean"], s["standard_error"]))
+    return points
