@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """What `sandpile angle` and `sandpile fit-thickness` report, recomputed here from what they were
-given, independently of the C++ code: a synthetic heap is written as a LIGGGHTS dump, `sandpile
-profile` lists the surface points, and for every side of every criterion on both surfaces the
+given, independently of the C++ code: a synthetic heap is written as a LIGGGHTS dump; the heap's
+count and height and the bins profile (highest sphere top per 1 d bin) are recomputed from its
+centres; `sandpile profile` lists the surface points, and for every side of every criterion on both surfaces the
 slope, intercept, R^2, the slope's standard error (closed-form least squares over the reported
 window), the angle and its error (through d atan(g)/dg), the two sides' mean and its error
 0.5 sqrt(e_l^2 + e_r^2) and the window sensitivity (largest minus smallest neighbour) must be what
@@ -44,7 +45,8 @@ def run(*args):
 
 def write_heap(path):
     """Columns every 0.5 d, filled up to a foot of 1.5 d then slopes of 27 (left) and 33 (right)
-    degrees, with a rough face: the JSON is checked against its own points, whatever they are."""
+    degrees, with a rough face: the JSON is checked against its own points, whatever they are.
+    Returns the centres."""
     rng = random.Random(4)
     atoms = []
     x = PLATE[0] + 0.5 * D
@@ -63,6 +65,7 @@ def write_heap(path):
              "-0.3 0.3", "0 0.04", "0 0.5", "ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz radius"]
     lines += [f"{i + 1} 1 {a[0]:.17g} {a[1]:.17g} {a[2]:.17g} 0 0 0 0 0 0 0.005" for i, a in enumerate(atoms)]
     path.write_text("\n".join(lines) + "\n")
+    return atoms
 
 
 def least_squares(points):
@@ -121,15 +124,39 @@ def check_result(name, result, profile):
 
 
 dump = work / "heap.liggghts"
-write_heap(dump)
+atoms = write_heap(dump)
 plate = ["--plate", *PLATE]
 report = json.loads(run("angle", dump, *plate))
+# The heap and the bins profile from the atoms: centres above the plate within its extent; per
+# bin of 1 d from each edge, the highest sphere top above the plate.
+on_plate = [a for a in atoms if a[2] > PLATE[2] and PLATE[0] <= a[0] <= PLATE[1]]
+check(report["heap_particles"] == len(on_plate), f"heap_particles {report['heap_particles']}, {len(on_plate)} on the plate")
+near("heap height", report["heap_height_m"], max(a[2] + 0.5 * D for a in on_plate) - PLATE[2], 1e-12)
+near("diameter", report["diameter_m"], D, 1e-15)
+near("bin width", report["bin_width_m"], D, 1e-15)
+expected_bins = {"left": {}, "right": {}}
+for x, _, z in on_plate:
+    side = "left" if x < 0.5 * (PLATE[0] + PLATE[1]) else "right"
+    s = x - PLATE[0] if side == "left" else PLATE[1] - x
+    b = int(s / D)
+    if b < int((PLATE[1] - PLATE[0]) / 2 / D + 1e-9):
+        expected_bins[side][b] = max(expected_bins[side].get(b, -1.0), z + 0.5 * D - PLATE[2])
 for surface, method in (("bins", "bins"), ("alpha_shape", "alpha")):
     profile = {"left": [], "right": []}
     for row in csv.DictReader(io.StringIO(run("profile", dump, *plate, "--method", method))):
         profile[row["side"]].append((float(row["distance_from_edge_m"]), float(row["height_m"])))
     for side in profile.values():
         side.sort()
+    if surface == "bins":
+        for side in ("left", "right"):
+            want = [((b + 0.5) * D, h) for b, h in sorted(expected_bins[side].items())]
+            check(len(want) == len(profile[side]), f"bins {side}: {len(profile[side])} points, {len(want)} bins filled")
+            for (s, h), (ws, wh) in zip(profile[side], want):
+                near(f"bins {side} bin at {ws:.3f}", s, ws, 1e-12)
+                near(f"bins {side} height at {ws:.3f}", h, wh, 1e-12)
+    else:
+        check(report["alpha_shape_result"]["exposed_spheres"] == len(profile["left"]) + len(profile["right"]),
+              "exposed_spheres is not the alpha profile's point count")
     for criterion, result in report["methods"][surface].items():
         check_result(f"{surface} {criterion}", result, profile)
 check(report["result"] == report["methods"]["bins"][report["result"]["method"]], "result is not the default criterion's")
@@ -145,6 +172,9 @@ wide = json.loads(run("fit-thickness", work / "thickness_doubled.csv"))
 chi = sum(((fit["theta_0"] * (1 + fit["alpha"] * math.exp(-fit["k"] * w)) - t) / e) ** 2 for w, t, e in rows)
 near("fit-thickness chi^2", fit["chi_squared"], chi, 1e-6 * chi)
 check(fit["degrees_of_freedom"] == len(rows) - 3, f"degrees of freedom {fit['degrees_of_freedom']}")
+for (w, t, _), row in zip(rows, fit["linearised"]):
+    near(f"fit-thickness w {w}", row["w"], w, 0)
+    near(f"fit-thickness relative excess at w {w}", row["relative_excess"], (t - fit["theta_0"]) / fit["theta_0"], 1e-12)
 for p in ("theta_0", "alpha", "k"):
     near(f"fit-thickness {p} with doubled errors", wide[p], fit[p], 1e-6 * abs(fit[p]))
     near(f"fit-thickness {p}_error doubles", wide[f"{p}_error"], 2 * fit[f"{p}_error"], 1e-5 * fit[f"{p}_error"])
