@@ -2,7 +2,7 @@
 #include <iostream>
 #include <memory>
 
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "analysis/wall_arches.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"

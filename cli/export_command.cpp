@@ -1,17 +1,17 @@
 // `sandpile export`: a frame (or every frame) of run.h5 or of dumps written for LIGGGHTS tools
 // (dump custom particles, pair/gran/local and wall/gran/local contacts) and as a LAMMPS data
-// file; with --lammps-input also a LAMMPS input deck of the scene (analysis/lammps_deck.hpp).
+// file; with --lammps-input also a LAMMPS input deck of the scene (analysis/formats/lammps_deck.hpp).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 
-#include "analysis/lammps_data_file.hpp"
-#include "analysis/lammps_deck.hpp"
-#include "analysis/liggghts_deck.hpp"
-#include "analysis/liggghts_writer.hpp"
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/lammps_data_file.hpp"
+#include "analysis/formats/lammps_deck.hpp"
+#include "analysis/formats/liggghts_deck.hpp"
+#include "analysis/formats/liggghts_writer.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/made_directory.hpp"

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/contact_dump_reader.hpp"
-#include "analysis/dump_reader.hpp"
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/contact_dump_reader.hpp"
+#include "analysis/formats/dump_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "analysis/scene_plate.hpp"
 #include "analysis/surface_profile.hpp"
 #include "sim/scene/scene_parser.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/contact_dump_reader.hpp"
+#include "analysis/formats/contact_dump_reader.hpp"
 #include "analysis/frame.hpp"
 
 namespace sandpile::cli {

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "analysis/heap_forces.hpp"
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 #include <nlohmann/json.hpp>

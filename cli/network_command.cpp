@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "analysis/force_network.hpp"
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "analysis/particle_import.hpp"
+#include "analysis/formats/particle_import.hpp"
 #include "cli/commands.hpp"
 #include "cli/made_directory.hpp"
 #include "sim/run_driver.hpp"

@@ -7,8 +7,8 @@
 #include <memory>
 #include <sstream>
 
-#include "analysis/dump_reader.hpp"
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/dump_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 #include "sim/scene/scene_parser.hpp"

@@ -10,8 +10,8 @@
 #include "temp_files.hpp"
 #include <fstream>
 
-#include "analysis/contact_dump_reader.hpp"
-#include "analysis/dump_reader.hpp"
+#include "analysis/formats/contact_dump_reader.hpp"
+#include "analysis/formats/dump_reader.hpp"
 #include "analysis/force_network.hpp"
 
 using namespace sandpile;

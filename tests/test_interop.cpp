@@ -11,12 +11,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/contact_dump_reader.hpp"
-#include "analysis/dump_reader.hpp"
-#include "analysis/lammps_data_file.hpp"
-#include "analysis/lammps_deck.hpp"
-#include "analysis/liggghts_writer.hpp"
-#include "analysis/particle_import.hpp"
+#include "analysis/formats/contact_dump_reader.hpp"
+#include "analysis/formats/dump_reader.hpp"
+#include "analysis/formats/lammps_data_file.hpp"
+#include "analysis/formats/lammps_deck.hpp"
+#include "analysis/formats/liggghts_writer.hpp"
+#include "analysis/formats/particle_import.hpp"
 #include "sim/scene/random_fill.hpp"
 #include "sim/scene/scene_error.hpp"
 #include "sim/scene/scene_parser.hpp"

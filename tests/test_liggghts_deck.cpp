@@ -1,4 +1,4 @@
-// The LIGGGHTS deck of a scene (analysis/liggghts_deck.hpp): its damping map against the closed
+// The LIGGGHTS deck of a scene (analysis/formats/liggghts_deck.hpp): its damping map against the closed
 // form it inverts, and the CI scene's deck against the scene's own geometry. That LIGGGHTS runs
 // such a deck is tests/liggghts_check.cmake (where LIGGGHTS is installed).
 #include <gtest/gtest.h>
@@ -9,9 +9,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "analysis/deck_geometry.hpp"
-#include "analysis/lammps_data_file.hpp"
-#include "analysis/liggghts_deck.hpp"
+#include "analysis/formats/deck_geometry.hpp"
+#include "analysis/formats/lammps_data_file.hpp"
+#include "analysis/formats/liggghts_deck.hpp"
 #include "sim/scene/random_fill.hpp"
 #include "sim/scene/scene_parser.hpp"
 #include "deck_refusal.hpp"

@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "sim/io/output_directory.hpp"
 #include "sim/io/run_summary.hpp"
 #include "sim/io/snapshot_writer.hpp"

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/dump_reader.hpp"
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/dump_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "scene_fixtures.hpp"
 #include "sim/run_driver.hpp"
 

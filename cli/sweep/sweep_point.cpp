@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "analysis/heap_forces.hpp"
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "analysis/scene_plate.hpp"
 #include "analysis/surface_profile.hpp"
 #include "analysis/tail_criteria.hpp"

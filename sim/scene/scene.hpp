@@ -35,7 +35,7 @@ struct HeapRegion {
 
 // `[particles] from = "file"`: the initial state comes from a LIGGGHTS/LAMMPS dump frame or a
 // LAMMPS data file. The scene only names it; the file is read outside sim/ (see
-// analysis/particle_import.hpp) so one reader per format serves both import and analysis.
+// analysis/formats/particle_import.hpp) so one reader per format serves both import and analysis.
 struct ParticleImport {
   std::string path;  // resolved against the scene file's folder
   long frame = -1;   // dump frame index, negative from the end

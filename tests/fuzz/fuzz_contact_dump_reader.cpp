@@ -4,7 +4,7 @@
 // to bad input (a contact naming an unknown sphere included); anything else is a bug.
 #include <stdexcept>
 
-#include "analysis/contact_dump_reader.hpp"
+#include "analysis/formats/contact_dump_reader.hpp"
 #include "fuzz_input_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -2,7 +2,7 @@
 // file and line is the expected answer to bad input; anything else is a bug.
 #include <stdexcept>
 
-#include "analysis/dump_reader.hpp"
+#include "analysis/formats/dump_reader.hpp"
 #include "fuzz_input_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 #include "scene_fixtures.hpp"
 #include "sim/physics/time_step.hpp"
 #include "sim/run_driver.hpp"

@@ -1,4 +1,4 @@
-#include "analysis/deck_geometry.hpp"
+#include "analysis/formats/deck_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/particle_import.hpp"
+#include "analysis/formats/particle_import.hpp"
 #include "sim/physics/time_step.hpp"
 #include "sim/scene/random_fill.hpp"
 

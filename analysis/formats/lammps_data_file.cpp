@@ -1,4 +1,4 @@
-#include "analysis/lammps_data_file.hpp"
+#include "analysis/formats/lammps_data_file.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "analysis/line_source.hpp"
+#include "analysis/formats/line_source.hpp"
 
 namespace sandpile {
 namespace {

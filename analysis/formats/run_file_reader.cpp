@@ -1,4 +1,4 @@
-#include "analysis/run_file_reader.hpp"
+#include "analysis/formats/run_file_reader.hpp"
 
 #include <cmath>
 #include <stdexcept>

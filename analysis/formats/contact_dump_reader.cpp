@@ -1,4 +1,4 @@
-#include "analysis/contact_dump_reader.hpp"
+#include "analysis/formats/contact_dump_reader.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <limits>
 #include <unordered_map>
 
-#include "analysis/line_source.hpp"
+#include "analysis/formats/line_source.hpp"
 
 namespace sandpile {
 namespace {

@@ -1,4 +1,4 @@
-#include "analysis/dump_reader.hpp"
+#include "analysis/formats/dump_reader.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "analysis/line_source.hpp"
+#include "analysis/formats/line_source.hpp"
 
 namespace sandpile {
 namespace {

@@ -1,4 +1,4 @@
-#include "analysis/liggghts_deck.hpp"
+#include "analysis/formats/liggghts_deck.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,8 +8,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "analysis/deck_geometry.hpp"
-#include "analysis/lammps_data_file.hpp"
+#include "analysis/formats/deck_geometry.hpp"
+#include "analysis/formats/lammps_data_file.hpp"
 
 namespace sandpile {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
-// What the LAMMPS and LIGGGHTS decks of a scene share (analysis/lammps_deck.hpp,
-// analysis/liggghts_deck.hpp): its walls as axis-aligned planes and plates, and the phases of a
+// What the LAMMPS and LIGGGHTS decks of a scene share (analysis/formats/lammps_deck.hpp,
+// analysis/formats/liggghts_deck.hpp): its walls as axis-aligned planes and plates, and the phases of a
 // run between the cues at which walls (the gates) are removed. Neither code removes a wall
 // mid-run, so a deck runs phase by phase and re-creates the plates at each cue.
 #include <array>
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "analysis/frame.hpp"
-#include "analysis/liggghts_writer.hpp"
+#include "analysis/formats/liggghts_writer.hpp"
 #include "sim/scene/scene.hpp"
 
 namespace sandpile {

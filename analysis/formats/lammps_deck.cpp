@@ -1,4 +1,4 @@
-#include "analysis/lammps_deck.hpp"
+#include "analysis/formats/lammps_deck.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/deck_geometry.hpp"
-#include "analysis/lammps_data_file.hpp"
+#include "analysis/formats/deck_geometry.hpp"
+#include "analysis/formats/lammps_data_file.hpp"
 
 namespace sandpile {
 namespace {

@@ -1,11 +1,11 @@
-#include "analysis/particle_import.hpp"
+#include "analysis/formats/particle_import.hpp"
 
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
-#include "analysis/dump_reader.hpp"
-#include "analysis/lammps_data_file.hpp"
+#include "analysis/formats/dump_reader.hpp"
+#include "analysis/formats/lammps_data_file.hpp"
 #include "sim/scene/scene_error.hpp"
 
 namespace sandpile {

@@ -1,4 +1,4 @@
-#include "analysis/liggghts_writer.hpp"
+#include "analysis/formats/liggghts_writer.hpp"
 
 #include <limits>
 #include <unordered_map>

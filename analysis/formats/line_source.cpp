@@ -1,4 +1,4 @@
-#include "analysis/line_source.hpp"
+#include "analysis/formats/line_source.hpp"
 
 #include <zlib.h>
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "analysis/frame.hpp"
-#include "analysis/liggghts_writer.hpp"
+#include "analysis/formats/liggghts_writer.hpp"
 
 namespace sandpile {
 
