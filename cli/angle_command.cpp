@@ -5,9 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/alpha_surface.hpp"
-#include "analysis/repose_angle.hpp"
 #include "analysis/tail_criteria.hpp"
+#include "cli/angle_report.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 
@@ -16,77 +15,9 @@ namespace {
 
 struct AngleArguments {
   FrameSource source;
-  double bin = 1.0;                     // units of d
-  std::vector<double> window_fraction;  // lower upper
-  std::vector<double> window_distance;  // lower upper, units of d
-  double alpha_probe = 1.0;             // units of d
-  std::string method = method_name(kDefaultAngleMethod);
+  AngleOptions options{.method = method_name(kDefaultAngleMethod)};
   std::string out;
 };
-
-using Json = nlohmann::ordered_json;
-
-Json side_json(const SideFit& s) {
-  if (!s.ok) return Json{{"ok", s.ok}, {"problem", s.problem}, {"points", s.points}};
-  return Json{{"ok", s.ok},
-              {"angle_degrees", s.angle_degrees},
-              {"angle_error_degrees", s.angle_error_degrees},
-              {"slope", s.slope},
-              {"slope_error", s.slope_error},
-              {"intercept_m", s.intercept},
-              {"r_squared", s.r_squared},
-              {"fitted_from_m", s.from},
-              {"fitted_to_m", s.to},
-              {"points", s.points}};
-}
-
-Json angle_json(const AngleResult& r, const std::string& window) {
-  Json j{{"ok", r.ok}, {"sides_used", r.sides_used}};
-  if (r.ok) {
-    j["angle_degrees"] = r.angle_degrees;
-    j["angle_error_degrees"] = r.angle_error_degrees;
-  } else {
-    j["angle_degrees"] = nullptr;
-  }
-  if (!r.problem.empty()) j["problem"] = r.problem;
-  j["window"] = window;
-  j["left"] = side_json(r.left);
-  j["right"] = side_json(r.right);
-  return j;
-}
-
-// One tail criterion on one profile: the default result, and the spread over its neighbours.
-Json measured_json(const MeasuredAngle& m) {
-  Json j = angle_json(m.result, describe(m.method, default_parameters(m.method)));
-  Json variants = Json::array();
-  for (const auto& [p, r] : m.variants) {
-    Json v{{"a", p.a}, {"b", p.b}};
-    v["angle_degrees"] = r.ok ? Json(r.angle_degrees) : Json(nullptr);
-    if (r.left.ok) v["left_degrees"] = r.left.angle_degrees;
-    if (r.right.ok) v["right_degrees"] = r.right.angle_degrees;
-    variants.push_back(v);
-  }
-  j["method"] = method_name(m.method);
-  j["sensitivity_range_degrees"] = m.sensitivity_range_degrees;
-  j["sensitivity_range_left_degrees"] = m.sensitivity_range_left;
-  j["sensitivity_range_right_degrees"] = m.sensitivity_range_right;
-  j["sensitivity"] = variants;
-  return j;
-}
-
-FitWindow chosen_window(const AngleArguments& a, double diameter) {
-  FitWindow w;
-  if (!a.window_distance.empty()) {
-    w.kind = FitWindow::Kind::distance_from_edge;
-    w.lower = a.window_distance[0] * diameter;
-    w.upper = a.window_distance[1] * diameter;
-  } else if (!a.window_fraction.empty()) {
-    w.lower = a.window_fraction[0];
-    w.upper = a.window_fraction[1];
-  }
-  if (!(w.upper > w.lower)) throw std::runtime_error("the fit window's upper bound must exceed its lower bound");
-  return w;
-}
 
 void write_output(const std::string& path, const std::string& text) {
   if (path.empty()) {
@@ -100,7 +31,7 @@ void write_output(const std::string& path, const std::string& text) {
 
 void add_common(CLI::App* c, AngleArguments& a) {
   a.source.add_options(*c);
-  c->add_option("--bin", a.bin, "profile bin width in sphere diameters")->capture_default_str();
+  c->add_option("--bin", a.options.bin, "profile bin width in sphere diameters")->capture_default_str();
   c->add_option("--out", a.out, "write to this file instead of standard output");
 }
 
@@ -110,67 +41,22 @@ void add_angle_commands(CLI::App& app) {
   auto args = std::make_shared<AngleArguments>();
   CLI::App* angle = app.add_subcommand("angle", "angle of repose of the heap on the plate (JSON)");
   add_common(angle, *args);
-  angle->add_option("--window-fraction", args->window_fraction,
+  angle->add_option("--window-fraction", args->options.window_fraction,
                     "fit the slope between these fractions of each side's height (default 0.2 0.8)")
       ->expected(2);
-  angle->add_option("--window-distance", args->window_distance,
+  angle->add_option("--window-distance", args->options.window_distance,
                     "fit the slope between these distances from the plate edge, in diameters")
       ->expected(2);
-  angle->add_option("--alpha-probe", args->alpha_probe,
+  angle->add_option("--alpha-probe", args->options.alpha_probe,
                     "probe radius of the alpha-shape surface method, in diameters")->capture_default_str();
-  angle->add_option("--method", args->method,
+  angle->add_option("--method", args->options.method,
                     "tail criterion of the fit (height_fraction, apex_distance, foot_layer, slope_run; "
                     "docs/ANALYSIS.md); --window-* choose a fixed window instead")
       ->capture_default_str();
   angle->callback([args] {
     run_reporting_errors([&] {
-      const AngleMethod method = method_from_name(args->method);
       const Frame frame = args->source.load(false);
-      const PlateGeometry plate = args->source.plate_geometry();
-      const double d = typical_diameter(frame, plate);
-      const SurfaceProfile profile = surface_profile(frame, plate, args->bin * d);
-      // The second surface, side by side: every exposed surface sphere of a CGAL alpha shape.
-      const SurfaceProfile exposed = alpha_shape_profile(frame, plate, args->alpha_probe * d);
-      Json bins_methods = Json::object(), alpha_methods = Json::object();
-      for (AngleMethod m : all_angle_methods()) {
-        bins_methods[method_name(m)] = measured_json(measure_with_sensitivity(profile, m, d));
-        alpha_methods[method_name(m)] = measured_json(measure_with_sensitivity(exposed, m, d));
-      }
-      Json result, alpha_result;
-      double sensitivity = 0.0;
-      Json sensitivity_list = Json::array();
-      auto sensitivity_entry = [](double a, double b, const AngleResult& r) {
-        return Json{{"a", a}, {"b", b}, {"angle_degrees", r.ok ? Json(r.angle_degrees) : Json(nullptr)}};
-      };
-      if (!args->window_distance.empty() || !args->window_fraction.empty()) {
-        const FitWindow window = chosen_window(*args, d);
-        result = angle_json(repose_angle(profile, window), window.describe());
-        alpha_result = angle_json(repose_angle(exposed, window), window.describe());
-        double lowest = 1e300, highest = -1e300;
-        for (const SensitivityEntry& e : window_sensitivity(profile)) {
-          if (e.result.ok) lowest = std::min(lowest, e.result.angle_degrees), highest = std::max(highest, e.result.angle_degrees);
-          sensitivity_list.push_back(sensitivity_entry(e.window.lower, e.window.upper, e.result));
-        }
-        if (lowest <= highest) sensitivity = highest - lowest;
-      } else {
-        const MeasuredAngle m = measure_with_sensitivity(profile, method, d);
-        result = measured_json(m);
-        alpha_result = measured_json(measure_with_sensitivity(exposed, method, d));
-        sensitivity = m.sensitivity_range_degrees;
-        for (const auto& [p, r] : m.variants) sensitivity_list.push_back(sensitivity_entry(p.a, p.b, r));
-      }
-      alpha_result["exposed_spheres"] = exposed.left.size() + exposed.right.size();
-      alpha_result["probe_radius_m"] = args->alpha_probe * d;
-      Json j{{"input", args->source.input()}, {"time", frame.time}, {"step", frame.step},
-             {"plate", {{"x_min_m", plate.x_min}, {"x_max_m", plate.x_max}, {"top_m", plate.top}}},
-             {"diameter_m", d}, {"bin_width_m", profile.bin_width},
-             {"heap_particles", profile.heap_particles}, {"heap_height_m", profile.heap_height},
-             {"surface", "highest sphere top per bin"},
-             {"result", result},
-             {"alpha_shape_result", alpha_result},
-             {"window_sensitivity", sensitivity_list},
-             {"sensitivity_range_degrees", sensitivity},
-             {"methods", {{"bins", bins_methods}, {"alpha_shape", alpha_methods}}}};
+      const nlohmann::ordered_json j = angle_report(frame, args->source.plate_geometry(), args->options, args->source.input());
       write_output(args->out, j.dump(2) + "\n");
     });
   });
@@ -181,15 +67,13 @@ void add_angle_commands(CLI::App& app) {
   add_common(profile, *profile_args);
   profile->add_option("--method", *method, "bins (highest top per bin) or alpha (every exposed sphere)")
       ->check(CLI::IsMember({"bins", "alpha"}))->capture_default_str();
-  profile->add_option("--alpha-probe", profile_args->alpha_probe, "alpha-shape probe radius, in diameters")
+  profile->add_option("--alpha-probe", profile_args->options.alpha_probe, "alpha-shape probe radius, in diameters")
       ->capture_default_str();
   profile->callback([profile_args, method] {
     run_reporting_errors([&] {
       const Frame frame = profile_args->source.load(false);
-      const PlateGeometry plate = profile_args->source.plate_geometry();
-      const double d = typical_diameter(frame, plate);
-      const SurfaceProfile p = *method == "alpha" ? alpha_shape_profile(frame, plate, profile_args->alpha_probe * d)
-                                                  : surface_profile(frame, plate, profile_args->bin * d);
+      const SurfaceProfile p = chosen_profile(frame, profile_args->source.plate_geometry(), *method,
+                                              profile_args->options.bin, profile_args->options.alpha_probe);
       std::ostringstream csv;
       csv.precision(17);  // every digit: a user refitting these points gets the fit `sandpile angle` reports
       csv << "side,distance_from_edge_m,x_m,height_m\n";

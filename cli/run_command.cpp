@@ -7,6 +7,7 @@
 #include "analysis/formats/particle_import.hpp"
 #include "cli/commands.hpp"
 #include "cli/made_directory.hpp"
+#include "cli/run_output.hpp"
 #include "sim/run_driver.hpp"
 #include "sim/scene/scene_error.hpp"
 #include "sim/scene/scene_overrides.hpp"
@@ -28,28 +29,6 @@ struct RunArguments {
   std::vector<std::string> set;     // --set table.key=value
   std::optional<std::int64_t> seed;  // --seed N: run.seed
 };
-
-// The directory a run writes into: --out, or out/<scene name> without one.
-std::filesystem::path output_directory_of(const RunArguments& args) {
-  return args.out.empty() ? std::filesystem::path("out") / std::filesystem::path(args.scene).stem()
-                          : std::filesystem::path(args.out);
-}
-
-// No --out: out/<scene name>, ours to create. A named directory may lack only its last level;
-// a missing parent is a mistake worth telling (run_scene then checks it is writable).
-void prepare_output_directory(RunArguments& args) {
-  const std::filesystem::path out = output_directory_of(args);
-  if (!args.out.empty() && std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
-    throw std::runtime_error(args.out + ": is a file, not a directory; --out names the directory that "
-                             "run.h5 and summary.json are written into");
-  }
-  if (args.out.empty()) {
-    std::filesystem::create_directories(out);
-  } else if (!std::filesystem::exists(out) && std::filesystem::is_directory(out.parent_path().empty() ? "." : out.parent_path())) {
-    std::filesystem::create_directory(out);
-  }
-  args.out = out.string();
-}
 
 void report(const RunSummary& s, const std::string& out) {
   if (s.interrupted_by_signal != 0) {
@@ -124,8 +103,8 @@ void add_run_command(CLI::App& app) {
       for (const std::string& s : args->set) overrides.push_back(parse_override(s));
       Scene scene = load_scene_with_overrides(args->scene, overrides);
       load_imported_particles(scene);  // [particles] from = "file"
-      const MadeDirectory made(output_directory_of(*args));
-      prepare_output_directory(*args);
+      const MadeDirectory made(output_directory_of(args->scene, args->out));
+      args->out = prepare_output_directory(args->scene, args->out).string();
       options.out_dir = args->out;
       report(run_scene(scene, options, std::cout), args->out);
     });
