@@ -144,9 +144,11 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   std::vector<TimelineEntry> timeline;
   bool at_rest = false;
   int interrupted_by = 0;
+  bool caller_stops = false, stopped = false;
   while (sim.step() < last_step && !at_rest) {
-    if (stop_signal != 0) {
+    if (stop_signal != 0 || caller_stops) {
       interrupted_by = stop_signal;
+      stopped = true;
       save();
       break;
     }
@@ -186,6 +188,10 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
            << std::setprecision(0) << "  ETA <= " << double(last_step - s) / rate << " s\n";
       log << line.str();
       log.flush();
+      if (options.on_progress) {
+        caller_stops = !options.on_progress({sim.time(), s, rate, o.particle_count, o.particles_above_plate,
+                                             o.kinetic_energy(), double(last_step - s) / rate});
+      }
     }
   }
 
@@ -206,10 +212,11 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   summary.final_particles = sim.particles().size();
   summary.timeline = std::move(timeline);
   if (session_first_step > 0) summary.resumed_from_step = session_first_step;
-  if (interrupted_by != 0) {
+  if (stopped) {
     writer.close();
     summary.frames = writer.frames();
     summary.interrupted_by_signal = interrupted_by;
+    summary.stopped_by_caller = caller_stops && interrupted_by == 0;
     return summary;
   }
 

@@ -2,7 +2,9 @@
 // Runs a scene to its end or to rest: snapshots at the output interval, observables, the
 // rest criterion, checkpoints, progress lines, and the summary. One run per output directory
 // (locked); an interrupted run continues from its checkpoint with resume_run.
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 
@@ -11,6 +13,17 @@
 #include "sim/scene/scene.hpp"
 
 namespace sandpile {
+
+// What a progress line says, for a caller that wants it as numbers (the Python module).
+struct RunProgress {
+  double time = 0.0;  // simulated, s
+  std::uint64_t step = 0;
+  double steps_per_second = 0.0;  // of this session
+  std::size_t particles = 0;
+  std::size_t above_plate = 0;
+  double kinetic_energy = 0.0;    // J
+  double eta_seconds = 0.0;       // an upper bound: the run may come to rest sooner
+};
 
 struct RunOptions {
   std::filesystem::path out_dir;
@@ -21,6 +34,9 @@ struct RunOptions {
   // output interval. 0: none (SIGINT and SIGTERM still write one).
   std::optional<double> checkpoint_interval;
   bool stop_on_signals = false;  // SIGINT/SIGTERM: write a checkpoint, return interrupted
+  // Called with every progress line (so only when progress_every_seconds > 0). Returning false
+  // stops the run at a checkpoint, as SIGINT does (summary.stopped_by_caller).
+  std::function<bool(const RunProgress&)> on_progress;
 };
 
 // Throws SceneError for a scene that cannot run and std::runtime_error for output problems

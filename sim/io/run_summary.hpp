@@ -41,6 +41,7 @@ struct RunSummary {
   std::optional<std::uint64_t> resumed_from_step;  // set when the run was continued from a checkpoint
   std::vector<TimelineEntry> timeline;  // of the last session
   int interrupted_by_signal = 0;  // SIGINT/SIGTERM stopped the run at a checkpoint (no summary.json then)
+  bool stopped_by_caller = false;  // RunOptions::on_progress asked to stop: likewise at a checkpoint
 };
 
 void write_summary_json(const RunSummary& summary, const std::filesystem::path& path);
