@@ -60,10 +60,32 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage Re
              RenderingOpenGL2 RenderingFreeType RenderingAnnotation FiltersSources FiltersCore
              InteractionStyle)
 
+# The Python module (python/) needs pybind11 and the headers of the Python it is built for
+# (Debian's /usr/bin/python3 unless -DPython_EXECUTABLE names another, e.g. a venv's).
+option(SANDPILE_PYTHON "build the sandpile Python module when pybind11 is found" ON)
+if(SANDPILE_PYTHON)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    # The module is a shared object holding the static libraries: they must be position
+    # independent. -fno-semantic-interposition keeps the calls inside them inlined as before.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+  else()
+    message(STATUS "sandpile Python module: pybind11 not found (apt-get install pybind11-dev), not built")
+  endif()
+endif()
+
 add_subdirectory(sim)
 add_subdirectory(analysis)
 add_subdirectory(viz)
 add_subdirectory(cli)
+if(SANDPILE_PYTHON AND pybind11_FOUND)
+  add_subdirectory(python)
+endif()
 
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

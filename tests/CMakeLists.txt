@@ -250,3 +250,11 @@ add_test(NAME angle_report_is_recomputed
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/angle_report_check.py $<TARGET_FILE:sandpile>
                  ${CMAKE_CURRENT_BINARY_DIR}/angle_report)
 set_tests_properties(angle_report_is_recomputed PROPERTIES LABELS integration)
+
+# The Python module (python/tests, pytest): each result against the command line's on the same input.
+if(TARGET _sandpile)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module PROPERTIES LABELS integration TIMEOUT 600 ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SANDPILE_CLI=$<TARGET_FILE:sandpile>;SANDPILE_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
+endif()

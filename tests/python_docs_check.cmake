@@ -1,6 +1,11 @@
-# Runs the h5py snippet of docs/PYTHON.md (its first ```python block) with Debian's python3 on the
-# CI scene's run.h5 and checks what it prints against the run's summary.json.
-file(READ ${DOC} text)
+# Runs the h5py snippet of docs/PYTHON.md (the first ```python block of its h5py section) with
+# Debian's python3 on the CI scene's run.h5 and checks what it prints against the run's summary.json.
+file(READ ${DOC} whole)
+string(FIND "${whole}" "## Particles, contacts and observables with h5py" section)
+if(section LESS 0)
+  message(FATAL_ERROR "${DOC}: no h5py section")
+endif()
+string(SUBSTRING "${whole}" ${section} -1 text)
 string(FIND "${text}" "```python\n" start)
 if(start LESS 0)
   message(FATAL_ERROR "${DOC}: no ```python block")

@@ -1,0 +1,71 @@
+// The analysis of a Frame, as `sandpile angle` and `sandpile profile` compute it: the same
+// functions (cli/angle_report.hpp), so the dict is the command's JSON, key for key.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "analysis/tail_criteria.hpp"
+#include "cli/angle_report.hpp"
+#include "python/bindings.hpp"
+
+namespace py = pybind11;
+
+namespace sandpile::python {
+namespace {
+
+py::object angle(const PyFrame& f, const std::optional<std::string>& method, double bin,
+                 const std::optional<std::vector<double>>& window_fraction,
+                 const std::optional<std::vector<double>>& window_distance, double alpha_probe) {
+  cli::AngleOptions o;
+  o.method = method.value_or(method_name(kDefaultAngleMethod));
+  o.bin = bin;
+  o.alpha_probe = alpha_probe;
+  for (const auto& [name, window] : {std::pair{"window_fraction", &window_fraction}, {"window_distance", &window_distance}}) {
+    if (*window && (*window)->size() != 2) throw std::invalid_argument(std::string(name) + ": expected (lower, upper)");
+  }
+  o.window_fraction = window_fraction.value_or(std::vector<double>{});
+  o.window_distance = window_distance.value_or(std::vector<double>{});
+  std::string text;
+  {
+    py::gil_scoped_release unlocked;
+    text = cli::angle_report(*f.frame, f.require_plate(), o, f.input).dump();
+  }
+  return to_python(text);
+}
+
+py::dict side_arrays(const std::vector<ProfilePoint>& side) {
+  py::array_t<double> s(py::ssize_t(side.size())), x(py::ssize_t(side.size())), h(py::ssize_t(side.size()));
+  for (std::size_t k = 0; k < side.size(); ++k) {
+    s.mutable_at(k) = side[k].distance_from_edge, x.mutable_at(k) = side[k].x, h.mutable_at(k) = side[k].height;
+  }
+  py::dict d;
+  d["distance_from_edge_m"] = s, d["x_m"] = x, d["height_m"] = h;
+  return d;
+}
+
+py::dict profile(const PyFrame& f, const std::string& method, double bin, double alpha_probe) {
+  const SurfaceProfile p = cli::chosen_profile(*f.frame, f.require_plate(), method, bin, alpha_probe);
+  py::dict d;
+  d["left"] = side_arrays(p.left), d["right"] = side_arrays(p.right);
+  d["bin_width_m"] = p.bin_width, d["heap_height_m"] = p.heap_height, d["heap_particles"] = p.heap_particles;
+  return d;
+}
+
+}  // namespace
+
+py::object to_python(const std::string& json_text) { return py::module_::import("json").attr("loads")(json_text); }
+
+void bind_analysis(py::module_& m) {
+  m.def("angle", &angle, py::arg("frame"), py::arg("method") = py::none(), py::kw_only(), py::arg("bin") = 1.0,
+        py::arg("window_fraction") = py::none(), py::arg("window_distance") = py::none(),
+        py::arg("alpha_probe") = 1.0,
+        "The repose angle of the heap on the frame's plate: the dict `sandpile angle` prints as JSON (every tail "
+        "criterion on both surfaces, the chosen one as 'result', window sensitivity). method: foot_layer (default), "
+        "slope_run, height_fraction or apex_distance; bin and alpha_probe in diameters; window_fraction or "
+        "window_distance (lower, upper) for a fixed window.");
+  m.def("profile", &profile, py::arg("frame"), py::arg("method") = "bins", py::kw_only(), py::arg("bin") = 1.0,
+        py::arg("alpha_probe") = 1.0,
+        "The heap's surface points as `sandpile profile` lists them: {'left': {...}, 'right': {...}} with arrays "
+        "distance_from_edge_m, x_m, height_m; method bins (highest top per bin) or alpha (exposed spheres).");
+}
+
+}  // namespace sandpile::python

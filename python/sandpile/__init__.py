@@ -1,0 +1,17 @@
+"""sandpile from Python: read a run.h5 or LIGGGHTS/LAMMPS dumps into a Frame (numpy arrays
+without copies), measure it with the functions the command line uses, and run scenes.
+
+    import sandpile
+    frame = sandpile.read("out/base/run.h5")            # the last frame
+    print(frame.positions.shape, len(frame.contacts))
+    result = sandpile.angle(frame)                      # the dict `sandpile angle` prints
+    print(result["result"]["angle_degrees"])
+    summary = sandpile.run("data/scenes/zhou2001_ci.toml", out="out/ci", set={"run.seed": 3})
+
+Errors carry the command line's messages: a refused scene raises sandpile.SceneError (a
+ValueError) naming the file, key and what was expected; unreadable input raises RuntimeError or
+ValueError. docs/PYTHON.md is the tutorial.
+"""
+from ._sandpile import Frame, SceneError, angle, profile, read, run
+
+__all__ = ["Frame", "SceneError", "angle", "profile", "read", "run"]
