@@ -5,6 +5,7 @@
 
 #include "analysis/tail_criteria.hpp"
 #include "cli/angle_report.hpp"
+#include "cli/history_report.hpp"
 #include "python/bindings.hpp"
 
 namespace py = pybind11;
@@ -50,6 +51,41 @@ py::dict profile(const PyFrame& f, const std::string& method, double bin, double
   return d;
 }
 
+// The columns of `sandpile history`'s CSV, one array each, over every frame of the source.
+py::dict history(const Path& path, const Strings& contacts, const Strings& wall_contacts, const Strings& contact_columns,
+                 const Strings& wall_contact_columns, const Strings& liggghts_contacts,
+                 const Strings& liggghts_wall_contacts, const std::optional<std::vector<double>>& plate,
+                 const std::optional<std::string>& scene, std::optional<double> density,
+                 std::optional<double> rolling_friction, std::optional<double> wall_rolling_friction, double gravity) {
+  const cli::FrameSource source = frame_source(path, -1L, std::nullopt, contacts, wall_contacts, contact_columns,
+                                               wall_contact_columns, liggghts_contacts, liggghts_wall_contacts, plate,
+                                               scene);
+  std::vector<cli::HistoryRow> rows;
+  {
+    py::gil_scoped_release unlocked;
+    rows = cli::heap_history(source, {density, rolling_friction, wall_rolling_friction, gravity});
+  }
+  const auto column = [&](auto value) {
+    py::array_t<double> a(py::ssize_t(rows.size()));
+    for (std::size_t k = 0; k < rows.size(); ++k) a.mutable_at(k) = double(value(rows[k]));
+    return a;
+  };
+  py::dict d;
+  d["time_s"] = column([](const cli::HistoryRow& r) { return r.forces.time; });
+  py::array_t<std::int64_t> steps(py::ssize_t(rows.size()));
+  py::array_t<std::int64_t> particles(py::ssize_t(rows.size()));
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    steps.mutable_at(k) = rows[k].step, particles.mutable_at(k) = std::int64_t(rows[k].forces.particles);
+  }
+  d["step"] = steps;
+  d["particles_on_plate"] = particles;
+  d["tangential_force_Ft"] = column([](const cli::HistoryRow& r) { return r.forces.tangential_force; });
+  d["rolling_torque_M_per_s2"] = column([](const cli::HistoryRow& r) { return r.forces.rolling_torque; });
+  d["rolling_torque_over_mgd"] = column([](const cli::HistoryRow& r) { return r.forces.rolling_torque_normalised; });
+  d["kinetic_energy_J"] = column([](const cli::HistoryRow& r) { return r.forces.kinetic_energy; });
+  return d;
+}
+
 }  // namespace
 
 py::object to_python(const std::string& json_text) { return py::module_::import("json").attr("loads")(json_text); }
@@ -66,6 +102,16 @@ void bind_analysis(py::module_& m) {
         py::arg("alpha_probe") = 1.0,
         "The heap's surface points as `sandpile profile` lists them: {'left': {...}, 'right': {...}} with arrays "
         "distance_from_edge_m, x_m, height_m; method bins (highest top per bin) or alpha (exposed spheres).");
+  m.def("history", &history, py::arg("path"), py::kw_only(), py::arg("contacts") = py::none(),
+        py::arg("wall_contacts") = py::none(), py::arg("contact_columns") = py::none(),
+        py::arg("wall_contact_columns") = py::none(), py::arg("liggghts_contacts") = py::none(),
+        py::arg("liggghts_wall_contacts") = py::none(), py::arg("plate") = py::none(), py::arg("scene") = py::none(),
+        py::arg("density") = py::none(), py::arg("rolling_friction") = py::none(),
+        py::arg("wall_rolling_friction") = py::none(), py::arg("gravity") = 9.81,
+        "F_t, M and the kinetic energy of the heap over every frame, as `sandpile history` computes them: a dict "
+        "of arrays named as its CSV columns (time_s, step, particles_on_plate, tangential_force_Ft, "
+        "rolling_torque_M_per_s2, rolling_torque_over_mgd, kinetic_energy_J). Dumps need contacts, density and "
+        "rolling_friction (mu_r in m).");
 }
 
 }  // namespace sandpile::python

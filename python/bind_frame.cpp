@@ -4,9 +4,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <variant>
-
-#include "cli/frame_source.hpp"
 #include "python/bindings.hpp"
 
 namespace py = pybind11;
@@ -59,13 +56,13 @@ py::dtype contact_dtype() {
   return py::dtype::from_args(spec);
 }
 
-using Strings = std::optional<std::vector<std::string>>;
+}  // namespace
 
-PyFrame read(const std::variant<std::string, std::vector<std::string>>& path, const std::variant<long, std::string>& frame,
-             std::optional<double> time, const Strings& contacts, const Strings& wall_contacts,
-             const Strings& contact_columns, const Strings& wall_contact_columns, const Strings& liggghts_contacts,
-             const Strings& liggghts_wall_contacts, const std::optional<std::vector<double>>& plate,
-             const std::optional<std::string>& scene, bool with_contacts) {
+cli::FrameSource frame_source(const Path& path, const FrameIndex& frame, std::optional<double> time,
+                              const Strings& contacts, const Strings& wall_contacts, const Strings& contact_columns,
+                              const Strings& wall_contact_columns, const Strings& liggghts_contacts,
+                              const Strings& liggghts_wall_contacts, const std::optional<std::vector<double>>& plate,
+                              const std::optional<std::string>& scene) {
   cli::FrameSource source;
   source.inputs = std::holds_alternative<std::string>(path) ? std::vector<std::string>{std::get<std::string>(path)}
                                                              : std::get<std::vector<std::string>>(path);
@@ -87,6 +84,19 @@ PyFrame read(const std::variant<std::string, std::vector<std::string>>& path, co
     source.plate = *plate;
   }
   source.scene = scene.value_or("");
+  return source;
+}
+
+namespace {
+
+PyFrame read(const Path& path, const FrameIndex& frame, std::optional<double> time, const Strings& contacts,
+             const Strings& wall_contacts, const Strings& contact_columns, const Strings& wall_contact_columns,
+             const Strings& liggghts_contacts, const Strings& liggghts_wall_contacts,
+             const std::optional<std::vector<double>>& plate, const std::optional<std::string>& scene,
+             bool with_contacts) {
+  const cli::FrameSource source = frame_source(path, frame, time, contacts, wall_contacts, contact_columns,
+                                               wall_contact_columns, liggghts_contacts, liggghts_wall_contacts, plate,
+                                               scene);
   PyFrame result;
   {
     py::gil_scoped_release unlocked;  // reading a large dump needs no Python

@@ -7,8 +7,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include "analysis/frame.hpp"
+#include "cli/frame_source.hpp"
 
 namespace sandpile::python {
 
@@ -19,6 +22,16 @@ struct PyFrame {
   std::string input;                  // the path read, as `sandpile angle` names it
   const PlateGeometry& require_plate() const;
 };
+
+// read()'s source options, as the command line's FrameSource; the keyword names are the options'.
+using Path = std::variant<std::string, std::vector<std::string>>;
+using FrameIndex = std::variant<long, std::string>;
+using Strings = std::optional<std::vector<std::string>>;
+cli::FrameSource frame_source(const Path& path, const FrameIndex& frame, std::optional<double> time,
+                              const Strings& contacts, const Strings& wall_contacts, const Strings& contact_columns,
+                              const Strings& wall_contact_columns, const Strings& liggghts_contacts,
+                              const Strings& liggghts_wall_contacts, const std::optional<std::vector<double>>& plate,
+                              const std::optional<std::string>& scene);
 
 void bind_frame(pybind11::module_& m);
 void bind_analysis(pybind11::module_& m);

@@ -46,3 +46,35 @@ def test_a_frame_without_a_plate_says_what_to_give():
         sandpile.angle(frame)
     _, _, stderr = cli("angle", LIGGGHTS / "dump40000.liggghts", check=False)
     assert stderr.strip() == "error: " + str(raised.value)
+
+
+def history_csv(*args):
+    return list(csv.DictReader(io.StringIO(cli("history", *args)[1])))
+
+
+def expect_history(got, rows):
+    assert len(got["time_s"]) == len(rows)
+    for key in rows[0]:
+        # The CSV prints 6 significant digits; the arrays hold every digit.
+        assert got[key].tolist() == pytest.approx([float(r[key]) for r in rows], rel=1e-5, abs=1e-300), key
+
+
+def test_history_of_dumps_is_the_command_lines(liggghts_args):
+    got = sandpile.history(str(LIGGGHTS / "dump40000.liggghts"), contacts=[str(LIGGGHTS / "contacts40000.local")],
+                           liggghts_contacts=["pos", "id", "force_normal", "force_tangential"], plate=PLATE,
+                           density=2500, rolling_friction=5e-5)
+    expect_history(got, history_csv(*liggghts_args, "--density", "2500", "--rolling-friction", "5e-5"))
+    assert got["particles_on_plate"].tolist() == [69]
+
+
+def test_history_of_a_run_file(short_run):
+    path = str(short_run / "run.h5")
+    expect_history(sandpile.history(path), history_csv(path))
+
+
+def test_history_says_what_a_dump_lacks():
+    with pytest.raises(RuntimeError) as raised:
+        sandpile.history(str(LIGGGHTS / "dump40000.liggghts"), plate=PLATE, density=2500)
+    _, _, stderr = cli("history", LIGGGHTS / "dump40000.liggghts", "--plate", *map(str, PLATE), "--density", "2500",
+                       check=False)
+    assert stderr.strip() == "error: " + str(raised.value)
