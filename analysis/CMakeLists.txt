@@ -1,5 +1,6 @@
 # The analysis library: readers into Frame and writers of other codes' files (formats/), heap profile
-# and repose angle (GSL fits), force network, arches, thickness law. CGAL stays inside
+# and repose angle (GSL fits), force network, arches, thickness law, and the contact-network
+# measures (network/: coordination, fabric, force statistics, Love-Weber stress). CGAL stays inside
 # alpha_surface.cpp, zlib inside formats/line_source.cpp.
 add_library(sandpile_analysis
   alpha_surface.cpp
@@ -21,6 +22,16 @@ add_library(sandpile_analysis
   formats/line_source.cpp
   formats/particle_import.cpp
   formats/run_file_reader.cpp
+  network/coordination.cpp
+  network/contact_list.cpp
+  network/fabric.cpp
+  network/force_distribution.cpp
+  network/force_fits.cpp
+  network/friction_mobilisation.cpp
+  network/love_weber_stress.cpp
+  network/region.cpp
+  network/strong_network.cpp
+  network/tensor.cpp
 )
 target_include_directories(sandpile_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_analysis PUBLIC sandpile_sim PRIVATE GSL::gsl CGAL::CGAL ZLIB::ZLIB ${HDF5_C_LIBRARIES})

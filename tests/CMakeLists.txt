@@ -54,6 +54,11 @@ sandpile_test(test_wall_arches)
 target_link_libraries(test_wall_arches PRIVATE sandpile_analysis)
 sandpile_test(test_thickness_fit)
 target_link_libraries(test_thickness_fit PRIVATE sandpile_analysis)
+# The contact-network measures (analysis/network/) on hand-built packings.
+foreach(t test_network_structure test_network_stress test_network_force_statistics)
+  sandpile_test(${t})
+  target_link_libraries(${t} PRIVATE sandpile_analysis)
+endforeach()
 sandpile_test(test_viz SERIAL)  # starts its own Xvfb; alone, so two tests never race for a display
 target_link_libraries(test_viz PRIVATE sandpile_viz ${VTK_LIBRARIES})
 target_link_libraries(test_readers PRIVATE sandpile_analysis)

@@ -1,0 +1,35 @@
+#pragma once
+// Where the network measures look: the heap on the plate (the default of every analysis command),
+// an axis-aligned box, or the whole frame. A particle belongs to the region when its centre does.
+#include <array>
+#include <optional>
+#include <string>
+
+#include "analysis/frame.hpp"
+
+namespace sandpile {
+
+class NetworkRegion {
+ public:
+  enum class Kind { heap, box, all };
+
+  static NetworkRegion heap(const PlateGeometry& plate);
+  // Throws std::invalid_argument unless every bound is finite and each upper bound exceeds its lower.
+  static NetworkRegion box(const std::array<double, 6>& x0_x1_y0_y1_z0_z1);
+  static NetworkRegion all();
+
+  Kind kind() const { return kind_; }
+  bool contains(const Vec3& x) const;
+  // m^3 for a box; none for the heap and the whole frame, which have no volume of their own.
+  std::optional<double> volume() const;
+  // e.g. "box x 0 0.1, y 0 0.1, z 0 0.1" or "the heap on the plate", for messages.
+  std::string describe() const;
+  const std::array<double, 6>& bounds() const { return bounds_; }
+
+ private:
+  Kind kind_ = Kind::all;
+  PlateGeometry plate_;
+  std::array<double, 6> bounds_{};
+};
+
+}  // namespace sandpile
