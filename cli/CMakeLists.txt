@@ -1,4 +1,4 @@
-add_executable(sandpile main.cpp run_command.cpp angle_command.cpp frame_source.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp sweep_command.cpp study_command.cpp
+add_executable(sandpile main.cpp run_command.cpp angle_command.cpp frame_source.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp network_stats_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp sweep_command.cpp study_command.cpp
                study/accuracy_probes.cpp)
 target_link_libraries(sandpile PRIVATE sandpile_sim sandpile_analysis sandpile_viz CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The executable lives at build/sandpile, where the README and scripts call it.

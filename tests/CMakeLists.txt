@@ -94,6 +94,12 @@ add_test(NAME vtk_of_liggghts_dumps
          COMMAND sandpile vtk ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
                  --liggghts-contacts pos,id,force_normal,force_tangential --out ${CMAKE_CURRENT_BINARY_DIR}/liggghts_vtk)
 set_tests_properties(vtk_of_liggghts_dumps PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "wrote 1 frames")
+# network-stats on the same files: all 69 on the plate, all 133 contacts of the dump in the list.
+add_test(NAME network_stats_of_liggghts_dumps
+         COMMAND sandpile network-stats ${LIGGGHTS_DATA}/dump40000.liggghts --contacts ${LIGGGHTS_DATA}/contacts40000.local
+                 --liggghts-contacts pos,id,force_normal,force_tangential --plate -0.03 0.03 -0.001)
+set_tests_properties(network_stats_of_liggghts_dumps PROPERTIES LABELS integration
+                     PASS_REGULAR_EXPRESSION "\"particles\": 69[^0-9].*\"pair_contacts\": 133,.*\"coordination_number\"")
 
 # Output safety and restart (issue 10): tools and checks run through the command line.
 add_executable(h5_identical h5_identical.cpp)
@@ -128,7 +134,7 @@ add_test(NAME kill_in_the_middle_of_a_write_resumes
 set_tests_properties(kill_in_the_middle_of_a_write_resumes PROPERTIES LABELS slow TIMEOUT 600 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77)
 
-# history, arches and network refuse a run written without contacts.
+# history, arches, network and network-stats refuse a run written without contacts.
 add_test(NAME analysis_refuses_runs_without_contacts
          COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
                  -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml

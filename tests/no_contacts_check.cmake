@@ -1,5 +1,6 @@
-# A run written with [output] contacts = false holds no contact forces: history, arches and
-# network must refuse it (non-zero exit, a message naming the file and the setting), not print zeros.
+# A run written with [output] contacts = false holds no contact forces: history, arches, network
+# and network-stats must refuse it (non-zero exit, a message naming the file and the setting), not
+# print zeros.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 file(READ ${SCENE} text)
@@ -11,7 +12,7 @@ execute_process(COMMAND ${SANDPILE} run ${OUT}/no_contacts.toml --out ${OUT}/run
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "the run failed: ${output}${errors}")
 endif()
-foreach(command history arches network)
+foreach(command history arches network network-stats)
   execute_process(COMMAND ${SANDPILE} ${command} ${OUT}/run/run.h5
                   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors TIMEOUT 60)
   if(result EQUAL 0)
