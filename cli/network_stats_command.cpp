@@ -44,9 +44,16 @@ constexpr const char* kRegionUsage = "expected --region heap, --region all or --
 
 NetworkRegion region_of(const Arguments& args) {
   const std::vector<std::string>& words = args.region;
-  if (words.size() == 1 && words[0] == "heap") return NetworkRegion::heap(args.source.plate_geometry());
+  if (words.size() == 1 && words[0] == "heap") {
+    try {
+      return NetworkRegion::heap(args.source.plate_geometry());
+    } catch (const std::runtime_error& e) {  // the heap needs a plate; a box or the whole frame do not
+      throw std::runtime_error(std::string(e.what()) + "; or measure --region all or --region box x0 x1 y0 y1 z0 z1");
+    }
+  }
   if (words.size() == 1 && words[0] == "all") return NetworkRegion::all();
-  if (words.empty() || words[0] != "box") throw std::runtime_error("--region " + words.front() + ": " + kRegionUsage);
+  if (words.empty()) throw std::runtime_error(std::string("--region: ") + kRegionUsage);
+  if (words[0] != "box") throw std::runtime_error("--region " + words[0] + ": " + kRegionUsage);
   if (words.size() != 7) {
     throw std::runtime_error("--region box: got " + std::to_string(words.size() - 1) + " numbers; " + kRegionUsage);
   }
@@ -192,7 +199,6 @@ void run_network_stats(const Arguments& args) {
   const LawFit power = fit_power_law_below_mean(normal_pdf, args.power_law_from);
   const StrongNetwork strong = strong_network(list);
   const RegionStress stress = region_stress(list, region.volume());
-  const std::vector<Mat3> per_particle = particle_stresses(list);
 
   Json j;
   j["input"] = input;
@@ -255,7 +261,7 @@ void run_network_stats(const Arguments& args) {
 
   if (!args.pdf_out.empty()) write_file(args.pdf_out, pdf_csv(normal_pdf, tangential_pdf));
   if (!args.particle_stress_out.empty()) {
-    write_file(args.particle_stress_out, particle_stress_csv(list, per_particle, zm));
+    write_file(args.particle_stress_out, particle_stress_csv(list, particle_stresses(list), zm));
   }
   if (args.out.empty()) std::cout << j.dump(2) << "\n";
   else write_file(args.out, j.dump(2) + "\n");
