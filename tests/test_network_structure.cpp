@@ -191,3 +191,17 @@ TEST(NetworkStructure, BoxRegionRefusesReversedOrInfiniteBounds) {
   EXPECT_THROW(NetworkRegion::box({NAN, 1, 0, 1, 0, 1}), std::invalid_argument);
   EXPECT_DOUBLE_EQ(*NetworkRegion::box({0, 1, 0, 2, 0, 3}).volume(), 6.0);
 }
+
+TEST(NetworkStructure, WallContactWithoutItsPointIsRefused) {
+  // A contact dump without point columns leaves the point at the origin, far from the sphere.
+  Frame f;
+  add_sphere(f, Vec3(0.1, 0.02, 0.2), 0.005);
+  FrameContact wall;
+  wall.a = f.id[0];
+  wall.with_wall = true;
+  wall.normal_force = Vec3(0, 0, 0.01);
+  f.contacts.push_back(wall);
+  EXPECT_THROW(build_contact_list(f, NetworkRegion::all()), std::invalid_argument);
+  f.contacts[0].point = f.position[0] - Vec3(0, 0, 0.0049);
+  EXPECT_EQ(build_contact_list(f, NetworkRegion::all()).walls.size(), 1u);
+}

@@ -40,7 +40,17 @@ ContactList build_contact_list(const Frame& frame, const NetworkRegion& region) 
     if (c.with_wall) {
       if (!inside(c.a)) continue;
       const std::size_t i = index.at(c.a);
-      list.walls.push_back({i, c.b, c.point - list.particles[i].position, c.normal_force, c.tangential_force});
+      const Vec3 branch = c.point - list.particles[i].position;
+      // A contact dump without point columns leaves the point at the origin: refuse what cannot
+      // be on the sphere rather than take its branch as a lever arm.
+      if (!(branch.norm() > 0.0 && branch.norm() <= 2.0 * list.particles[i].radius)) {
+        throw std::invalid_argument(
+            (frame.source.empty() ? std::string("frame") : frame.source) + ": the wall contact of particle " +
+            std::to_string(c.a) + " has its contact point " + std::to_string(branch.norm()) +
+            " m from the centre (radius " + std::to_string(list.particles[i].radius) +
+            " m); wall contact dumps need the point (columns cpx cpy cpz, or x2 y2 z2)");
+      }
+      list.walls.push_back({i, c.b, branch, c.normal_force, c.tangential_force});
       continue;
     }
     if (!inside(c.a) && !inside(c.b)) continue;

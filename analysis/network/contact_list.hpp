@@ -54,7 +54,8 @@ struct ContactList {
 };
 
 // Contacts naming a particle that is not in the frame are skipped (the readers refuse them).
-// Throws std::invalid_argument for a pair whose two centres coincide (it has no normal).
+// Throws std::invalid_argument for a pair whose two centres coincide (it has no normal) and for
+// a wall contact whose point is not within a diameter of the particle's centre.
 ContactList build_contact_list(const Frame& frame, const NetworkRegion& region);
 
 // How many of the list's pair contacts cross the region's boundary (one particle outside).
