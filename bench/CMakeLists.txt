@@ -7,6 +7,9 @@ add_executable(bench_scaling scaling_bench.cpp)
 target_link_libraries(bench_scaling PRIVATE sandpile_sim CLI11::CLI11)
 add_executable(bench_team_cost team_cost_bench.cpp)
 target_link_libraries(bench_team_cost PRIVATE sandpile_sim OpenMP::OpenMP_CXX CLI11::CLI11)
+# The contact-network statistics of analysis/network/ on an FCC block of N spheres.
+add_executable(bench_network_stats network_stats_bench.cpp)
+target_link_libraries(bench_network_stats PRIVATE sandpile_analysis CLI11::CLI11)
 add_executable(bench_contact_law contact_law_bench.cpp)
 target_link_libraries(bench_contact_law PRIVATE sandpile_sim OpenMP::OpenMP_CXX CLI11::CLI11)
 # The law is a header the bench compiles itself: with sandpile_sim's flags, or its square roots
