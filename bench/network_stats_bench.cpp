@@ -35,7 +35,9 @@ Frame fcc_frame(std::size_t target, double a, unsigned seed) {
   const Vec3 basis[4] = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
   Frame f;
   std::vector<long> site_row(std::size_t(2 * n) * (2 * n) * (2 * n), -1);  // on the half-cell grid
-  auto grid = [&](int i, int j, int k) { return (std::size_t(k) * (2 * n) + std::size_t(j)) * (2 * n) + std::size_t(i); };
+  auto grid = [&](int i, int j, int k) {
+    return (std::size_t(k) * (2 * n) + std::size_t(j)) * (2 * n) + std::size_t(i);
+  };
   for (int k = 0; k < n && f.size() < target; ++k)
     for (int j = 0; j < n && f.size() < target; ++j)
       for (int i = 0; i < n && f.size() < target; ++i)
@@ -100,7 +102,9 @@ int main(int argc, char** argv) {
   std::size_t particles = 1000000;
   int repeats = 3;
   unsigned seed = 1;
-  app.add_option("--particles", particles, "spheres in the block")->capture_default_str()->check(CLI::Range(4, 100000000));
+  app.add_option("--particles", particles, "spheres in the block")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 100000000));
   app.add_option("--repeats", repeats, "timed repeats of each measure (the median is printed)")
       ->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--seed", seed, "seed of the forces")->capture_default_str();

@@ -11,8 +11,8 @@ struct Fabric {
   Mat3 tensor = Mat3::Zero();    // (1/N_c) sum_c n_c n_c^T; trace 1
   Vec3 eigenvalues = Vec3::Zero();  // phi_1 >= phi_2 >= phi_3
   Vec3 principal_direction = Vec3::UnitZ();  // of phi_1
-  // a_c of E(n) = (1 + a_c (3 cos^2 theta - 1)) / (4 pi) about the principal direction
-  // (Azema, Radjai et al. 2007): 0 for isotropic contacts, 5/2 when all are parallel.
+  // a_c of E(n) = (1 + a_c (3 cos^2 theta - 1)) / (4 pi) about the principal direction (Azema,
+  // Radjai & Saussine, Mech. Mater. 41, 2009): 0 for isotropic contacts, 5/2 when all are parallel.
   double anisotropy = 0.0;
 };
 

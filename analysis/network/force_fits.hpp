@@ -32,9 +32,9 @@ struct LawFit {
 LawFit fit_exponential_tail(const std::vector<double>& ratios, double bin_width = 0.25);
 
 // The logarithmic bins of `distribution` from the one holding `from` up to the one ending at 1,
-// empty ones included: x_k = ln of the geometric centre, with ln(width_k) as an offset, since a bin's expected count is
-// proportional to c_k^alpha width_k. Needs contacts in 3 bins. Throws std::invalid_argument
-// unless 0 < from < 1.
+// empty ones included: x_k = ln of the geometric centre c_k, with ln(width_k) as an offset, since
+// a bin's expected count is proportional to c_k^alpha width_k. Needs contacts in 3 bins. Throws
+// std::invalid_argument unless 0 < from < 1.
 LawFit fit_power_law_below_mean(const ForceDistribution& distribution, double from = 0.01);
 
 }  // namespace sandpile
