@@ -20,7 +20,8 @@ void poisson_line(const std::vector<double>& x, const std::vector<double>& offse
     eta[k] = std::log(mu[k]);
   }
   double c0 = 0, c1 = 0, cov00 = 0, cov01 = 0, cov11 = 0, chi2 = 0, previous = NAN;
-  for (int step = 0; step < 100; ++step) {
+  bool converged = false;
+  for (int step = 0; step < 100 && !converged; ++step) {
     for (std::size_t k = 0; k < m; ++k) {
       z[k] = eta[k] - offset[k] + (n[k] - mu[k]) / mu[k];
       w[k] = mu[k];
@@ -30,7 +31,7 @@ void poisson_line(const std::vector<double>& x, const std::vector<double>& offse
       eta[k] = c0 + c1 * x[k] + offset[k];
       mu[k] = std::exp(eta[k]);
     }
-    if (std::abs(c1 - previous) <= 1e-12 * (1.0 + std::abs(c1))) break;
+    converged = std::abs(c1 - previous) <= 1e-12 * (1.0 + std::abs(c1));
     previous = c1;
   }
   double pearson = 0.0;
@@ -40,8 +41,8 @@ void poisson_line(const std::vector<double>& x, const std::vector<double>& offse
     pearson += (n[k] - mu[k]) * (n[k] - mu[k]) / mu[k];
     ++used;
   }
-  fit.ok = std::isfinite(c1) && std::isfinite(cov11);
-  if (!fit.ok) fit.problem = "the Poisson fit did not converge";
+  fit.ok = converged && std::isfinite(c1) && std::isfinite(cov11);
+  if (!fit.ok) fit.problem = "the Poisson fit did not converge in 100 steps";
   fit.value = sign * c1;
   fit.error = std::sqrt(cov11);
   if (used > 2) fit.chi2_per_dof = pearson / double(used - 2);
