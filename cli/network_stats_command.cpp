@@ -1,270 +1,43 @@
 // `sandpile network-stats`: the structure and force statistics of a frame's contact network
 // (docs/NETWORK.md) as JSON, with P(f/<f>) and the per-particle stress as CSV on request.
-#include <array>
-#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/formats/run_file_reader.hpp"
-#include "analysis/network/contact_list.hpp"
-#include "analysis/network/coordination.hpp"
-#include "analysis/network/fabric.hpp"
-#include "analysis/network/force_distribution.hpp"
-#include "analysis/network/force_fits.hpp"
-#include "analysis/network/friction_mobilisation.hpp"
-#include "analysis/network/love_weber_stress.hpp"
-#include "analysis/network/strong_network.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
-#include "sim/scene/scene_parser.hpp"
+#include "cli/network_report.hpp"
 
 namespace sandpile::cli {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
 struct Arguments {
   FrameSource source;
-  std::vector<std::string> region{"heap"};
-  std::optional<double> sliding_friction;
-  double sliding_tolerance = 1e-3;
-  double force_threshold = 0.0;
-  int rattler_min_contacts = 4;
-  int bins_per_decade = 5;
-  double tail_bin_width = 0.25;
-  double power_law_from = 0.01;
+  NetworkOptions options;
   std::string out, pdf_out, particle_stress_out;
 };
-
-constexpr const char* kRegionUsage = "expected --region heap, --region all or --region box x0 x1 y0 y1 z0 z1 (m)";
-
-NetworkRegion region_of(const Arguments& args) {
-  const std::vector<std::string>& words = args.region;
-  if (words.size() == 1 && words[0] == "heap") {
-    try {
-      return NetworkRegion::heap(args.source.plate_geometry());
-    } catch (const std::runtime_error& e) {  // the heap needs a plate; a box or the whole frame do not
-      throw std::runtime_error(std::string(e.what()) + "; or measure --region all or --region box x0 x1 y0 y1 z0 z1");
-    }
-  }
-  if (words.size() == 1 && words[0] == "all") return NetworkRegion::all();
-  if (words.empty()) throw std::runtime_error(std::string("--region: ") + kRegionUsage);
-  if (words[0] != "box") throw std::runtime_error("--region " + words[0] + ": " + kRegionUsage);
-  if (words.size() != 7) {
-    throw std::runtime_error("--region box: got " + std::to_string(words.size() - 1) + " numbers; " + kRegionUsage);
-  }
-  std::array<double, 6> bounds{};
-  for (std::size_t k = 0; k < 6; ++k) {
-    const std::string& word = words[k + 1];
-    std::size_t used = 0;
-    try {
-      bounds[k] = std::stod(word, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != word.size()) {
-      throw std::runtime_error("--region box: \"" + word + "\" is not a number; " + kRegionUsage);
-    }
-  }
-  try {
-    return NetworkRegion::box(bounds);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("--region ") + e.what());
-  }
-}
-
-// mu_s of particle-particle contacts: the option, else --scene, else the scene stored in run.h5.
-std::optional<double> sliding_friction_of(const Arguments& args) {
-  if (args.sliding_friction) {
-    if (!(std::isfinite(*args.sliding_friction) && *args.sliding_friction > 0.0)) {
-      throw std::runtime_error("--sliding-friction: expected a positive mu_s, got " +
-                               std::to_string(*args.sliding_friction));
-    }
-    return args.sliding_friction;
-  }
-  if (!args.source.scene.empty()) return load_scene(args.source.scene).particle_particle.sliding_friction;
-  if (args.source.is_run_file()) {
-    if (const auto scene = read_run_scene(args.source.input())) return scene->particle_particle.sliding_friction;
-  }
-  return std::nullopt;
-}
-
-Json matrix(const Mat3& m) {
-  Json rows = Json::array();
-  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2)});
-  return rows;
-}
-
-Json vector3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-Json distribution_json(const ForceRatios& ratios, const ForceDistribution& d) {
-  Json bins = Json::array();
-  for (const LogBin& b : d.bins) {
-    bins.push_back({{"lower", b.lower}, {"upper", b.upper}, {"count", b.count}, {"density", b.density}});
-  }
-  return {{"mean_force_N", ratios.mean}, {"contacts", d.samples}, {"zero_force_contacts", d.zero},
-          {"bins_per_decade", d.bins_per_decade}, {"bins", bins}};
-}
-
-Json fit_json(const LawFit& fit, const char* value_name) {
-  Json j{{"ok", fit.ok}};
-  if (!fit.ok) j["problem"] = fit.problem;
-  j[value_name] = fit.ok ? Json(fit.value) : Json(nullptr);
-  j[std::string(value_name) + "_error"] = fit.ok ? Json(fit.error) : Json(nullptr);
-  j["range"] = {fit.from, fit.to};
-  j["bins"] = fit.bins;
-  j["contacts"] = fit.samples;
-  j["chi2_per_dof"] = fit.ok && fit.chi2_per_dof ? Json(*fit.chi2_per_dof) : Json(nullptr);
-  return j;
-}
 
 void write_file(const std::string& path, const std::string& text) {
   if (!(std::ofstream(path) << text)) throw std::runtime_error(path + ": cannot write");
 }
 
-std::string pdf_csv(const ForceDistribution& normal, const ForceDistribution& tangential) {
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "force,lower,upper,count,density\n";
-  for (const auto& [name, d] : {std::pair{"normal", &normal}, std::pair{"tangential", &tangential}}) {
-    for (const LogBin& b : d->bins) {
-      csv << name << "," << b.lower << "," << b.upper << "," << b.count << "," << b.density << "\n";
-    }
-  }
-  return csv.str();
-}
-
-std::string particle_stress_csv(const ContactList& list, const std::vector<Mat3>& stress,
-                                const MechanicalCoordination& m) {
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "id,x_m,y_m,z_m,rattler,s_xx_Pa,s_xy_Pa,s_xz_Pa,s_yx_Pa,s_yy_Pa,s_yz_Pa,s_zx_Pa,s_zy_Pa,s_zz_Pa\n";
-  for (std::size_t i = 0; i < list.region_particles; ++i) {
-    const NetworkParticle& p = list.particles[i];
-    csv << p.id << "," << p.position.x() << "," << p.position.y() << "," << p.position.z() << "," << int(m.rattler[i]);
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) csv << "," << stress[i](r, c);
-    csv << "\n";
-  }
-  return csv.str();
-}
-
-// CLI11's number checks let NaN through.
-void check_finite(double value, const char* option) {
-  if (!std::isfinite(value)) throw std::runtime_error(std::string(option) + ": expected a finite number, got " +
-                                                      std::to_string(value));
-}
-
-void run_network_stats(const Arguments& args) {
-  check_finite(args.sliding_tolerance, "--sliding-tolerance");
-  check_finite(args.force_threshold, "--force-threshold");
-  check_finite(args.tail_bin_width, "--tail-bin-width");
-  check_finite(args.power_law_from, "--power-law-from");
-  const std::optional<double> mu = sliding_friction_of(args);
+void run_network_stats(Arguments& args) {
   const std::string& input = args.source.input();
   if (args.source.is_run_file() && !run_has_contacts(input)) {
     throw std::runtime_error(input + ": written with [output] contacts = false, so it holds no contact forces "
                              "(run the scene again with contacts = true)");
   }
-  const NetworkRegion region = region_of(args);
-  const Frame frame = args.source.load();
-  const std::string where = frame.source.empty() ? input : frame.source;
-  if (frame.contacts.empty()) {
-    throw std::runtime_error(where + ": the frame of step " + std::to_string(frame.step) +
-                             " has no contacts; network-stats needs contact forces (for dumps, give --contacts "
-                             "FILE with --contact-columns or --liggghts-contacts)");
-  }
-  const ContactList list = build_contact_list(frame, region);
-  if (list.region_particles == 0) {
-    throw std::runtime_error("--region: no particle centre lies in " + region.describe() + " (" + where +
-                             ", step " + std::to_string(frame.step) + ", " + std::to_string(frame.size()) +
-                             " particles)");
-  }
-  if (list.pairs.empty()) {
-    throw std::runtime_error(where + ": no pair contact touches " + region.describe() + " (" +
-                             std::to_string(list.region_particles) + " particles there)");
-  }
-
-  const Coordination z = coordination(list);
-  const MechanicalCoordination zm = mechanical_coordination(list, args.force_threshold, args.rattler_min_contacts);
-  const Fabric phi = fabric(list);
-  const ForceRatios normal = normal_force_ratios(list), tangential = tangential_force_ratios(list);
-  const ForceDistribution normal_pdf = log_binned_distribution(normal.ratios, args.bins_per_decade);
-  const ForceDistribution tangential_pdf = log_binned_distribution(tangential.ratios, args.bins_per_decade);
-  const LawFit tail = fit_exponential_tail(normal.ratios, args.tail_bin_width);
-  const LawFit power = fit_power_law_below_mean(normal_pdf, args.power_law_from);
-  const StrongNetwork strong = strong_network(list);
-  const RegionStress stress = region_stress(list, region.volume());
-
-  Json j;
-  j["input"] = input;
-  j["step"] = frame.step;
-  j["time"] = frame.time;
-  j["region"] = {{"kind", args.region.front()}, {"description", region.describe()}, {"particles", z.particles}};
-  if (region.volume()) j["region"]["volume_m3"] = *region.volume();
-  j["pair_contacts"] = z.pair_contacts;
-  j["pair_contacts_crossing_region_boundary"] = z.crossing_contacts;
-  j["coordination_number"] = z.coordination_number;
-  j["wall_contacts"] = z.wall_contacts;
-  j["wall_contacts_per_particle"] = z.wall_contacts_per_particle;
-  j["mechanical_coordination_number"] = zm.mechanical_coordination_number;
-  j["rattler_fraction"] = zm.rattler_fraction;
-  j["rattlers"] = zm.rattlers;
-  j["rattler_rule"] = {{"min_force_bearing_contacts", zm.min_contacts}, {"force_threshold_N", zm.force_threshold}};
-  j["fabric_tensor"] = matrix(phi.tensor);
-  j["fabric_eigenvalues"] = vector3(phi.eigenvalues);
-  j["fabric_principal_direction"] = vector3(phi.principal_direction);
-  j["fabric_anisotropy"] = phi.anisotropy;
-  j["normal_force_tail_beta"] = tail.ok ? Json(tail.value) : Json(nullptr);
-  j["normal_force_tail_beta_error"] = tail.ok ? Json(tail.error) : Json(nullptr);
-  j["normal_force_tail"] = fit_json(tail, "beta");
-  j["normal_force_tail"]["bin_width"] = args.tail_bin_width;
-  j["normal_force_power_law"] = fit_json(power, "exponent");
-  j["strong_network"] = {{"mean_normal_force_N", strong.mean_normal_force},
-                         {"strong_contacts", strong.strong_contacts},
-                         {"contact_share", strong.contact_share},
-                         {"normal_force_share", strong.normal_force_share},
-                         {"mean_stress_share", strong.mean_stress_share},
-                         {"deviatoric_stress_share", strong.deviatoric_stress_share}};
-  j["normal_force_distribution"] = distribution_json(normal, normal_pdf);
-  j["tangential_force_distribution"] = distribution_json(tangential, tangential_pdf);
-
-  if (mu && *mu > 0.0) {
-    const FrictionMobilisation fm = friction_mobilisation(list, *mu, args.sliding_tolerance);
-    Json bins = Json::array();
-    for (const MobilisationBin& b : fm.bins) {
-      bins.push_back({{"lower", b.lower}, {"upper", std::isfinite(b.upper) ? Json(b.upper) : Json(nullptr)},
-                      {"count", b.count}});
-    }
-    j["friction_mobilisation"] = {{"sliding_friction", fm.sliding_friction}, {"tolerance", fm.tolerance},
-                                  {"contacts", fm.contacts}, {"sliding_contacts", fm.sliding},
-                                  {"sliding_share", fm.sliding_share}, {"mean", fm.mean}, {"bins", bins}};
-  } else {
-    j["friction_mobilisation"] = nullptr;
+  args.options.particle_stress = !args.particle_stress_out.empty();
+  const NetworkReport report = network_report(args.source, args.source.load(), args.options);
+  if (report.without_sliding_friction) {
     std::cerr << "note: no positive sliding friction (give --sliding-friction, or --scene for dumps): "
                  "friction_mobilisation left out\n";
   }
-
-  Json s{{"pair_moment_Nm", matrix(stress.pair_moment)}, {"wall_moment_Nm", matrix(stress.wall_moment)},
-         {"moment_Nm", matrix(stress.moment())}};
-  if (stress.stress) {
-    s["stress_Pa"] = matrix(*stress.stress);
-    s["mean_stress_Pa"] = mean_stress(*stress.stress);
-    s["deviatoric_stress_Pa"] = deviatoric_stress(*stress.stress);
-  }
-  j["love_weber_stress"] = s;
-  j["definitions"] = "docs/NETWORK.md";
-
-  if (!args.pdf_out.empty()) write_file(args.pdf_out, pdf_csv(normal_pdf, tangential_pdf));
-  if (!args.particle_stress_out.empty()) {
-    write_file(args.particle_stress_out, particle_stress_csv(list, particle_stresses(list), zm));
-  }
-  if (args.out.empty()) std::cout << j.dump(2) << "\n";
-  else write_file(args.out, j.dump(2) + "\n");
+  if (!args.pdf_out.empty()) write_file(args.pdf_out, report.pdf_csv);
+  if (!args.particle_stress_out.empty()) write_file(args.particle_stress_out, report.particle_stress_csv);
+  if (args.out.empty()) std::cout << report.json.dump(2) << "\n";
+  else write_file(args.out, report.json.dump(2) + "\n");
 }
 
 }  // namespace
@@ -275,24 +48,25 @@ void add_network_stats_command(CLI::App& app) {
       "network-stats", "coordination, rattlers, fabric, P(f) and its fits, strong network, friction "
                        "mobilisation, Love-Weber stress of a frame's contacts (JSON; docs/NETWORK.md)");
   args->source.add_options(*command);
-  command->add_option("--region", args->region, kRegionUsage + std::string("; default heap: the heap on the plate"))
+  command->add_option("--region", args->options.region, "expected --region heap, --region all or --region box x0 x1 y0 y1 z0 z1 (m); default heap: the heap on the plate")
       ->expected(1, 7);
-  command->add_option("--sliding-friction", args->sliding_friction,
+  command->add_option("--sliding-friction", args->options.sliding_friction,
                       "mu_s of particle-particle contacts (default: from --scene or the run's stored scene)");
-  command->add_option("--sliding-tolerance", args->sliding_tolerance,
+  command->add_option("--sliding-tolerance", args->options.sliding_tolerance,
                       "a contact slides when |F_t| >= (1 - this) mu_s |F_n|")
       ->capture_default_str()->check(CLI::Range(0.0, 0.999999));
-  command->add_option("--force-threshold", args->force_threshold,
+  command->add_option("--force-threshold", args->options.force_threshold,
                       "a contact bears force when |F_n| exceeds this (N), for the rattlers")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
-  command->add_option("--rattler-min-contacts", args->rattler_min_contacts,
-                      "a region particle with fewer force-bearing contacts (walls included) is a rattler")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
-  command->add_option("--bins-per-decade", args->bins_per_decade, "logarithmic bins of P(f/<f>)")
+  command->add_option("--rattler-min-contacts", args->options.rattler_min_contacts,
+                      "a region particle with fewer force-bearing contacts (walls included) is a rattler "
+                      "(default: 2 for frictional contacts, 4 for frictionless; docs/NETWORK.md)")
+      ->check(CLI::Range(1, 1000));
+  command->add_option("--bins-per-decade", args->options.bins_per_decade, "logarithmic bins of P(f/<f>)")
       ->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--tail-bin-width", args->tail_bin_width, "linear bins of f/<f> for the exponential tail fit")
+  command->add_option("--tail-bin-width", args->options.tail_bin_width, "linear bins of f/<f> for the exponential tail fit")
       ->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--power-law-from", args->power_law_from,
+  command->add_option("--power-law-from", args->options.power_law_from,
                       "the power law below the mean is fitted from this f/<f> up to 1")
       ->capture_default_str()->check(CLI::Range(1e-12, 0.999));
   command->add_option("--out", args->out, "write the JSON here instead of standard output");

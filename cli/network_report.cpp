@@ -1,0 +1,255 @@
+// The report of `sandpile network-stats` (docs/NETWORK.md), built once for the command line and
+// the Python module.
+#include "cli/network_report.hpp"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "analysis/formats/run_file_reader.hpp"
+#include "analysis/network/contact_list.hpp"
+#include "analysis/network/coordination.hpp"
+#include "analysis/network/fabric.hpp"
+#include "analysis/network/force_distribution.hpp"
+#include "analysis/network/force_fits.hpp"
+#include "analysis/network/friction_mobilisation.hpp"
+#include "analysis/network/love_weber_stress.hpp"
+#include "analysis/network/strong_network.hpp"
+#include "cli/frame_source.hpp"
+#include "sim/scene/scene_parser.hpp"
+
+namespace sandpile::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr const char* kRegionUsage = "expected --region heap, --region all or --region box x0 x1 y0 y1 z0 z1 (m)";
+
+NetworkRegion region_of(const FrameSource& source, const NetworkOptions& options) {
+  const std::vector<std::string>& words = options.region;
+  if (words.size() == 1 && words[0] == "heap") {
+    try {
+      return NetworkRegion::heap(source.plate_geometry());
+    } catch (const std::runtime_error& e) {  // the heap needs a plate; a box or the whole frame do not
+      throw std::runtime_error(std::string(e.what()) + "; or measure --region all or --region box x0 x1 y0 y1 z0 z1");
+    }
+  }
+  if (words.size() == 1 && words[0] == "all") return NetworkRegion::all();
+  if (words.empty()) throw std::runtime_error(std::string("--region: ") + kRegionUsage);
+  if (words[0] != "box") throw std::runtime_error("--region " + words[0] + ": " + kRegionUsage);
+  if (words.size() != 7) {
+    throw std::runtime_error("--region box: got " + std::to_string(words.size() - 1) + " numbers; " + kRegionUsage);
+  }
+  std::array<double, 6> bounds{};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const std::string& word = words[k + 1];
+    std::size_t used = 0;
+    try {
+      bounds[k] = std::stod(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != word.size()) {
+      throw std::runtime_error("--region box: \"" + word + "\" is not a number; " + kRegionUsage);
+    }
+  }
+  try {
+    return NetworkRegion::box(bounds);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("--region ") + e.what());
+  }
+}
+
+// mu_s of particle-particle contacts: the option, else --scene, else the scene stored in run.h5.
+std::optional<double> sliding_friction_of(const FrameSource& source, const NetworkOptions& options) {
+  if (options.sliding_friction) {
+    if (!(std::isfinite(*options.sliding_friction) && *options.sliding_friction > 0.0)) {
+      throw std::runtime_error("--sliding-friction: expected a positive mu_s, got " +
+                               std::to_string(*options.sliding_friction));
+    }
+    return options.sliding_friction;
+  }
+  if (!source.scene.empty()) return load_scene(source.scene).particle_particle.sliding_friction;
+  if (source.is_run_file()) {
+    if (const auto scene = read_run_scene(source.input())) return scene->particle_particle.sliding_friction;
+  }
+  return std::nullopt;
+}
+
+// Two contacts within their friction cones can hold a sphere; without friction, normal forces
+// need d + 1 = 4 (docs/NETWORK.md). The contacts are frictional when mu_s > 0 is known, or, with
+// no mu_s, when some pair carries a tangential force.
+int default_rattler_rule(const ContactList& list, const std::optional<double>& mu) {
+  bool frictional = mu && *mu > 0.0;
+  if (!mu) {
+    for (const PairContact& c : list.pairs) frictional = frictional || c.tangential_force.squaredNorm() > 0.0;
+  }
+  return frictional ? 2 : 4;
+}
+
+Json matrix(const Mat3& m) {
+  Json rows = Json::array();
+  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2)});
+  return rows;
+}
+
+Json vector3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+Json distribution_json(const ForceRatios& ratios, const ForceDistribution& d) {
+  Json bins = Json::array();
+  for (const LogBin& b : d.bins) {
+    bins.push_back({{"lower", b.lower}, {"upper", b.upper}, {"count", b.count}, {"density", b.density}});
+  }
+  return {{"mean_force_N", ratios.mean}, {"contacts", d.samples}, {"zero_force_contacts", d.zero},
+          {"bins_per_decade", d.bins_per_decade}, {"bins", bins}};
+}
+
+Json fit_json(const LawFit& fit, const char* value_name) {
+  Json j{{"ok", fit.ok}};
+  if (!fit.ok) j["problem"] = fit.problem;
+  j[value_name] = fit.ok ? Json(fit.value) : Json(nullptr);
+  j[std::string(value_name) + "_error"] = fit.ok ? Json(fit.error) : Json(nullptr);
+  j["range"] = {fit.from, fit.to};
+  j["bins"] = fit.bins;
+  j["contacts"] = fit.samples;
+  j["chi2_per_dof"] = fit.ok && fit.chi2_per_dof ? Json(*fit.chi2_per_dof) : Json(nullptr);
+  return j;
+}
+
+std::string pdf_csv(const ForceDistribution& normal, const ForceDistribution& tangential) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "force,lower,upper,count,density\n";
+  for (const auto& [name, d] : {std::pair{"normal", &normal}, std::pair{"tangential", &tangential}}) {
+    for (const LogBin& b : d->bins) {
+      csv << name << "," << b.lower << "," << b.upper << "," << b.count << "," << b.density << "\n";
+    }
+  }
+  return csv.str();
+}
+
+std::string particle_stress_csv(const ContactList& list, const std::vector<Mat3>& stress,
+                                const MechanicalCoordination& m) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "id,x_m,y_m,z_m,rattler,s_xx_Pa,s_xy_Pa,s_xz_Pa,s_yx_Pa,s_yy_Pa,s_yz_Pa,s_zx_Pa,s_zy_Pa,s_zz_Pa\n";
+  for (std::size_t i = 0; i < list.region_particles; ++i) {
+    const NetworkParticle& p = list.particles[i];
+    csv << p.id << "," << p.position.x() << "," << p.position.y() << "," << p.position.z() << "," << int(m.rattler[i]);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) csv << "," << stress[i](r, c);
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+// CLI11's number checks let NaN through.
+void check_finite(double value, const char* option) {
+  if (!std::isfinite(value)) throw std::runtime_error(std::string(option) + ": expected a finite number, got " +
+                                                      std::to_string(value));
+}
+
+}  // namespace
+
+NetworkReport network_report(const FrameSource& source, const Frame& frame, const NetworkOptions& options) {
+  check_finite(options.sliding_tolerance, "--sliding-tolerance");
+  check_finite(options.force_threshold, "--force-threshold");
+  check_finite(options.tail_bin_width, "--tail-bin-width");
+  check_finite(options.power_law_from, "--power-law-from");
+  const std::optional<double> mu = sliding_friction_of(source, options);
+  const std::string& input = source.input();
+  const NetworkRegion region = region_of(source, options);
+  const std::string where = frame.source.empty() ? input : frame.source;
+  if (frame.contacts.empty()) {
+    throw std::runtime_error(where + ": the frame of step " + std::to_string(frame.step) +
+                             " has no contacts; network-stats needs contact forces (for dumps, give --contacts "
+                             "FILE with --contact-columns or --liggghts-contacts)");
+  }
+  const ContactList list = build_contact_list(frame, region);
+  if (list.region_particles == 0) {
+    throw std::runtime_error("--region: no particle centre lies in " + region.describe() + " (" + where +
+                             ", step " + std::to_string(frame.step) + ", " + std::to_string(frame.size()) +
+                             " particles)");
+  }
+  if (list.pairs.empty()) {
+    throw std::runtime_error(where + ": no pair contact touches " + region.describe() + " (" +
+                             std::to_string(list.region_particles) + " particles there)");
+  }
+
+  const Coordination z = coordination(list);
+  const MechanicalCoordination zm =
+      mechanical_coordination(list, options.force_threshold, options.rattler_min_contacts.value_or(default_rattler_rule(list, mu)));
+  const Fabric phi = fabric(list);
+  const ForceRatios normal = normal_force_ratios(list), tangential = tangential_force_ratios(list);
+  const ForceDistribution normal_pdf = log_binned_distribution(normal.ratios, options.bins_per_decade);
+  const ForceDistribution tangential_pdf = log_binned_distribution(tangential.ratios, options.bins_per_decade);
+  const LawFit tail = fit_exponential_tail(normal.ratios, options.tail_bin_width);
+  const LawFit power = fit_power_law_below_mean(normal_pdf, options.power_law_from);
+  const StrongNetwork strong = strong_network(list);
+  const RegionStress stress = region_stress(list, region.volume());
+
+  NetworkReport report;
+  Json& j = report.json;
+  j["input"] = input;
+  j["step"] = frame.step;
+  j["time"] = frame.time;
+  j["region"] = {{"kind", options.region.front()}, {"description", region.describe()}, {"particles", z.particles}};
+  if (region.volume()) j["region"]["volume_m3"] = *region.volume();
+  j["pair_contacts"] = z.pair_contacts;
+  j["pair_contacts_crossing_region_boundary"] = z.crossing_contacts;
+  j["coordination_number"] = z.coordination_number;
+  j["wall_contacts"] = z.wall_contacts;
+  j["wall_contacts_per_particle"] = z.wall_contacts_per_particle;
+  j["mechanical_coordination_number"] = zm.mechanical_coordination_number;
+  j["rattler_fraction"] = zm.rattler_fraction;
+  j["rattlers"] = zm.rattlers;
+  j["rattler_rule"] = {{"min_force_bearing_contacts", zm.min_contacts}, {"force_threshold_N", zm.force_threshold}};
+  j["fabric_tensor"] = matrix(phi.tensor);
+  j["fabric_eigenvalues"] = vector3(phi.eigenvalues);
+  j["fabric_principal_direction"] = vector3(phi.principal_direction);
+  j["fabric_anisotropy"] = phi.anisotropy;
+  j["normal_force_tail_beta"] = tail.ok ? Json(tail.value) : Json(nullptr);
+  j["normal_force_tail_beta_error"] = tail.ok ? Json(tail.error) : Json(nullptr);
+  j["normal_force_tail"] = fit_json(tail, "beta");
+  j["normal_force_tail"]["bin_width"] = options.tail_bin_width;
+  j["normal_force_power_law"] = fit_json(power, "exponent");
+  j["strong_network"] = {{"mean_normal_force_N", strong.mean_normal_force},
+                         {"strong_contacts", strong.strong_contacts},
+                         {"contact_share", strong.contact_share},
+                         {"normal_force_share", strong.normal_force_share},
+                         {"mean_stress_share", strong.mean_stress_share},
+                         {"deviatoric_stress_share", strong.deviatoric_stress_share}};
+  j["normal_force_distribution"] = distribution_json(normal, normal_pdf);
+  j["tangential_force_distribution"] = distribution_json(tangential, tangential_pdf);
+
+  if (mu && *mu > 0.0) {
+    const FrictionMobilisation fm = friction_mobilisation(list, *mu, options.sliding_tolerance);
+    Json bins = Json::array();
+    for (const MobilisationBin& b : fm.bins) {
+      bins.push_back({{"lower", b.lower}, {"upper", std::isfinite(b.upper) ? Json(b.upper) : Json(nullptr)},
+                      {"count", b.count}});
+    }
+    j["friction_mobilisation"] = {{"sliding_friction", fm.sliding_friction}, {"tolerance", fm.tolerance},
+                                  {"contacts", fm.contacts}, {"sliding_contacts", fm.sliding},
+                                  {"sliding_share", fm.sliding_share}, {"mean", fm.mean}, {"bins", bins}};
+  } else {
+    j["friction_mobilisation"] = nullptr;
+    report.without_sliding_friction = true;
+  }
+
+  Json s{{"pair_moment_Nm", matrix(stress.pair_moment)}, {"wall_moment_Nm", matrix(stress.wall_moment)},
+         {"moment_Nm", matrix(stress.moment())}};
+  if (stress.stress) {
+    s["stress_Pa"] = matrix(*stress.stress);
+    s["mean_stress_Pa"] = mean_stress(*stress.stress);
+    s["deviatoric_stress_Pa"] = deviatoric_stress(*stress.stress);
+  }
+  j["love_weber_stress"] = s;
+  j["definitions"] = "docs/NETWORK.md";
+
+  report.pdf_csv = pdf_csv(normal_pdf, tangential_pdf);
+  if (options.particle_stress) report.particle_stress_csv = particle_stress_csv(list, particle_stresses(list), zm);
+  return report;
+}
+
+}  // namespace sandpile::cli

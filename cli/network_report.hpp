@@ -1,0 +1,41 @@
+#pragma once
+// The measures of `sandpile network-stats` on one frame as its JSON (and its CSV tables): one
+// function, called by the command line and by the Python module, so both report the same.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/frame.hpp"
+#include "cli/frame_source.hpp"
+
+namespace sandpile::cli {
+
+struct NetworkOptions {
+  std::vector<std::string> region{"heap"};  // heap, all, or box x0 x1 y0 y1 z0 z1 (m)
+  std::optional<double> sliding_friction;   // default: from the source's scene
+  double sliding_tolerance = 1e-3;
+  double force_threshold = 0.0;
+  // A rattler has fewer force-bearing contacts than this. Default: 2 where the contacts are
+  // frictional (mu_s > 0 known, or some pair carries a tangential force), d + 1 = 4 where not.
+  std::optional<int> rattler_min_contacts;
+  int bins_per_decade = 5;
+  double tail_bin_width = 0.25;
+  double power_law_from = 0.01;
+  bool particle_stress = false;  // also each region particle's Love-Weber stress as CSV
+};
+
+struct NetworkReport {
+  nlohmann::ordered_json json;
+  std::string pdf_csv;              // P(f/<f>) of normal and tangential forces
+  std::string particle_stress_csv;  // when options.particle_stress
+  bool without_sliding_friction = false;  // no mu_s known: friction_mobilisation left out
+};
+
+// `frame` was read from `source`, which also gives the plate (--region heap) and mu_s (its scene).
+// Throws std::runtime_error naming the option or the input for bad options, an empty region, or a
+// frame without contacts.
+NetworkReport network_report(const FrameSource& source, const Frame& frame, const NetworkOptions& options);
+
+}  // namespace sandpile::cli
