@@ -6,6 +6,7 @@
 #include "analysis/tail_criteria.hpp"
 #include "cli/angle_report.hpp"
 #include "cli/history_report.hpp"
+#include "cli/network_report.hpp"
 #include "python/bindings.hpp"
 
 namespace py = pybind11;
@@ -86,6 +87,37 @@ py::dict history(const Path& path, const Strings& contacts, const Strings& wall_
   return d;
 }
 
+// "heap", "all", or a box: ("box", x0, x1, y0, y1, z0, z1) or the six numbers alone (m).
+std::vector<std::string> region_words(const py::object& region) {
+  if (py::isinstance<py::str>(region)) return {region.cast<std::string>()};
+  std::vector<std::string> words;
+  for (const py::handle item : region) {
+    words.push_back(py::isinstance<py::str>(item) ? item.cast<std::string>() : py::repr(py::cast(item.cast<double>())).cast<std::string>());
+  }
+  if (words.size() == 6) words.insert(words.begin(), "box");
+  return words;
+}
+
+py::object network_stats(const PyFrame& f, const py::object& region, std::optional<double> sliding_friction,
+                         double sliding_tolerance, double force_threshold, std::optional<int> rattler_min_contacts,
+                         int bins_per_decade, double tail_bin_width, double power_law_from) {
+  cli::NetworkOptions o;
+  o.region = region_words(region);
+  o.sliding_friction = sliding_friction;
+  o.sliding_tolerance = sliding_tolerance;
+  o.force_threshold = force_threshold;
+  o.rattler_min_contacts = rattler_min_contacts;
+  o.bins_per_decade = bins_per_decade;
+  o.tail_bin_width = tail_bin_width;
+  o.power_law_from = power_law_from;
+  std::string text;
+  {
+    py::gil_scoped_release unlocked;
+    text = cli::network_report(f.source, *f.frame, o).json.dump();
+  }
+  return to_python(text);
+}
+
 }  // namespace
 
 py::object to_python(const std::string& json_text) { return py::module_::import("json").attr("loads")(json_text); }
@@ -112,6 +144,15 @@ void bind_analysis(py::module_& m) {
         "of arrays named as its CSV columns (time_s, step, particles_on_plate, tangential_force_Ft, "
         "rolling_torque_M_per_s2, rolling_torque_over_mgd, kinetic_energy_J). Dumps need contacts, density and "
         "rolling_friction (mu_r in m).");
+  const cli::NetworkOptions defaults;
+  m.def("network_stats", &network_stats, py::arg("frame"), py::kw_only(), py::arg("region") = "heap",
+        py::arg("sliding_friction") = py::none(), py::arg("sliding_tolerance") = defaults.sliding_tolerance,
+        py::arg("force_threshold") = defaults.force_threshold,
+        py::arg("rattler_min_contacts") = py::none(),
+        py::arg("bins_per_decade") = defaults.bins_per_decade, py::arg("tail_bin_width") = defaults.tail_bin_width,
+        py::arg("power_law_from") = defaults.power_law_from,
+        "The contact-network measures of the frame (docs/NETWORK.md): the dict `sandpile network-stats` prints. "
+        "region: 'heap' (default), 'all', or a box ('box', x0, x1, y0, y1, z0, z1) in metres.");
 }
 
 }  // namespace sandpile::python

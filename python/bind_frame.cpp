@@ -108,6 +108,7 @@ PyFrame read(const Path& path, const FrameIndex& frame, std::optional<double> ti
     }
   }
   result.input = source.input();
+  result.source = source;
   return result;
 }
 

@@ -17,6 +17,7 @@ namespace sandpile::python {
 
 struct PyFrame {
   std::shared_ptr<const Frame> frame;
+  cli::FrameSource source;            // what it was read from: the plate and the scene come from there
   std::optional<PlateGeometry> plate;  // from plate=, scene= or the run file's own scene
   std::string plate_problem;          // why there is none, said when a measure needs it
   std::string input;                  // the path read, as `sandpile angle` names it

@@ -1,6 +1,7 @@
-"""sandpile.angle and sandpile.profile give what `sandpile angle` and `sandpile profile` print
-for the same input, key for key and digit for digit."""
+"""sandpile.angle, profile, history and network_stats give what `sandpile angle`, `profile`,
+`history` and `network-stats` print for the same input, key for key and digit for digit."""
 import csv
+import json
 import io
 
 import pytest
@@ -78,3 +79,41 @@ def test_history_says_what_a_dump_lacks():
     _, _, stderr = cli("history", LIGGGHTS / "dump40000.liggghts", "--plate", *map(str, PLATE), "--density", "2500",
                        check=False)
     assert stderr.strip() == "error: " + str(raised.value)
+
+
+@pytest.mark.parametrize("region", ["heap", "all", ("box", -0.03, 0.0, -0.02, 0.02, -0.001, 0.05)])
+def test_network_stats_is_the_command_lines_json(liggghts_args, region):
+    words = [region] if isinstance(region, str) else [str(v) for v in region]
+    want = json.loads(cli("network-stats", *liggghts_args, "--region", *words)[1])
+    assert sandpile.network_stats(read_liggghts(), region=region) == want
+
+
+def test_network_stats_of_a_run_file(short_run):
+    path = str(short_run / "run.h5")
+    want = cli_json("network-stats", path, "--rattler-min-contacts", "2")
+    assert sandpile.network_stats(sandpile.read(path), rattler_min_contacts=2) == want
+
+
+def test_network_stats_refuses_as_the_command_line(liggghts_args):
+    with pytest.raises(RuntimeError) as raised:
+        sandpile.network_stats(read_liggghts(), region=("box", 1.0, 2.0, 1.0, 2.0, 1.0, 2.0))
+    _, _, stderr = cli("network-stats", *liggghts_args, "--region", "box", "1", "2", "1", "2", "1", "2", check=False)
+    assert stderr.strip() == "error: " + str(raised.value)
+
+
+def test_the_rattler_rule_follows_the_contacts_friction(tmp_path):
+    # LIGGGHTS's contacts carry tangential forces: the frictional rule, k = 2.
+    assert sandpile.network_stats(read_liggghts())["rattler_rule"]["min_force_bearing_contacts"] == 2
+    # The same dump with every tangential force zeroed (its last three columns): frictionless, k = d + 1 = 4.
+    lines = (LIGGGHTS / "contacts40000.local").read_text().splitlines()
+    start = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ENTRIES")) + 1
+    rows = [l.split() for l in lines[start:] if l.strip()]
+    frictionless = lines[:start] + [" ".join(r[:12] + ["0", "0", "0"]) for r in rows]
+    path = tmp_path / "frictionless.local"
+    path.write_text("\n".join(frictionless) + "\n")
+    frame = sandpile.read(str(LIGGGHTS / "dump40000.liggghts"), contacts=[str(path)],
+                          liggghts_contacts=["pos", "id", "force_normal", "force_tangential"], plate=PLATE)
+    assert sandpile.network_stats(frame)["rattler_rule"]["min_force_bearing_contacts"] == 4
+    # A given mu_s > 0 says frictional whatever the forces; an explicit k wins over both.
+    assert sandpile.network_stats(frame, sliding_friction=0.5)["rattler_rule"]["min_force_bearing_contacts"] == 2
+    assert sandpile.network_stats(frame, rattler_min_contacts=3)["rattler_rule"]["min_force_bearing_contacts"] == 3
