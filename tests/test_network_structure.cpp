@@ -205,3 +205,33 @@ TEST(NetworkStructure, WallContactWithoutItsPointIsRefused) {
   f.contacts[0].point = f.position[0] - Vec3(0, 0, 0.0049);
   EXPECT_EQ(build_contact_list(f, NetworkRegion::all()).walls.size(), 1u);
 }
+
+// Ids are looked up in a table where they are compact and in a map where not: both give the same
+// list. The same block with ids 1..N, with ids scattered over 1e12 (the map), with negative ids,
+// and with a contact naming an id no sphere has (dropped).
+TEST(NetworkStructure, SparseNegativeAndUnknownIdsGiveTheSameList) {
+  Frame dense = simple_cubic_block(4, 3, 2, kD);
+  touching_contacts(dense, unit_force);
+  const NetworkRegion region = NetworkRegion::box({-0.5 * kD, 2.2 * kD, -kD, 3 * kD, -kD, 2 * kD});
+  const ContactList reference = build_contact_list(dense, region);
+  ASSERT_GT(reference.pairs.size(), 10u);
+  ASSERT_LT(reference.region_particles, dense.size());  // some partners lie outside
+  for (const auto& relabel : {std::function<std::int64_t(std::int64_t)>([](std::int64_t id) { return id * 1000000000007LL; }),
+                              std::function<std::int64_t(std::int64_t)>([](std::int64_t id) { return -5 - id; })}) {
+    Frame f = dense;
+    for (std::int64_t& id : f.id) id = relabel(id);
+    for (FrameContact& c : f.contacts) c.a = relabel(c.a), c.b = relabel(c.b);
+    FrameContact stray = f.contacts.front();
+    stray.b = relabel(999);  // no such sphere
+    f.contacts.push_back(stray);
+    const ContactList list = build_contact_list(f, region);
+    ASSERT_EQ(list.particles.size(), reference.particles.size());
+    EXPECT_EQ(list.region_particles, reference.region_particles);
+    ASSERT_EQ(list.pairs.size(), reference.pairs.size());
+    for (std::size_t k = 0; k < list.pairs.size(); ++k) {
+      EXPECT_EQ(list.pairs[k].i, reference.pairs[k].i);
+      EXPECT_EQ(list.pairs[k].j, reference.pairs[k].j);
+      EXPECT_EQ(list.particles[list.pairs[k].j].id, relabel(reference.particles[reference.pairs[k].j].id));
+    }
+  }
+}
