@@ -22,6 +22,7 @@ add_library(sandpile_analysis
   formats/line_source.cpp
   formats/particle_import.cpp
   formats/run_file_reader.cpp
+  network/base_pressure.cpp
   network/coordination.cpp
   network/contact_list.cpp
   network/fabric.cpp

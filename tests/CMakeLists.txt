@@ -57,7 +57,7 @@ target_link_libraries(test_wall_arches PRIVATE sandpile_analysis)
 sandpile_test(test_thickness_fit)
 target_link_libraries(test_thickness_fit PRIVATE sandpile_analysis)
 # The contact-network measures (analysis/network/) on hand-built packings.
-foreach(t test_network_structure test_network_stress test_network_force_statistics)
+foreach(t test_network_structure test_network_stress test_network_force_statistics test_network_base_pressure)
   sandpile_test(${t})
   target_link_libraries(${t} PRIVATE sandpile_analysis)
 endforeach()

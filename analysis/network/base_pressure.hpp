@@ -1,0 +1,53 @@
+#pragma once
+// The pressure under the heap: the plate's contact forces on the heap's spheres, binned by
+// distance from the heap's centre, as normal stress on the plate; and the ratio of the centre's
+// pressure to the peak, the "pressure dip" of sandpiles (Vanel et al. 1999; Zhou et al. 1999 on
+// rolling friction). Pooled over several frames (seeds) with standard errors. docs/NETWORK.md.
+#include <cstddef>
+#include <vector>
+
+#include "analysis/frame.hpp"
+
+namespace sandpile {
+
+struct BasePressureOptions {
+  double bin_width = 0.0;  // m, of distance from the centre
+  double centre_x = 0.0;   // m, the heap's centre line
+  double density = 0.0;    // kg/m^3, for the heap's weight
+  double gravity = 9.81;   // m/s^2
+};
+
+struct PressureBin {
+  double from = 0.0, to = 0.0;  // m from the centre line, both sides together
+  double force = 0.0;           // N: upward force of the plate's contacts in the bin
+  double pressure = 0.0;        // Pa: force over the bin's plate area (both sides, the plate's depth)
+  std::size_t contacts = 0;
+};
+
+struct BasePressure {
+  double heap_weight = 0.0;         // N: sum of m g over the spheres on the plate
+  double plate_normal_force = 0.0;  // N: upward force of every plate contact on them
+  std::size_t plate_contacts = 0;
+  std::vector<PressureBin> profile;  // from the centre outwards to the plate's edge
+  double peak_pressure = 0.0;        // Pa, the largest bin's
+  double centre_to_peak_ratio = 0.0;  // the first bin's pressure over the peak; 1 where the centre is the peak
+};
+
+// A wall contact is the plate's when its point lies on the plate's top face (within 1e-6 of a
+// sphere radius of z = top, x within the plate) and its sphere is one of the heap's (centre above
+// the top, within the plate's x extent). The plate's depth is its y extent (front to rear wall),
+// which must be finite. Throws std::invalid_argument for a bin width, density or gravity that is
+// not positive, or a plate without depth.
+BasePressure base_pressure(const Frame& frame, const PlateGeometry& plate, const BasePressureOptions& options);
+
+// Several frames (seeds) of the same heap: each bin's mean and the standard error of the mean
+// (sample standard deviation over sqrt(n)), the ratio's likewise; errors are 0 for one frame.
+struct PooledBasePressure {
+  std::size_t frames = 0;
+  BasePressure mean;
+  std::vector<double> pressure_error;  // Pa, per bin
+  double heap_weight_error = 0.0, plate_normal_force_error = 0.0, centre_to_peak_ratio_error = 0.0;
+};
+PooledBasePressure pool_base_pressure(const std::vector<BasePressure>& frames);
+
+}  // namespace sandpile

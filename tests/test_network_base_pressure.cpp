@@ -1,0 +1,147 @@
+// The pressure under the heap on hand-built frames: spheres resting on the plate with contact
+// forces chosen here, so each bin's force, area and pressure, the heap's weight, the plate's share
+// and the centre-to-peak ratio are worked out in the test; contacts that are not the plate's are
+// left out; frames pooled give the mean and its standard error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "analysis/network/base_pressure.hpp"
+
+using namespace sandpile;
+
+namespace {
+
+constexpr double kR = 0.005, kDensity = 2500.0, kG = 9.81;
+
+PlateGeometry plate() {
+  PlateGeometry p;
+  p.x_min = -0.05, p.x_max = 0.05, p.top = 0.2, p.y_min = 0.0, p.y_max = 0.02;
+  return p;
+}
+
+void add_sphere(Frame& f, double x, double z) {
+  f.id.push_back(std::int64_t(f.id.size()));
+  f.position.emplace_back(x, 0.01, z);
+  f.velocity.push_back(Vec3::Zero());
+  f.angular_velocity.push_back(Vec3::Zero());
+  f.radius.push_back(kR);
+}
+
+void add_wall_contact(Frame& f, std::size_t a, const Vec3& point, const Vec3& normal, const Vec3& tangential = Vec3::Zero()) {
+  FrameContact c;
+  c.a = f.id[a];
+  c.b = 0;
+  c.with_wall = true;
+  c.point = point;
+  c.normal_force = normal;
+  c.tangential_force = tangential;
+  f.contacts.push_back(c);
+}
+
+// Ten spheres on the plate at x = -0.045 .. 0.045, sphere k pressed down with 1 + k N.
+Frame row_on_plate() {
+  Frame f;
+  for (int k = 0; k < 10; ++k) {
+    const double x = -0.045 + 0.01 * k;
+    add_sphere(f, x, 0.2 + kR);
+    add_wall_contact(f, std::size_t(k), {x, 0.01, 0.2}, {0, 0, 1.0 + k});
+  }
+  return f;
+}
+
+BasePressureOptions options(double bin = 0.01, double centre = 0.0) { return {bin, centre, kDensity, kG}; }
+
+double sphere_weight() { return kDensity * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR * kG; }
+
+}  // namespace
+
+TEST(BasePressure, EachBinIsItsContactsForceOverItsPlateArea) {
+  const BasePressure b = base_pressure(row_on_plate(), plate(), options());
+  // Bins of 1 cm from the centre: bin m holds the spheres at x = +-(m + 1/2) cm, that is k = 4 - m
+  // and k = 5 + m, with forces (5 - m) + (6 + m) = 11 N on an area of 2 x 1 cm x 2 cm.
+  ASSERT_EQ(b.profile.size(), 5u);
+  const double area = 2 * 0.01 * 0.02;
+  for (std::size_t m = 0; m < 5; ++m) {
+    EXPECT_DOUBLE_EQ(b.profile[m].from, 0.01 * m);
+    EXPECT_NEAR(b.profile[m].to, 0.01 * (m + 1), 1e-15);
+    EXPECT_EQ(b.profile[m].contacts, 2u);
+    EXPECT_NEAR(b.profile[m].force, 11.0, 1e-12);
+    EXPECT_NEAR(b.profile[m].pressure, 11.0 / area, 1e-9);
+  }
+  EXPECT_NEAR(b.plate_normal_force, 55.0, 1e-12);  // 1 + 2 + ... + 10
+  EXPECT_EQ(b.plate_contacts, 10u);
+  EXPECT_NEAR(b.heap_weight, 10 * sphere_weight(), 1e-12);
+  EXPECT_NEAR(b.centre_to_peak_ratio, 1.0, 1e-12);
+}
+
+TEST(BasePressure, ADipIsTheCentresPressureOverThePeak) {
+  Frame f = row_on_plate();
+  for (FrameContact& c : f.contacts) c.normal_force.z() = std::abs(c.point.x()) < 0.01 ? 2.0 : 4.0;  // a lighter centre
+  const BasePressure b = base_pressure(f, plate(), options());
+  EXPECT_NEAR(b.profile[0].pressure, 4.0 / (2 * 0.01 * 0.02), 1e-9);
+  EXPECT_NEAR(b.peak_pressure, 8.0 / (2 * 0.01 * 0.02), 1e-9);
+  EXPECT_NEAR(b.centre_to_peak_ratio, 0.5, 1e-12);
+}
+
+TEST(BasePressure, TheTangentialForcesUpwardPartCounts) {
+  Frame f = row_on_plate();
+  f.contacts[0].tangential_force = {0.3, 0.0, 0.25};  // x = -0.045: bin 4
+  const BasePressure b = base_pressure(f, plate(), options());
+  EXPECT_NEAR(b.profile[4].force, 11.25, 1e-12);
+  EXPECT_NEAR(b.plate_normal_force, 55.25, 1e-12);
+}
+
+TEST(BasePressure, OnlyThePlatesContactsWithTheHeapCount) {
+  Frame f = row_on_plate();
+  add_wall_contact(f, 9, {0.05 + 1e-9, 0.01, 0.2 + kR}, {-1, 0, 0});     // the side of the plate's edge region
+  add_wall_contact(f, 3, {-0.015, 0.0, 0.2 + kR}, {0, 1, 0.5});          // the front wall
+  add_wall_contact(f, 4, {-0.005, 0.01, 0.2 + 3e-3}, {0, 0, 7.0});      // 3 mm above the plate top: not the plate
+  add_sphere(f, 0.054, 0.2 + kR);                                       // centre beyond the plate: not the heap
+  add_wall_contact(f, 10, {0.0501, 0.01, 0.2}, {0, 0, 9.0});
+  add_sphere(f, 0.0, 0.19);                                             // below the plate: not the heap
+  add_wall_contact(f, 11, {0.0, 0.01, 0.2}, {0, 0, -9.0});
+  const BasePressure b = base_pressure(f, plate(), options());
+  EXPECT_EQ(b.plate_contacts, 10u);
+  EXPECT_NEAR(b.plate_normal_force, 55.0, 1e-12);
+  EXPECT_NEAR(b.heap_weight, 10 * sphere_weight(), 1e-12);
+}
+
+// A centre line off the plate's centre: a bin's area is the plate's part of it on each side.
+TEST(BasePressure, AnOffCentreLineCountsOnlyThePlatesAreaOfEachBin) {
+  const BasePressure b = base_pressure(row_on_plate(), plate(), options(0.01, 0.02));
+  // From x = 0.02 the plate reaches 0.07 to the left and 0.03 to the right: 7 bins.
+  ASSERT_EQ(b.profile.size(), 7u);
+  // Bin 3 (3 to 4 cm): x in (-0.02, -0.01] on the left only (the right, 0.05 to 0.06, is off the plate):
+  // the sphere at x = -0.015 (k = 3, 4 N) over 1 cm x 2 cm.
+  EXPECT_EQ(b.profile[3].contacts, 1u);
+  EXPECT_NEAR(b.profile[3].pressure, 4.0 / (0.01 * 0.02), 1e-9);
+  // Bin 0 (0 to 1 cm): x = 0.015 (k = 6, 7 N) and 0.025 (k = 7, 8 N), both sides on the plate.
+  EXPECT_NEAR(b.profile[0].pressure, 15.0 / (2 * 0.01 * 0.02), 1e-9);
+}
+
+TEST(BasePressure, PooledFramesGiveTheMeanAndItsStandardError) {
+  Frame heavy = row_on_plate();
+  for (FrameContact& c : heavy.contacts) c.normal_force *= 3.0;
+  const BasePressure a = base_pressure(row_on_plate(), plate(), options());
+  const BasePressure b = base_pressure(heavy, plate(), options());
+  const PooledBasePressure p = pool_base_pressure({a, b});
+  // Two values: mean (a + b) / 2, sample deviation |a - b| / sqrt 2, standard error |a - b| / 2.
+  EXPECT_EQ(p.frames, 2u);
+  EXPECT_NEAR(p.mean.profile[2].pressure, 2.0 * a.profile[2].pressure, 1e-9);
+  EXPECT_NEAR(p.pressure_error[2], a.profile[2].pressure, 1e-9);
+  EXPECT_NEAR(p.mean.plate_normal_force, 110.0, 1e-9);
+  EXPECT_NEAR(p.plate_normal_force_error, 55.0, 1e-9);
+  EXPECT_NEAR(p.mean.centre_to_peak_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(p.centre_to_peak_ratio_error, 0.0, 1e-12);
+  EXPECT_NEAR(pool_base_pressure({a}).pressure_error[0], 0.0, 0.0);
+}
+
+TEST(BasePressure, RefusesWhatItCannotMeasure) {
+  EXPECT_THROW(base_pressure(row_on_plate(), plate(), options(0.0)), std::invalid_argument);
+  EXPECT_THROW(base_pressure(row_on_plate(), plate(), {0.01, 0.0, 0.0, kG}), std::invalid_argument);
+  PlateGeometry endless = plate();
+  endless.y_max = INFINITY;
+  EXPECT_THROW(base_pressure(row_on_plate(), endless, options()), std::invalid_argument);
+}
