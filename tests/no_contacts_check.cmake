@@ -12,7 +12,7 @@ execute_process(COMMAND ${SANDPILE} run ${OUT}/no_contacts.toml --out ${OUT}/run
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "the run failed: ${output}${errors}")
 endif()
-foreach(command history arches network network-stats)
+foreach(command history arches network network-stats base-pressure)
   execute_process(COMMAND ${SANDPILE} ${command} ${OUT}/run/run.h5
                   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors TIMEOUT 60)
   if(result EQUAL 0)

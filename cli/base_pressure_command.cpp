@@ -1,0 +1,67 @@
+// `sandpile base-pressure`: the normal stress on the plate under the heap against distance from
+// its centre, and the centre-to-peak ratio (JSON); several run.h5 files are pooled as seeds.
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "analysis/formats/run_file_reader.hpp"
+#include "cli/base_pressure_report.hpp"
+#include "cli/commands.hpp"
+#include "cli/frame_source.hpp"
+
+namespace sandpile::cli {
+
+void add_base_pressure_command(CLI::App& app) {
+  struct Arguments {
+    FrameSource source;
+    BasePressureRequest request;
+    std::string out;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "base-pressure", "pressure on the plate under the heap against distance from its centre, and the "
+                       "centre-to-peak ratio (JSON; several run.h5 files are pooled as seeds; docs/NETWORK.md)");
+  args->source.add_options(*command);
+  command->add_option("--bin", args->request.bin, "bin width of distance from the centre, in diameters")
+      ->capture_default_str();
+  command->add_option("--centre", args->request.centre, "the heap's centre line x (m; default: the plate's centre)");
+  command->add_option("--density", args->request.density, "particle density, kg/m^3 (default: the scene's)");
+  command->add_option("--gravity", args->request.gravity, "|g|, m/s^2 (default: the scene's, else 9.81)");
+  command->add_option("--out", args->out, "write the JSON here instead of standard output");
+  command->callback([args] {
+    run_reporting_errors([&] {
+      // Several run files are seeds of one heap, each read as its own source; dump files are one series.
+      std::vector<FrameSource> sources;
+      const auto& inputs = args->source.inputs;
+      const bool run_files = std::all_of(inputs.begin(), inputs.end(), [&](const std::string& path) {
+        FrameSource one = args->source;
+        one.inputs = {path};
+        return one.is_run_file();
+      });
+      if (run_files && inputs.size() > 1) {
+        for (const std::string& path : inputs) {
+          sources.push_back(args->source);
+          sources.back().inputs = {path};
+        }
+      } else {
+        sources.push_back(args->source);
+      }
+      std::vector<Frame> frames;
+      for (const FrameSource& s : sources) {
+        if (s.is_run_file() && !run_has_contacts(s.input())) {
+          throw std::runtime_error(s.input() + ": written with [output] contacts = false, so it holds no contact forces "
+                                   "and no pressure under the heap (run the scene again with contacts = true)");
+        }
+        frames.push_back(s.load());
+      }
+      std::vector<MeasuredFrame> measured;
+      for (std::size_t k = 0; k < sources.size(); ++k) measured.push_back({&sources[k], &frames[k]});
+      const std::string text = base_pressure_report(measured, args->request).dump(2) + "\n";
+      if (args->out.empty()) std::cout << text;
+      else if (!(std::ofstream(args->out) << text)) throw std::runtime_error(args->out + ": cannot write");
+    });
+  });
+}
+
+}  // namespace sandpile::cli

@@ -1,0 +1,106 @@
+#include "cli/base_pressure_report.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/formats/run_file_reader.hpp"
+#include "analysis/network/base_pressure.hpp"
+#include "sim/scene/scene_parser.hpp"
+
+namespace sandpile::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The scene behind a source: --scene, else the one stored in run.h5.
+std::optional<Scene> scene_of(const FrameSource& source) {
+  if (!source.scene.empty()) return load_scene(source.scene);
+  if (source.is_run_file()) return read_run_scene(source.input());
+  return std::nullopt;
+}
+
+void require_positive(const std::optional<double>& value, const char* option) {
+  if (value && !(std::isfinite(*value) && *value > 0.0)) {
+    throw std::runtime_error(std::string(option) + ": expected a positive number, got " + std::to_string(*value));
+  }
+}
+
+}  // namespace
+
+Json base_pressure_report(const std::vector<MeasuredFrame>& frames, const BasePressureRequest& request) {
+  if (frames.empty()) throw std::runtime_error("base-pressure: give at least one input");
+  require_positive(request.density, "--density");
+  require_positive(request.gravity, "--gravity");
+  if (!(std::isfinite(request.bin) && request.bin > 0.0)) {
+    throw std::runtime_error("--bin: expected a positive width in diameters, got " + std::to_string(request.bin));
+  }
+  if (request.centre && !std::isfinite(*request.centre)) throw std::runtime_error("--centre: expected a finite x in m");
+  std::vector<BasePressure> measured;
+  Json inputs = Json::array();
+  double diameter = 0.0;
+  PlateGeometry first_plate;
+  for (const MeasuredFrame& m : frames) {
+    const std::string& input = m.source->input();
+    if (m.frame->contacts.empty()) {
+      throw std::runtime_error(input + ": the frame of step " + std::to_string(m.frame->step) +
+                               " has no contacts; the pressure under the heap needs the plate's contact forces "
+                               "(for dumps, give --wall-contacts with the contact point's columns)");
+    }
+    const PlateGeometry plate = m.source->plate_geometry();
+    const std::optional<Scene> scene = scene_of(*m.source);
+    BasePressureOptions o;
+    if (measured.empty()) {
+      diameter = typical_diameter(*m.frame, plate);
+      first_plate = plate;
+    } else if (plate.x_min != first_plate.x_min || plate.x_max != first_plate.x_max || plate.top != first_plate.top) {
+      throw std::runtime_error(input + ": its plate differs from the first input's; pool frames of one scene");
+    }
+    o.bin_width = request.bin * diameter;
+    o.centre_x = request.centre.value_or(plate.centre());
+    if (request.density) o.density = *request.density;
+    else if (scene) o.density = scene->material.density;
+    else throw std::runtime_error(input + ": no stored scene: give --density (or --scene)");
+    o.gravity = request.gravity.value_or(scene ? scene->gravity.norm() : 9.81);
+    try {
+      measured.push_back(base_pressure(*m.frame, plate, o));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(input + ": " + e.what());
+    }
+    const BasePressure& b = measured.back();
+    if (b.plate_contacts == 0) {
+      throw std::runtime_error(input + ": no wall contact of the heap's spheres lies on the plate's top face, so there "
+                               "is no pressure to measure (for dumps, give --wall-contacts with the contact point's "
+                               "columns)");
+    }
+    inputs.push_back({{"input", input}, {"step", m.frame->step}, {"time", m.frame->time},
+                      {"heap_weight_N", b.heap_weight}, {"plate_normal_force_N", b.plate_normal_force},
+                      {"centre_to_peak_ratio", b.centre_to_peak_ratio}});
+  }
+  const PooledBasePressure pooled = pool_base_pressure(measured);
+  const BasePressure& mean = pooled.mean;
+  Json profile = Json::array();
+  for (std::size_t k = 0; k < mean.profile.size(); ++k) {
+    const PressureBin& bin = mean.profile[k];
+    profile.push_back({{"from_centre_m", bin.from}, {"to_centre_m", bin.to}, {"pressure_Pa", bin.pressure},
+                       {"pressure_error_Pa", pooled.pressure_error[k]}, {"force_N", bin.force},
+                       {"contacts", bin.contacts}});
+  }
+  return Json{{"frames", pooled.frames},
+              {"diameter_m", diameter},
+              {"bin_width_m", request.bin * diameter},
+              {"centre_x_m", request.centre.value_or(first_plate.centre())},
+              {"heap_weight_N", mean.heap_weight},
+              {"heap_weight_error_N", pooled.heap_weight_error},
+              {"plate_normal_force_N", mean.plate_normal_force},
+              {"plate_normal_force_error_N", pooled.plate_normal_force_error},
+              {"plate_share_of_weight", mean.heap_weight > 0.0 ? mean.plate_normal_force / mean.heap_weight : 0.0},
+              {"plate_contacts", mean.plate_contacts},
+              {"peak_pressure_Pa", mean.peak_pressure},
+              {"centre_to_peak_ratio", mean.centre_to_peak_ratio},
+              {"centre_to_peak_ratio_error", pooled.centre_to_peak_ratio_error},
+              {"profile", profile},
+              {"inputs", inputs},
+              {"definitions", "docs/NETWORK.md"}};
+}
+
+}  // namespace sandpile::cli
