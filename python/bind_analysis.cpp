@@ -5,6 +5,7 @@
 
 #include "analysis/tail_criteria.hpp"
 #include "cli/angle_report.hpp"
+#include "cli/base_pressure_report.hpp"
 #include "cli/history_report.hpp"
 #include "cli/network_report.hpp"
 #include "python/bindings.hpp"
@@ -118,6 +119,22 @@ py::object network_stats(const PyFrame& f, const py::object& region, std::option
   return to_python(text);
 }
 
+// One Frame, or several (seeds of one heap), as `sandpile base-pressure` pools its inputs.
+py::object base_pressure(const py::object& frames, double bin, std::optional<double> centre,
+                         std::optional<double> density, std::optional<double> gravity) {
+  std::vector<PyFrame> held;
+  if (py::isinstance<PyFrame>(frames)) held.push_back(frames.cast<PyFrame>());
+  else for (const py::handle f : frames) held.push_back(f.cast<PyFrame>());
+  std::vector<cli::MeasuredFrame> measured;
+  for (const PyFrame& f : held) measured.push_back({&f.source, f.frame.get()});
+  std::string text;
+  {
+    py::gil_scoped_release unlocked;
+    text = cli::base_pressure_report(measured, {bin, centre, density, gravity}).dump();
+  }
+  return to_python(text);
+}
+
 }  // namespace
 
 py::object to_python(const std::string& json_text) { return py::module_::import("json").attr("loads")(json_text); }
@@ -153,6 +170,11 @@ void bind_analysis(py::module_& m) {
         py::arg("power_law_from") = defaults.power_law_from,
         "The contact-network measures of the frame (docs/NETWORK.md): the dict `sandpile network-stats` prints. "
         "region: 'heap' (default), 'all', or a box ('box', x0, x1, y0, y1, z0, z1) in metres.");
+  m.def("base_pressure", &base_pressure, py::arg("frames"), py::kw_only(), py::arg("bin") = 1.0,
+        py::arg("centre") = py::none(), py::arg("density") = py::none(), py::arg("gravity") = py::none(),
+        "The pressure on the plate under the heap against distance from its centre, and the centre-to-peak "
+        "ratio: the dict `sandpile base-pressure` prints. frames: one Frame, or a list of them (seeds of one heap: "
+        "means and standard errors). bin in diameters; centre (m) defaults to the plate's centre.");
 }
 
 }  // namespace sandpile::python

@@ -12,6 +12,6 @@ Errors carry the command line's messages: a refused scene raises sandpile.SceneE
 ValueError) naming the file, key and what was expected; unreadable input raises RuntimeError or
 ValueError. docs/PYTHON.md is the tutorial.
 """
-from ._sandpile import Frame, SceneError, angle, history, network_stats, profile, read, run
+from ._sandpile import Frame, SceneError, angle, base_pressure, history, network_stats, profile, read, run
 
-__all__ = ["Frame", "SceneError", "angle", "history", "network_stats", "profile", "read", "run"]
+__all__ = ["Frame", "SceneError", "angle", "base_pressure", "history", "network_stats", "profile", "read", "run"]

@@ -117,3 +117,38 @@ def test_the_rattler_rule_follows_the_contacts_friction(tmp_path):
     # A given mu_s > 0 says frictional whatever the forces; an explicit k wins over both.
     assert sandpile.network_stats(frame, sliding_friction=0.5)["rattler_rule"]["min_force_bearing_contacts"] == 2
     assert sandpile.network_stats(frame, rattler_min_contacts=3)["rattler_rule"]["min_force_bearing_contacts"] == 3
+
+
+def test_base_pressure_is_the_command_lines_json(short_run, tmp_path):
+    path = str(short_run / "run.h5")
+    assert sandpile.base_pressure(sandpile.read(path), bin=2.0) == cli_json("base-pressure", path, "--bin", "2")
+    # Two seeds pooled: the same run twice under two names (identical frames: zero errors).
+    twin = tmp_path / "twin.h5"
+    twin.write_bytes((short_run / "run.h5").read_bytes())
+    pooled = sandpile.base_pressure([sandpile.read(path), sandpile.read(str(twin))])
+    assert pooled == cli_json("base-pressure", path, twin)
+    assert pooled["frames"] == 2 and pooled["centre_to_peak_ratio_error"] == 0.0
+
+
+def test_base_pressure_of_a_dump_without_walls_says_so(liggghts_args):
+    with pytest.raises(RuntimeError) as raised:
+        sandpile.base_pressure(read_liggghts())
+    _, _, stderr = cli("base-pressure", *liggghts_args, check=False)
+    assert stderr.strip() == "error: " + str(raised.value)
+
+
+def test_base_pressure_refuses_a_heap_without_plate_contacts():
+    frame = sandpile.read(str(LIGGGHTS / "dump40000.liggghts"), contacts=[str(LIGGGHTS / "contacts40000.local")],
+                          liggghts_contacts=["pos", "id", "force_normal", "force_tangential"],
+                          plate=(-0.03, 0.03, -0.001, -0.02, 0.02))
+    with pytest.raises(RuntimeError, match="no wall contact of the heap's spheres lies on the plate"):
+        sandpile.base_pressure(frame, density=2500)
+
+
+def test_base_pressures_plate_force_is_the_arches_plate_share(short_run):
+    # Two codes, one force: base-pressure finds the plate's contacts by their points on its top
+    # face, `sandpile arches` by the wall each contact is with (run.h5's walls).
+    path = str(short_run / "run.h5")
+    arches = cli_json("arches", path)
+    pressure = sandpile.base_pressure(sandpile.read(path))
+    assert pressure["plate_share_of_weight"] == pytest.approx(arches["plate_share"], rel=1e-9)
