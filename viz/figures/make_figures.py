@@ -227,6 +227,27 @@ def study_force_histories(data, out):
     save(fig, out, "study_force_histories")
 
 
+def study_pressure_dip(data, out):
+    """The pressure under the heap against distance from its centre, one line per mu_r,pp
+    (data/study/pressure_dip_profiles.csv, from scripts/pressure-dip-study), seed standard errors."""
+    path = data / "pressure_dip_profiles.csv"
+    if not path.exists():
+        return
+    lines = {}
+    for r in rows(path):
+        lines.setdefault(float(r["mu_r_pp_m"]), []).append(r)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for mu_r, bins in sorted(lines.items()):
+        x = [100 * 0.5 * (float(b["from_centre_m"]) + float(b["to_centre_m"])) for b in bins]
+        ax.errorbar(x, [float(b["pressure_Pa"]) for b in bins], yerr=[float(b["pressure_error_Pa"]) for b in bins],
+                    marker="o", markersize=3, capsize=2, label=f"mu_r,pp = {1000 * mu_r:g} mm")
+    ax.set_xlabel("distance from the heap's centre (cm)")
+    ax.set_ylabel("pressure on the plate (Pa)")
+    ax.set_title("the pressure under the discharge heap")
+    ax.legend(fontsize=7)
+    save(fig, out, "study_pressure_dip")
+
+
 def study(data, out):
     """Every study figure from the committed results tables DATA/<sweep>.csv (+ .json)."""
     out.mkdir(parents=True, exist_ok=True)
@@ -238,6 +259,7 @@ def study(data, out):
             study_forces(table, out)
     study_k_against_d(data, out)
     study_force_histories(data, out)
+    study_pressure_dip(data, out)
 
 
 if __name__ == "__main__":
