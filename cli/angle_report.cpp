@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "analysis/alpha_surface.hpp"
+#include "analysis/heap_verdict.hpp"
 #include "analysis/repose_angle.hpp"
 #include "analysis/tail_criteria.hpp"
 #include "cli/frame_source.hpp"
@@ -75,6 +76,19 @@ FitWindow chosen_window(const AngleOptions& a, double diameter) {
   return w;
 }
 
+// A result whose heap did not form keeps its fit for the record, but gives no angle.
+void mark_no_heap(Json& r, const std::string& reason) {
+  if (r["ok"].get<bool>()) {
+    r["fitted_angle_degrees"] = r["angle_degrees"];
+    r["fitted_angle_error_degrees"] = r["angle_error_degrees"];
+    r.erase("angle_error_degrees");
+  }
+  r["ok"] = false;
+  r["angle_degrees"] = nullptr;
+  r["no_heap"] = true;
+  r["problem"] = "no heap: " + reason;
+}
+
 }  // namespace
 
 Json angle_report(const Frame& frame, const PlateGeometry& plate, const AngleOptions& options, const std::string& input) {
@@ -89,6 +103,7 @@ Json angle_report(const Frame& frame, const PlateGeometry& plate, const AngleOpt
     alpha_methods[method_name(m)] = measured_json(measure_with_sensitivity(exposed, m, d));
   }
   Json result, alpha_result;
+  AngleResult chosen;  // the criterion's fit on the bins surface, which the heap verdict reads
   double sensitivity = 0.0;
   Json sensitivity_list = Json::array();
   auto sensitivity_entry = [](double a, double b, const AngleResult& r) {
@@ -96,7 +111,8 @@ Json angle_report(const Frame& frame, const PlateGeometry& plate, const AngleOpt
   };
   if (!options.window_distance.empty() || !options.window_fraction.empty()) {
     const FitWindow window = chosen_window(options, d);
-    result = angle_json(repose_angle(profile, window), window.describe());
+    chosen = repose_angle(profile, window);
+    result = angle_json(chosen, window.describe());
     alpha_result = angle_json(repose_angle(exposed, window), window.describe());
     double lowest = 1e300, highest = -1e300;
     for (const SensitivityEntry& e : window_sensitivity(profile)) {
@@ -106,10 +122,18 @@ Json angle_report(const Frame& frame, const PlateGeometry& plate, const AngleOpt
     if (lowest <= highest) sensitivity = highest - lowest;
   } else {
     const MeasuredAngle m = measure_with_sensitivity(profile, method, d);
+    chosen = m.result;
     result = measured_json(m);
     alpha_result = measured_json(measure_with_sensitivity(exposed, method, d));
     sensitivity = m.sensitivity_range_degrees;
     for (const auto& [p, r] : m.variants) sensitivity_list.push_back(sensitivity_entry(p.a, p.b, r));
+  }
+  const HeapVerdict verdict = heap_verdict(profile, chosen, d);
+  Json heap{{"formed", verdict.formed}};
+  if (!verdict.formed) {
+    heap["reason"] = verdict.reason;
+    mark_no_heap(result, verdict.reason);
+    mark_no_heap(alpha_result, verdict.reason);
   }
   alpha_result["exposed_spheres"] = exposed.left.size() + exposed.right.size();
   alpha_result["probe_radius_m"] = options.alpha_probe * d;
@@ -118,6 +142,7 @@ Json angle_report(const Frame& frame, const PlateGeometry& plate, const AngleOpt
          {"diameter_m", d}, {"bin_width_m", profile.bin_width},
          {"heap_particles", profile.heap_particles}, {"heap_height_m", profile.heap_height},
          {"surface", "highest sphere top per bin"},
+         {"heap", heap},
          {"result", result},
          {"alpha_shape_result", alpha_result},
          {"window_sensitivity", sensitivity_list},

@@ -13,6 +13,7 @@
 #include <numbers>
 #include <random>
 
+#include "analysis/heap_verdict.hpp"
 #include "analysis/repose_angle.hpp"
 #include "analysis/tail_criteria.hpp"
 
@@ -425,4 +426,52 @@ TEST(ErrorCoverage, TheDefaultCriterionsErrorCoversTheTrueAngleAtStudentsRate) {
   std::printf("foot_layer, %d sides: one error covers the angle in %.4f (Student's t: %.4f +- %.4f)\n", sides,
               double(covered) / sides, expected, bound);
   EXPECT_NEAR(double(covered) / sides, expected, bound);
+}
+
+// No heap: a layer under 2 d, or a surface whose fitted angle is within two standard errors of
+// level, is reported as no heap with its reason; a slope that rises is a heap.
+TEST(HeapVerdict, ALayerOrALevelSurfaceIsNoHeap) {
+  std::mt19937 engine(3);
+  SurfaceProfile heap = two_sides(foot_and_slope(4, 30.0, 22, 0.02, engine), foot_and_slope(4, 30.0, 22, 0.02, engine));
+  heap.heap_height = 12 * kD;
+  const AngleResult fit = measure_angle(heap, AngleMethod::foot_layer, default_parameters(AngleMethod::foot_layer), kD);
+  EXPECT_TRUE(heap_verdict(heap, fit, kD).formed);
+
+  SurfaceProfile layer = heap;
+  layer.heap_height = 1.9 * kD;  // the same fit, but the spheres stand under 2 d
+  const HeapVerdict flat = heap_verdict(layer, fit, kD);
+  EXPECT_FALSE(flat.formed);
+  EXPECT_NE(flat.reason.find("a layer, not a heap"), std::string::npos) << flat.reason;
+  EXPECT_FALSE(heap_verdict(SurfaceProfile{}, AngleResult{}, kD).formed);
+
+  // 3 d high but level, with bumps: its fit is a few degrees either way, within its error.
+  SurfaceProfile level;
+  std::normal_distribution<double> bumps(0.0, 0.3 * kD);
+  for (int k = 0; k < 14; ++k) {
+    level.left.push_back({(k + 0.5) * kD, 0.0, 2.5 * kD + bumps(engine)});
+    level.right.push_back({(k + 0.5) * kD, 0.0, 2.5 * kD + bumps(engine)});
+  }
+  level.heap_particles = 300;
+  level.heap_height = 3.0 * kD;
+  const AngleResult level_fit = measure_angle(level, AngleMethod::height_fraction, {0.0, 1.0}, kD);
+  ASSERT_TRUE(level_fit.ok);
+  ASSERT_LT(std::abs(level_fit.angle_degrees), 2.0 * level_fit.angle_error_degrees);
+  const HeapVerdict none = heap_verdict(level, level_fit, kD);
+  EXPECT_FALSE(none.formed);
+  EXPECT_NE(none.reason.find("does not rise"), std::string::npos) << none.reason;
+}
+
+TEST(HeapVerdict, TheSlopeMustRiseTwoStandardErrorsAboveLevel) {
+  SurfaceProfile p;
+  p.heap_particles = 300;
+  p.heap_height = 5.0 * kD;
+  AngleResult r;
+  r.ok = true;
+  r.angle_error_degrees = 4.0;
+  r.angle_degrees = 8.0;  // exactly two errors: not significant
+  EXPECT_FALSE(heap_verdict(p, r, kD).formed);
+  r.angle_degrees = 8.01;
+  EXPECT_TRUE(heap_verdict(p, r, kD).formed);
+  r.angle_degrees = -20.0;  // a steep fall is no heap either
+  EXPECT_FALSE(heap_verdict(p, r, kD).formed);
 }

@@ -53,7 +53,7 @@ TableCounts write_results_table(const Sweep& sweep, const std::filesystem::path&
       {"sensitivity_range_degrees", "sensitivity_range_degrees"},
       {"sensitivity_range_left_degrees", "sensitivity_range_left_degrees"},
       {"sensitivity_range_right_degrees", "sensitivity_range_right_degrees"},
-      {"method", "method"}, {"spheres_on_plate", "spheres_on_plate"}, {"initial_spheres", "initial_spheres"},
+      {"method", "method"}, {"heap_formed", "heap_formed"}, {"spheres_on_plate", "spheres_on_plate"}, {"initial_spheres", "initial_spheres"},
       {"at_rest", "at_rest"}, {"rest_time_s", "rest_time_s"}, {"rest_after_opening_s", "rest_after_opening_s"},
       {"final_Ft", "tangential_force_Ft"}, {"final_M_per_s2", "rolling_torque_M_per_s2"},
       {"final_M_normalised", "rolling_torque_normalised"}, {"wall_seconds", "wall_seconds"},

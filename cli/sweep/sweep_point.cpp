@@ -11,6 +11,7 @@
 #include "analysis/formats/run_file_reader.hpp"
 #include "analysis/scene_plate.hpp"
 #include "analysis/surface_profile.hpp"
+#include "analysis/heap_verdict.hpp"
 #include "analysis/tail_criteria.hpp"
 #include "sim/run_driver.hpp"
 
@@ -35,12 +36,18 @@ json analyse(const Scene& scene, const std::filesystem::path& run_file) {
   j["method"] = method_name(kDefaultAngleMethod);
   j["heap_particles"] = profile.heap_particles;
   j["heap_height_m"] = profile.heap_height;
-  j["angle_ok"] = m.result.ok;
-  if (m.result.ok) {
+  // A layer left on the plate, or a surface that does not rise, is no heap: no angle (analysis/heap_verdict.hpp).
+  const HeapVerdict verdict = heap_verdict(profile, m.result, d);
+  j["heap_formed"] = verdict.formed;
+  j["angle_ok"] = m.result.ok && verdict.formed;
+  if (m.result.ok && verdict.formed) {
     j["angle_degrees"] = m.result.angle_degrees;
     j["angle_error_degrees"] = m.result.angle_error_degrees;
+  } else if (m.result.ok) {
+    j["fitted_angle_degrees"] = m.result.angle_degrees;
   }
-  if (!m.result.problem.empty()) j["angle_problem"] = m.result.problem;
+  if (!verdict.formed) j["angle_problem"] = "no heap: " + verdict.reason;
+  else if (!m.result.problem.empty()) j["angle_problem"] = m.result.problem;
   j["left"] = side_json(m.result.left);
   j["right"] = side_json(m.result.right);
   j["sensitivity_range_degrees"] = m.sensitivity_range_degrees;
