@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(sys.argv[1]) / "viz" / "figures"))
-from study_fits import difference_error, seed_statistics, thickness_points  # noqa: E402
+from study_fits import difference_error, heap_angle, seed_statistics, thickness_points  # noqa: E402
 
 failures = []
 checks = 0
@@ -57,6 +57,22 @@ if len(points) == 2:
     near("w=4 standard error", points[0][2], math.sqrt(13.0 / 3.0))
     near("w=8 mean", points[1][1], 32.0)
     near("w=8 standard error", points[1][2], math.sqrt(8.0 / 2.0))
+
+# No heap: a row that says so, or (tables from before the verdict) an angle within two of its
+# standard errors of level: 5 +- 3 (5 - 6 < 0) and -4 +- 1 are none, 10 +- 3 (10 - 6 > 0) is 10.
+check(heap_angle({"status": "ok", "angle_mean_degrees": "10", "angle_mean_error_degrees": "3"}) == 10.0, "10 +- 3")
+check(heap_angle({"status": "ok", "angle_mean_degrees": "5", "angle_mean_error_degrees": "3"}) is None, "5 +- 3")
+check(heap_angle({"status": "ok", "angle_mean_degrees": "6", "angle_mean_error_degrees": "3"}) is None, "6 +- 3")
+check(heap_angle({"status": "ok", "angle_mean_degrees": "-4", "angle_mean_error_degrees": "1"}) is None, "-4 +- 1")
+check(heap_angle({"status": "ok", "heap_formed": "false", "angle_mean_degrees": "", "angle_mean_error_degrees": ""}) is None,
+      "heap_formed false")
+check(heap_angle({"status": "failed", "angle_mean_degrees": "30", "angle_mean_error_degrees": "1"}) is None, "failed")
+check(heap_angle({"status": "ok", "heap_formed": "true", "angle_mean_degrees": "30", "angle_mean_error_degrees": "1"}) == 30.0,
+      "heap_formed true")
+# And the thickness rows leave no-heap runs out: w = 8 with a level third seed keeps its two.
+with_level = thickness_points(table + [{"w_d": "8", "status": "ok", "angle_mean_degrees": "1",
+                                       "angle_mean_error_degrees": "2"}])
+near("w=8 mean without its level seed", with_level[1][1], 32.0)
 
 for f in failures:
     print("FAIL", f)

@@ -26,7 +26,7 @@ import matplotlib.pyplot as plt
 from matplotlib.collections import PatchCollection
 from matplotlib.patches import Circle
 
-from study_fits import thickness_fits
+from study_fits import heap_angle, thickness_fits
 
 
 def rows(path):
@@ -93,10 +93,10 @@ def histories(out):
 
 
 def point_groups(table, variables):
-    """Rows of a sweep results table grouped by their varied values: (values, angles, rows)."""
+    """Rows of a sweep results table grouped by their varied values, those that formed a heap."""
     groups = {}
     for r in table:
-        if r["status"] != "ok" or not r["angle_mean_degrees"]:
+        if heap_angle(r) is None:
             continue
         key = tuple(float(r[v]) for v in variables)
         groups.setdefault(key, []).append(r)
@@ -120,7 +120,7 @@ def study_plot(table_path, fit_path, out):
     fig, ax = plt.subplots(figsize=(5, 3.6))
     lines = {}
     for key, group in point_groups(table, variables):
-        m, s = mean_and_spread([float(r["angle_mean_degrees"]) for r in group])
+        m, s = mean_and_spread([heap_angle(r) for r in group])
         label = f"{variables[0]} = {key[0]:g}" if len(variables) == 2 else "sandpile"
         lines.setdefault(label, []).append((key[-1], m, s))
     for label, points in lines.items():
@@ -178,7 +178,7 @@ def study_k_against_d(data, out):
         table = rows(data / f"fig13_thickness_d{d:g}mm.csv")
         points = []
         for key, group in point_groups(table, ["w_d"]):
-            m, s = mean_and_spread([float(r["angle_mean_degrees"]) for r in group])
+            m, s = mean_and_spread([heap_angle(r) for r in group])
             points.append((key[-1], m, s))
         if not points:
             continue

@@ -38,11 +38,27 @@ def thickness_points(table):
     points with two or more finished seeds: the rows `sandpile fit-thickness` is given."""
     groups = {}
     for r in table:
-        if r["status"] == "ok" and r["angle_mean_degrees"]:
-            groups.setdefault(float(r["w_d"]), []).append(float(r["angle_mean_degrees"]))
+        if heap_angle(r) is not None:
+            groups.setdefault(float(r["w_d"]), []).append(heap_angle(r))
     points = []
     for w, angles in sorted(groups.items()):
         if len(angles) > 1:
             s = seed_statistics(angles)
             points.append((w, s["mean"], s["standard_error"]))
     return points
+
+
+SIGNIFICANT_SLOPE_ERRORS = 2.0  # as analysis/heap_verdict.hpp's kSignificantSlopeErrors
+
+
+def heap_angle(row):
+    """A results-table row's angle, or None where it formed no heap. Tables made since the heap
+    verdict (analysis/heap_verdict.hpp) say so in heap_formed; in older ones the verdict's slope
+    rule is applied to the row's own angle and error: no heap unless the angle lies more than two
+    standard errors above level. (Its other rule, a heap under 2 d high, needs the height, which
+    older tables lack.)"""
+    if row.get("status") != "ok" or row.get("heap_formed") == "false" or not row.get("angle_mean_degrees"):
+        return None
+    angle = float(row["angle_mean_degrees"])
+    error = float(row["angle_mean_error_degrees"]) if row.get("angle_mean_error_degrees") else 0.0
+    return angle if angle - SIGNIFICANT_SLOPE_ERRORS * error > 0.0 else None
