@@ -1,9 +1,11 @@
 // sandpile.run(): a scene run as `sandpile run` runs it, with Python's GIL released while it
-// steps. Ctrl-C stops it at a checkpoint (KeyboardInterrupt); a progress callable is called with
-// each progress line's numbers and may stop the run by returning False or raising.
+// steps. Ctrl-C stops it at a checkpoint (KeyboardInterrupt), SIGTERM at a checkpoint and then
+// takes its course; a progress callable is called with each progress line's numbers and may stop
+// the run by returning something false or raising.
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <iostream>
@@ -21,19 +23,47 @@ namespace py = pybind11;
 namespace sandpile::python {
 namespace {
 
-// A Python value as the TOML value text of --set: true/false, numbers as Python writes them
-// (repr keeps every digit), lists as arrays; a str is taken as the TOML text it is.
-std::string toml_text(const py::handle& value) {
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)) return py::repr(value).cast<std::string>();
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+// A Python value as TOML value text for an override: bools, integers (anything with __index__,
+// numpy's too) and floats (anything with __float__, written with every digit), strings quoted and
+// escaped, lists and tuples as arrays, dicts as inline tables. Raw TOML text: wrap it in
+// sandpile.Toml("...").
+std::string toml_text(const py::handle& value, const std::string& key) {
+  const py::object builtins = py::module_::import("builtins");
+  if (py::isinstance<py::bool_>(value) || py::str(py::type::of(value).attr("__name__")).cast<std::string>() == "bool_") {
+    return PyObject_IsTrue(value.ptr()) == 1 ? "true" : "false";
+  }
+  if (py::hasattr(value, "raw_toml")) return value.attr("raw_toml").cast<std::string>();
+  if (py::isinstance<py::str>(value)) {
+    std::string quoted = "\"";
+    for (const char c : value.cast<std::string>()) {
+      if (c == '"' || c == '\\') quoted += '\\', quoted += c;
+      else if (c == '\n') quoted += "\\n";
+      else if (c == '\t') quoted += "\\t";
+      else quoted += c;
+    }
+    return quoted + "\"";
+  }
+  if (py::hasattr(value, "__index__")) return py::str(builtins.attr("int")(value)).cast<std::string>();
+  if (py::hasattr(value, "__float__")) {
+    const double x = builtins.attr("float")(value).cast<double>();
+    if (!std::isfinite(x)) throw std::invalid_argument("set: " + key + " = " + py::repr(value).cast<std::string>() +
+                                                       ": expected a finite number");
+    return py::repr(py::float_(x)).cast<std::string>();
+  }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     std::string text = "[";
-    for (const py::handle item : value) text += (text.size() > 1 ? ", " : "") + toml_text(item);
+    for (const py::handle item : value) text += (text.size() > 1 ? ", " : "") + toml_text(item, key);
     return text + "]";
   }
-  throw std::invalid_argument("set: a value must be a bool, number, string or list, got " +
-                              py::repr(value).cast<std::string>());
+  if (py::isinstance<py::dict>(value)) {
+    std::string text = "{";
+    for (const auto& [k, v] : value.cast<py::dict>()) {
+      text += (text.size() > 1 ? ", " : " ") + py::str(k).cast<std::string>() + " = " + toml_text(v, key);
+    }
+    return text + " }";
+  }
+  throw std::invalid_argument("set: " + key + " = " + py::repr(value).cast<std::string>() +
+                              ": expected a bool, number, string, list or dict");
 }
 
 py::dict progress_dict(const RunProgress& p) {
@@ -62,13 +92,24 @@ py::object run(const std::optional<std::string>& scene_path, const std::optional
                const std::optional<py::dict>& set, std::optional<std::int64_t> seed, int threads,
                const std::optional<py::function>& progress, double progress_every, bool force,
                std::optional<double> checkpoint_every, const std::optional<std::string>& resume, bool quiet) {
-  if (threads < 1) throw std::invalid_argument("threads: expected at least 1, got " + std::to_string(threads));
+  // As the command line's --threads, --progress and --checkpoint-every take them.
+  if (threads < 1 || threads > 1024) throw std::invalid_argument("threads: expected 1 to 1024, got " + std::to_string(threads));
+  if (!(std::isfinite(progress_every) && progress_every >= 0.0)) {
+    throw std::invalid_argument("progress_every: expected seconds >= 0, got " + std::to_string(progress_every));
+  }
+  if (progress && !(progress_every > 0.0)) {
+    throw std::invalid_argument("progress: a callback is called every progress_every seconds; give progress_every > 0");
+  }
+  if (checkpoint_every && !(std::isfinite(*checkpoint_every) && *checkpoint_every >= 0.0)) {
+    throw std::invalid_argument("checkpoint_every: expected simulated seconds >= 0, got " + std::to_string(*checkpoint_every));
+  }
   RunOptions options;
   options.threads = threads;
   options.progress_every_seconds = progress_every;
   options.force = force;
   options.checkpoint_interval = checkpoint_every;
-  options.stop_on_signals = true;  // SIGINT (Ctrl-C) and SIGTERM: a checkpoint, then KeyboardInterrupt
+  // SIGINT (Ctrl-C): a checkpoint, then KeyboardInterrupt; SIGTERM: a checkpoint, then the signal.
+  options.stop_on_signals = true;
 
   std::optional<py::error_already_set> raised;
   if (progress) {
@@ -77,7 +118,10 @@ py::object run(const std::optional<std::string>& scene_path, const std::optional
       py::gil_scoped_acquire locked;
       try {
         const py::object answer = callback(progress_dict(p));
-        return answer.is_none() || answer.cast<bool>();
+        if (answer.is_none()) return true;
+        const int truth = PyObject_IsTrue(answer.ptr());  // Python's own truth, whatever the type
+        if (truth < 0) throw py::error_already_set();
+        return truth == 1;
       } catch (py::error_already_set& e) {
         raised = std::move(e);  // re-raised once the run has stopped at its checkpoint
         return false;
@@ -102,7 +146,13 @@ py::object run(const std::optional<std::string>& scene_path, const std::optional
     std::vector<SceneOverride> overrides;
     if (seed) overrides.push_back({"run.seed", std::to_string(*seed)});
     if (set) {
-      for (const auto& [key, value] : *set) overrides.push_back({key.cast<std::string>(), toml_text(value)});
+      for (const auto& [key, value] : *set) {
+        if (!py::isinstance<py::str>(key)) {
+          throw std::invalid_argument("set: keys are dotted scene keys as strings (\"table.key\"), got " +
+                                      py::repr(key).cast<std::string>());
+        }
+        overrides.push_back({key.cast<std::string>(), toml_text(value, key.cast<std::string>())});
+      }
     }
     Scene scene = load_scene_with_overrides(*scene_path, overrides);
     load_imported_particles(scene);
@@ -120,6 +170,13 @@ py::object run(const std::optional<std::string>& scene_path, const std::optional
                                 "sandpile.run(resume=\"" + dir.string() + "\")";
     PyErr_SetString(PyExc_KeyboardInterrupt, message.c_str());
     throw py::error_already_set();
+  }
+  if (summary.interrupted_by_signal == SIGTERM) {
+    // Stopped at its checkpoint; now the signal does what it was sent for: the handler the run
+    // found is back, so with none the process ends as the command line does (143), and a Python
+    // handler runs here.
+    std::raise(SIGTERM);
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   }
   py::dict result;
   if (summary.interrupted_by_signal != 0 || summary.stopped_by_caller) {

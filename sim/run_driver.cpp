@@ -2,11 +2,14 @@
 
 #include <omp.h>
 
+#include <signal.h>  // sigaction
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <iomanip>
+#include <mutex>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -66,26 +69,47 @@ class RestDetector {
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void request_stop(int signal) { stop_signal = signal; }
 
+// Installed by the first run that asks and restored, exactly as it was (sigaction: its flags too,
+// so Python's handler, installed without SA_RESTART, still interrupts blocking calls), by the
+// last to finish: runs may overlap in threads of one process (the Python module's), and a signal
+// then stops them all.
 class StopOnSignals {
  public:
   explicit StopOnSignals(bool enabled) : enabled_(enabled) {
     if (!enabled_) return;
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (users()++ > 0) return;
     stop_signal = 0;
-    previous_int_ = std::signal(SIGINT, request_stop);
-    previous_term_ = std::signal(SIGTERM, request_stop);
+    struct sigaction ours {};
+    ours.sa_handler = request_stop;
+    sigemptyset(&ours.sa_mask);
+    sigaction(SIGINT, &ours, &previous(0));
+    sigaction(SIGTERM, &ours, &previous(1));
   }
   ~StopOnSignals() {
     if (!enabled_) return;
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (--users() > 0) return;
+    sigaction(SIGINT, &previous(0), nullptr);
+    sigaction(SIGTERM, &previous(1), nullptr);
   }
   StopOnSignals(const StopOnSignals&) = delete;
   StopOnSignals& operator=(const StopOnSignals&) = delete;
 
  private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& users() {
+    static int n = 0;
+    return n;
+  }
+  static struct sigaction& previous(int which) {
+    static struct sigaction saved[2];
+    return saved[which];
+  }
   bool enabled_;
-  void (*previous_int_)(int) = SIG_DFL;
-  void (*previous_term_)(int) = SIG_DFL;
 };
 
 void set_threads(int threads, std::ostream& log) {

@@ -14,4 +14,15 @@ ValueError. docs/PYTHON.md is the tutorial.
 """
 from ._sandpile import Frame, SceneError, angle, base_pressure, history, network_stats, profile, read, run
 
-__all__ = ["Frame", "SceneError", "angle", "base_pressure", "history", "network_stats", "profile", "read", "run"]
+__all__ = ["Frame", "SceneError", "Toml", "angle", "base_pressure", "history", "network_stats", "profile", "read", "run"]
+
+
+class Toml:
+    """Raw TOML value text for run(set=...), where a plain str would be quoted as a TOML string:
+    sandpile.run(scene, set={"particles.size_distribution": sandpile.Toml('{ law = "lognormal" }')})."""
+
+    def __init__(self, text):
+        self.raw_toml = str(text)
+
+    def __repr__(self):
+        return f"Toml({self.raw_toml!r})"

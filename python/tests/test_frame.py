@@ -47,19 +47,58 @@ def test_contacts_are_the_contact_dump():
     assert not c["with_wall"].any()
 
 
-def test_arrays_are_views_that_keep_the_frame_alive():
+@pytest.mark.parametrize("name", ["ids", "positions", "velocities", "spins", "radii", "contacts"])
+def test_each_array_alone_keeps_its_frame_alive(name):
+    expected = np.array(getattr(read_liggghts(), name))  # a copy, from a frame of its own
+    frame = read_liggghts()
+    view = getattr(frame, name)
+    assert type(view.base).__name__ == "Frame"  # a view of the frame's memory, not a copy
+    assert not view.flags.writeable
+    with pytest.raises(ValueError):
+        view[0] = view[0]
+    del frame
+    gc.collect()
+    np.testing.assert_array_equal(view, expected)  # held by this view alone, the memory is still the frame's
+
+
+def test_two_views_share_one_buffer():
     frame = read_liggghts()
     a, b = frame.positions, frame.positions
-    assert a is not b and np.shares_memory(a, b)  # two views of one buffer, not two copies
-    assert not a.flags.writeable
-    with pytest.raises(ValueError):
-        a[0, 0] = 1.0
-    expected = np.array(a)  # a copy, to compare with after the frame is gone
-    contacts = frame.contacts
-    del frame, b
-    gc.collect()
-    np.testing.assert_array_equal(a, expected)  # the view still owns the frame's memory
-    assert len(contacts) == 133
+    assert a is not b and np.shares_memory(a, b)
+
+
+def test_every_contact_field_is_the_run_files(short_run):
+    import h5py
+    path = str(short_run / "run.h5")
+    frame = sandpile.read(path)
+    c = frame.contacts
+    with h5py.File(path, "r") as f:
+        assert frame.step == int(f["contacts/step"][-1]) and frame.time == float(f["contacts/time"][-1])
+        pairs, walls = f["contacts/particle_particle"], f["contacts/particle_wall"]
+        first, count = int(pairs["first"][-1]), int(pairs["count"][-1])
+        wfirst, wcount = int(walls["first"][-1]), int(walls["count"][-1])
+        p = c[~c["with_wall"]]
+        w = c[c["with_wall"]]
+        assert len(p) == count and len(w) == wcount and wcount > 0
+        rows = slice(first, first + count)
+        for field, dataset in (("a", "id_a"), ("b", "id_b"), ("normal_force", "normal_force"),
+                               ("tangential_force", "tangential_force"), ("rolling_torque_a", "rolling_torque_a"),
+                               ("rolling_torque_b", "rolling_torque_b"), ("rolling_resistance", "rolling_resistance"),
+                               ("overlap", "overlap"), ("point", "contact_point")):
+            np.testing.assert_array_equal(p[field], pairs[dataset][rows], err_msg=field)
+        rows = slice(wfirst, wfirst + wcount)
+        for field, dataset in (("a", "id"), ("b", "wall"), ("normal_force", "normal_force"),
+                               ("tangential_force", "tangential_force"), ("rolling_torque_a", "rolling_torque"),
+                               ("rolling_resistance", "rolling_resistance"), ("overlap", "overlap"),
+                               ("point", "contact_point")):
+            np.testing.assert_array_equal(w[field], walls[dataset][rows], err_msg=field)
+
+
+def test_without_contacts_and_at_a_time(short_run):
+    path = str(short_run / "run.h5")
+    assert len(sandpile.read(path, with_contacts=False).contacts) == 0
+    first = sandpile.read(path, frame=0)
+    assert sandpile.read(path, time=first.time + 1e-9).step == first.step
 
 
 def test_a_new_read_is_new_memory():
