@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace sandpile {
@@ -16,7 +17,15 @@ SurfaceProfile surface_profile(const Frame& frame, const PlateGeometry& plate, d
   profile.bin_width = bin_width;
   const double half = 0.5 * (plate.x_max - plate.x_min);
   // Bins start at each edge; a partial last bin next to the centre is dropped.
-  const std::size_t bins = std::size_t(std::floor(half / bin_width + 1e-9));
+  const double count = std::floor(half / bin_width + 1e-9);
+  // A bin width far below any sphere asks for more bins than memory holds: say so, not run out.
+  if (!(count <= 1e7)) {
+    std::ostringstream why;
+    why << "profile bin width " << bin_width << " m gives " << count
+        << " bins on half the plate; expected at most 1e7 (the bin is given in diameters: about 1)";
+    throw std::invalid_argument(why.str());
+  }
+  const std::size_t bins = std::size_t(count);
   std::vector<double> left(bins, -1.0), right(bins, -1.0);
   for (std::size_t i = 0; i < frame.size(); ++i) {
     const Vec3& x = frame.position[i];

@@ -1,5 +1,6 @@
 #include "cli/history_report.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "analysis/formats/run_file_reader.hpp"
@@ -21,6 +22,13 @@ void fill_rolling_resistance(Frame& frame, const HistoryOptions& o) {
 std::vector<HistoryRow> heap_history(const FrameSource& source, const HistoryOptions& options) {
   const std::string& input = source.input();
   const bool run_file = source.is_run_file();
+  if (options.density && !(std::isfinite(*options.density) && *options.density > 0.0)) {
+    throw std::runtime_error("--density: expected a positive density in kg/m^3, got " + std::to_string(*options.density));
+  }
+  if (run_file && (options.rolling_friction || options.wall_rolling_friction)) {
+    throw std::runtime_error(input + ": --rolling-friction and --wall-rolling-friction are for dumps; a run file "
+                             "stores mu_r F_cn with each contact");
+  }
   const auto scene = run_file ? read_run_scene(input) : std::nullopt;
   const double density = options.density.value_or(scene ? scene->material.density : 0.0);
   if (!(density > 0.0)) throw std::runtime_error(input + ": no stored scene: give --density");

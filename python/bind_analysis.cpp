@@ -160,7 +160,8 @@ void bind_analysis(py::module_& m) {
         "F_t, M and the kinetic energy of the heap over every frame, as `sandpile history` computes them: a dict "
         "of arrays named as its CSV columns (time_s, step, particles_on_plate, tangential_force_Ft, "
         "rolling_torque_M_per_s2, rolling_torque_over_mgd, kinetic_energy_J). Dumps need contacts, density and "
-        "rolling_friction (mu_r in m).");
+        "rolling_friction (mu_r in m); rolling_friction, wall_rolling_friction and gravity are for dumps (a run "
+        "file's scene and contacts give them).");
   const cli::NetworkOptions defaults;
   m.def("network_stats", &network_stats, py::arg("frame"), py::kw_only(), py::arg("region") = "heap",
         py::arg("sliding_friction") = py::none(), py::arg("sliding_tolerance") = defaults.sliding_tolerance,

@@ -152,3 +152,46 @@ def test_base_pressures_plate_force_is_the_arches_plate_share(short_run):
     arches = cli_json("arches", path)
     pressure = sandpile.base_pressure(sandpile.read(path))
     assert pressure["plate_share_of_weight"] == pytest.approx(arches["plate_share"], rel=1e-9)
+
+
+# Every keyword, with a value other than its default, means what the command line's option means.
+@pytest.mark.parametrize("kwargs, flags", [
+    ({"window_distance": (2.0, 9.0)}, ["--window-distance", "2", "9"]),
+    ({"method": "slope_run", "bin": 0.5}, ["--method", "slope_run", "--bin", "0.5"]),
+    ({"alpha_probe": 0.8}, ["--alpha-probe", "0.8"]),
+])
+def test_every_angle_keyword_is_its_option(liggghts_args, kwargs, flags):
+    kwargs = dict(kwargs)
+    method = kwargs.pop("method", None)
+    assert sandpile.angle(read_liggghts(), method, **kwargs) == cli_json("angle", *liggghts_args, *flags)
+
+
+def test_profile_keywords_are_their_options(liggghts_args):
+    got = sandpile.profile(read_liggghts(), "alpha", alpha_probe=0.7)
+    rows = list(csv.DictReader(io.StringIO(cli("profile", *liggghts_args, "--method", "alpha", "--alpha-probe", "0.7")[1])))
+    assert got["left"]["height_m"].tolist() == [float(r["height_m"]) for r in rows if r["side"] == "left"]
+    got = sandpile.profile(read_liggghts(), bin=0.5)
+    rows = list(csv.DictReader(io.StringIO(cli("profile", *liggghts_args, "--bin", "0.5")[1])))
+    assert got["left"]["height_m"].tolist() == [float(r["height_m"]) for r in rows if r["side"] == "left"]
+
+
+@pytest.mark.parametrize("kwargs, flags", [
+    ({"bins_per_decade": 3, "tail_bin_width": 0.5}, ["--bins-per-decade", "3", "--tail-bin-width", "0.5"]),
+    ({"power_law_from": 0.1, "force_threshold": 0.001}, ["--power-law-from", "0.1", "--force-threshold", "0.001"]),
+    ({"sliding_friction": 0.3, "sliding_tolerance": 0.01}, ["--sliding-friction", "0.3", "--sliding-tolerance", "0.01"]),
+])
+def test_every_network_keyword_is_its_option(liggghts_args, kwargs, flags):
+    assert sandpile.network_stats(read_liggghts(), **kwargs) == cli_json("network-stats", *liggghts_args, *flags)
+
+
+def test_history_gravity_is_its_option(liggghts_args):
+    got = sandpile.history(str(LIGGGHTS / "dump40000.liggghts"), contacts=[str(LIGGGHTS / "contacts40000.local")],
+                           liggghts_contacts=["pos", "id", "force_normal", "force_tangential"], plate=PLATE,
+                           density=2500, rolling_friction=5e-5, gravity=3.7)
+    expect_history(got, history_csv(*liggghts_args, "--density", "2500", "--rolling-friction", "5e-5", "--gravity", "3.7"))
+
+
+def test_base_pressure_keywords_are_their_options(short_run):
+    path = str(short_run / "run.h5")
+    got = sandpile.base_pressure(sandpile.read(path), bin=1.5, centre=0.01, density=2000, gravity=9.0)
+    assert got == cli_json("base-pressure", path, "--bin", "1.5", "--centre", "0.01", "--density", "2000", "--gravity", "9")
