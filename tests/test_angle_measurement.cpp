@@ -475,3 +475,33 @@ TEST(HeapVerdict, TheSlopeMustRiseTwoStandardErrorsAboveLevel) {
   r.angle_degrees = -20.0;  // a steep fall is no heap either
   EXPECT_FALSE(heap_verdict(p, r, kD).formed);
 }
+
+// On 15 bins the apex margin's tie, 11.5 d <= 14.5 d - 3 d, falls the wrong way by rounding: the
+// point on the boundary must still be kept (the criterion's 1e-9 d of slack).
+TEST(ApexDistanceWindow, APointOnTheApexMarginIsKeptWhateverTheRounding) {
+  const std::vector<ProfilePoint> side = foot_and_slope(2, 28.0, 15);
+  ASSERT_FALSE(side[11].distance_from_edge <= side[14].distance_from_edge - 3.0 * kD);  // the rounding, as it falls
+  const PointRange r = fit_range(side, AngleMethod::apex_distance, {2.0, 3.0}, kD);
+  EXPECT_EQ(r.first, 2u);
+  EXPECT_EQ(r.last, 12u);
+}
+
+// A slope and its standard error need a point to spare: two points are refused, three fitted.
+TEST(FitPoints, TwoPointsAreTooFewForASlopeWithAnError) {
+  const std::vector<ProfilePoint> side = foot_and_slope(0, 30.0, 3);
+  const SideFit two = fit_points({side[0], side[1]}, false);
+  EXPECT_FALSE(two.ok);
+  EXPECT_NE(two.problem.find("3 needed"), std::string::npos) << two.problem;
+  EXPECT_TRUE(fit_points(side, false).ok);
+}
+
+// The fixed windows keep the points on their bounds: a distance window [2.5 d, 6.5 d] over bin
+// centres (k + 1/2) d holds k = 2 .. 6, and from/to are the first and last of them.
+TEST(FixedWindow, KeepsThePointsOnItsBounds) {
+  const std::vector<ProfilePoint> side = foot_and_slope(0, 30.0, 12);
+  const SideFit fit = fit_side(side, FitWindow{FitWindow::Kind::distance_from_edge, 2.5 * kD, 6.5 * kD});
+  ASSERT_TRUE(fit.ok);
+  EXPECT_EQ(fit.points, 5u);
+  EXPECT_DOUBLE_EQ(fit.from, side[2].distance_from_edge);
+  EXPECT_DOUBLE_EQ(fit.to, side[6].distance_from_edge);
+}
