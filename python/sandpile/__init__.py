@@ -12,7 +12,36 @@ Errors carry the command line's messages: a refused scene raises sandpile.SceneE
 ValueError) naming the file, key and what was expected; unreadable input raises RuntimeError or
 ValueError. docs/PYTHON.md is the tutorial.
 """
-from ._sandpile import Frame, SceneError, angle, base_pressure, history, network_stats, profile, read, run
+import functools
+import os
+
+from . import _sandpile
+from ._sandpile import Frame, SceneError, angle, base_pressure, network_stats, profile
+
+
+def _path(p):
+    """A str or os.PathLike as the str the C++ core takes; a list of them as a list."""
+    if isinstance(p, (list, tuple)):
+        return [os.fspath(q) for q in p]
+    return os.fspath(p) if p is not None else None
+
+
+@functools.wraps(_sandpile.read)
+def read(path, **options):
+    return _sandpile.read(_path(path), **options)
+
+
+@functools.wraps(_sandpile.history)
+def history(path, **options):
+    return _sandpile.history(_path(path), **options)
+
+
+@functools.wraps(_sandpile.run)
+def run(scene=None, **options):
+    for key in ("out", "resume"):
+        if key in options:
+            options[key] = _path(options[key])
+    return _sandpile.run(_path(scene), **options)
 
 __all__ = ["Frame", "SceneError", "Toml", "angle", "base_pressure", "history", "network_stats", "profile", "read", "run"]
 

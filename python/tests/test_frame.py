@@ -113,3 +113,9 @@ def test_a_run_file_frame(short_run):
     assert frame.positions.shape == (len(frame), 3) and frame.radii.shape == (len(frame),)
     earlier = sandpile.read(str(short_run / "run.h5"), frame=0)
     assert earlier.time < frame.time
+
+
+def test_paths_may_be_pathlib(short_run):
+    frame = sandpile.read(short_run / "run.h5")
+    assert len(frame) > 0 and frame.input == str(short_run / "run.h5")
+    assert len(sandpile.history(short_run / "run.h5")["time_s"]) > 0
