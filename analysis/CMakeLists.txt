@@ -32,6 +32,7 @@ add_library(sandpile_analysis
   network/friction_mobilisation.cpp
   network/love_weber_stress.cpp
   network/region.cpp
+  network/rolling_mobilisation.cpp
   network/strong_network.cpp
   network/tensor.cpp
 )

@@ -14,6 +14,7 @@
 #include "analysis/network/force_fits.hpp"
 #include "analysis/network/friction_mobilisation.hpp"
 #include "analysis/network/love_weber_stress.hpp"
+#include "analysis/network/rolling_mobilisation.hpp"
 #include "analysis/network/strong_network.hpp"
 #include "cli/frame_source.hpp"
 #include "sim/scene/scene_parser.hpp"
@@ -235,6 +236,20 @@ NetworkReport network_report(const FrameSource& source, const Frame& frame, cons
   } else {
     j["friction_mobilisation"] = nullptr;
     report.without_sliding_friction = true;
+  }
+
+  const RollingMobilisation rolling = rolling_mobilisation(list, options.sliding_tolerance);
+  if (rolling.contacts > 0) {
+    Json bins = Json::array();
+    for (const MobilisationBin& b : rolling.bins) {
+      bins.push_back({{"lower", b.lower}, {"upper", std::isfinite(b.upper) ? Json(b.upper) : Json(nullptr)},
+                      {"count", b.count}});
+    }
+    j["rolling_mobilisation"] = {{"tolerance", rolling.tolerance}, {"contacts", rolling.contacts},
+                                 {"at_limit_contacts", rolling.at_limit}, {"at_limit_share", rolling.at_limit_share},
+                                 {"mean", rolling.mean}, {"bins", bins}};
+  } else {
+    j["rolling_mobilisation"] = nullptr;  // the input gives no mu_r F_cn per contact (dumps)
   }
 
   Json s{{"pair_moment_Nm", matrix(stress.pair_moment)}, {"wall_moment_Nm", matrix(stress.wall_moment)},

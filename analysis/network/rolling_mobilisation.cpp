@@ -1,0 +1,32 @@
+#include "analysis/network/rolling_mobilisation.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace sandpile {
+
+RollingMobilisation rolling_mobilisation(const ContactList& list, double tolerance, int bins) {
+  if (!(tolerance >= 0.0 && tolerance < 1.0)) throw std::invalid_argument("the rolling tolerance must be in [0, 1)");
+  if (bins <= 0) throw std::invalid_argument("the rolling mobilisation needs at least one bin");
+  RollingMobilisation out;
+  out.tolerance = tolerance;
+  for (int k = 0; k < bins; ++k) out.bins.push_back({double(k) / bins, double(k + 1) / bins, 0});
+  out.bins.push_back({1.0, std::numeric_limits<double>::infinity(), 0});
+  double sum = 0.0;
+  for (const PairContact& p : list.pairs) {
+    if (!(p.rolling_limit > 0.0)) continue;
+    const double m = p.rolling_torque.norm() / p.rolling_limit;
+    ++out.contacts;
+    sum += m;
+    if (m >= 1.0 - tolerance) ++out.at_limit;
+    ++out.bins[std::min(std::size_t(m * bins), std::size_t(bins))].count;
+  }
+  if (out.contacts > 0) {
+    out.at_limit_share = double(out.at_limit) / double(out.contacts);
+    out.mean = sum / double(out.contacts);
+  }
+  return out;
+}
+
+}  // namespace sandpile
