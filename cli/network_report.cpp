@@ -238,18 +238,23 @@ NetworkReport network_report(const FrameSource& source, const Frame& frame, cons
     report.without_sliding_friction = true;
   }
 
-  const RollingMobilisation rolling = rolling_mobilisation(list, options.sliding_tolerance);
+  // Only run.h5 stores rolling torques (a dump's would read as zero), and its scene gives mu_r.
+  const std::optional<Scene> stored = source.is_run_file() ? read_run_scene(source.input()) : std::nullopt;
+  const double mu_r = stored ? stored->particle_particle.rolling_friction : 0.0;
+  const RollingMobilisation rolling =
+      mu_r > 0.0 ? rolling_mobilisation(list, mu_r, options.sliding_tolerance) : RollingMobilisation{};
   if (rolling.contacts > 0) {
     Json bins = Json::array();
     for (const MobilisationBin& b : rolling.bins) {
       bins.push_back({{"lower", b.lower}, {"upper", std::isfinite(b.upper) ? Json(b.upper) : Json(nullptr)},
                       {"count", b.count}});
     }
-    j["rolling_mobilisation"] = {{"tolerance", rolling.tolerance}, {"contacts", rolling.contacts},
+    j["rolling_mobilisation"] = {{"rolling_friction_m", rolling.rolling_friction}, {"tolerance", rolling.tolerance},
+                                 {"contacts", rolling.contacts},
                                  {"at_limit_contacts", rolling.at_limit}, {"at_limit_share", rolling.at_limit_share},
                                  {"mean", rolling.mean}, {"bins", bins}};
   } else {
-    j["rolling_mobilisation"] = nullptr;  // the input gives no mu_r F_cn per contact (dumps)
+    j["rolling_mobilisation"] = nullptr;  // a dump (no rolling torques), or no rolling friction
   }
 
   Json s{{"pair_moment_Nm", matrix(stress.pair_moment)}, {"wall_moment_Nm", matrix(stress.wall_moment)},

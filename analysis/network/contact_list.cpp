@@ -121,7 +121,6 @@ ContactList build_contact_list(const Frame& frame, const NetworkRegion& region) 
     p.normal_force = c.normal_force;
     p.tangential_force = c.tangential_force;
     p.rolling_torque = c.rolling_torque_a;
-    p.rolling_limit = c.rolling_resistance;
     list.pairs.push_back(p);
   }
   return list;

@@ -22,8 +22,7 @@ struct PairContact {
   // From i's centre to the contact point, (R_i - delta/2) n with delta = R_i + R_j - |branch|,
   // so i's part plus j's part is the branch.
   Vec3 branch_i = Vec3::Zero();
-  Vec3 rolling_torque = Vec3::Zero();  // on i (N m), where the input gives it
-  double rolling_limit = 0.0;          // mu_r F_cn (N m): the rolling torque's bound; 0 where not given
+  Vec3 rolling_torque = Vec3::Zero();  // on i (N m); zero where the input gives none
   Vec3 normal() const { return branch.normalized(); }  // from i towards j
   // The force i exerts on j: positive along the normal for a repulsive contact.
   Vec3 force_on_j() const { return -(normal_force + tangential_force); }

@@ -6,17 +6,21 @@
 
 namespace sandpile {
 
-RollingMobilisation rolling_mobilisation(const ContactList& list, double tolerance, int bins) {
+RollingMobilisation rolling_mobilisation(const ContactList& list, double rolling_friction, double tolerance,
+                                         int bins) {
+  if (!(rolling_friction > 0.0)) throw std::invalid_argument("the rolling friction mu_r must be positive");
   if (!(tolerance >= 0.0 && tolerance < 1.0)) throw std::invalid_argument("the rolling tolerance must be in [0, 1)");
   if (bins <= 0) throw std::invalid_argument("the rolling mobilisation needs at least one bin");
   RollingMobilisation out;
+  out.rolling_friction = rolling_friction;
   out.tolerance = tolerance;
   for (int k = 0; k < bins; ++k) out.bins.push_back({double(k) / bins, double(k + 1) / bins, 0});
   out.bins.push_back({1.0, std::numeric_limits<double>::infinity(), 0});
   double sum = 0.0;
   for (const PairContact& p : list.pairs) {
-    if (!(p.rolling_limit > 0.0)) continue;
-    const double m = p.rolling_torque.norm() / p.rolling_limit;
+    const double bound = rolling_friction * p.normal_force.norm();
+    if (!(bound > 0.0)) continue;
+    const double m = p.rolling_torque.norm() / bound;
     ++out.contacts;
     sum += m;
     if (m >= 1.0 - tolerance) ++out.at_limit;
