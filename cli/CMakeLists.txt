@@ -14,6 +14,7 @@ target_link_libraries(sandpile PRIVATE sandpile_frontend sandpile_sim sandpile_a
 set_target_properties(sandpile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The figure script is run from the source tree, where users find it to copy and edit.
 target_compile_definitions(sandpile PRIVATE SANDPILE_FIGURE_SCRIPT="${PROJECT_SOURCE_DIR}/viz/figures/make_figures.py"
+                           SANDPILE_PYTHON_MODULE_DIR="${PROJECT_BINARY_DIR}/python"
                            SANDPILE_MAKE_STUDY_DOC="${PROJECT_SOURCE_DIR}/scripts/make-study-doc"
                            SANDPILE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 

@@ -1,6 +1,6 @@
-// `sandpile figures`: every figure of a run, regenerated from the CLI's own outputs. It runs
-// angle, profile, history and render as a user would, writes the heap's spheres as CSV, and
-// plots with the matplotlib script viz/figures/make_figures.py (Debian's /usr/bin/python3).
+// `sandpile figures`: every figure of a run. It renders the heap and its network as `sandpile
+// render` would, and runs viz/figures/make_figures.py (Debian's /usr/bin/python3, with the sandpile
+// Python module of this build), which measures the run through the module and plots.
 #include <unistd.h>
 
 #include <cstdlib>
@@ -67,10 +67,6 @@ void add_figures_command(CLI::App& app) {
       const std::string in = quoted(h5.string());
       auto at = [&](const char* name) { return quoted((out / name).string()); };
 
-      run(quoted(self) + " angle " + in + " --out " + at("angle.json"), "angle");
-      run(quoted(self) + " profile " + in + " --out " + at("profile_bins.csv"), "profile");
-      run(quoted(self) + " profile " + in + " --method alpha --out " + at("profile_alpha.csv"), "profile");
-      run(quoted(self) + " history " + in + " --out " + at("history.csv") + " --final " + at("final.json"), "history");
       run(quoted(self) + " render " + in + " --out " + at("heap.png") + " > /dev/null", "render");
       run(quoted(self) + " render " + in + " --what network --out " + at("network_front.png") + " > /dev/null", "render");
       // The side view of a 2 d slab about the centre (the paper's Fig. 15).
@@ -83,16 +79,15 @@ void add_figures_command(CLI::App& app) {
               std::to_string(plate.centre()) + " --slab-depth " + std::to_string(2 * d) + " --out " +
               at("network_side.png") + " > /dev/null",
           "render");
-      {
-        std::ofstream csv(out / "heap_particles.csv");
-        csv << "id,x_m,y_m,z_m,radius_m\n";
-        for (std::size_t i = 0; i < frame.size(); ++i) {
-          if (!on_plate(plate, frame.position[i])) continue;
-          csv << frame.id[i] << "," << frame.position[i].x() << "," << frame.position[i].y() << ","
-              << frame.position[i].z() << "," << frame.radius[i] << "\n";
-        }
+      // The numbers and the plots come from the Python module (viz/figures/make_figures.py), built here.
+      if (!std::filesystem::exists(std::filesystem::path(SANDPILE_PYTHON_MODULE_DIR) / "sandpile" / "__init__.py")) {
+        throw std::runtime_error(std::string("the figures of a run need the sandpile Python module, which this build "
+                                             "did not make (") + SANDPILE_PYTHON_MODULE_DIR +
+                                 "): install pybind11-dev (scripts/install-deps) and build again");
       }
-      run(python_with_matplotlib() + " " + quoted(SANDPILE_FIGURE_SCRIPT) + " " + quoted(out.string()), "plotting");
+      run("PYTHONPATH=" + quoted(SANDPILE_PYTHON_MODULE_DIR) + " " + python_with_matplotlib() + " " +
+              quoted(SANDPILE_FIGURE_SCRIPT) + " " + in + " " + quoted(out.string()),
+          "plotting");
       std::cout << "figures in " << out.string() << "/: heap_profile.{png,pdf}, histories.{png,pdf}, heap.png, "
                 << "network_front.png, network_side.png (data: angle.json, profile_*.csv, history.csv)\n";
     });

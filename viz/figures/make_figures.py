@@ -1,16 +1,20 @@
 #!/usr/bin/env python3
-"""Figures of one run from the files `sandpile figures` wrote into DIR (copy and edit freely).
+"""Figures of one run, from the `sandpile` Python module (copy and edit freely).
 
   heap_profile.{png,pdf}  the heap's spheres (front view) with both surface profiles and the
                           fitted lines of each side, like Fig. 3 of Zhou et al. (2001)
   histories.{png,pdf}     F_t and M of the spheres on the plate over the run (Figs. 9-10)
 
-Inputs: angle.json, profile_bins.csv, profile_alpha.csv, heap_particles.csv, history.csv.
-Run with Debian's python3-matplotlib: /usr/bin/python3 make_figures.py DIR
+Usage: make_figures.py RUN.h5 OUT_DIR. The numbers come from sandpile.angle, sandpile.profile and
+sandpile.history (the functions `sandpile angle`, `profile` and `history` call), and are also
+written beside the figures: angle.json, profile_bins.csv, profile_alpha.csv, history.csv. The
+module must be importable: installed (scripts/install-python), or PYTHONPATH=build/python, as
+`sandpile figures` sets it. Run with Debian's python3 (/usr/bin/python3), which has matplotlib.
 
 With --study DATA OUT: the study figures from sweep results tables DATA/<sweep>.csv and .json
 (data/study/): the angle against each swept variable with seed-to-seed error bars, thickness
-sweeps with their fitted law (DATA/<sweep>_fit.json), final F_t and M against d.
+sweeps with their fitted law (DATA/<sweep>_fit.json), final F_t and M against d, the pressure
+under the heap. The study needs no module: it reads committed tables.
 """
 import csv
 import json
@@ -41,19 +45,20 @@ def save(fig, out, name):
     plt.close(fig)
 
 
-def heap_profile(out):
-    angle = json.loads((out / "angle.json").read_text())
+def heap_profile(angle, profiles, particles, out):
+    """angle: sandpile.angle's dict; profiles: {"bins": ..., "alpha": ...} of sandpile.profile;
+    particles: (x, z, radius) arrays of the heap's spheres."""
     plate = angle["plate"]
     d = angle["diameter_m"]
     fig, ax = plt.subplots(figsize=(10, 4))
-    spheres = [Circle((float(r["x_m"]) / d, (float(r["z_m"]) - plate["top_m"]) / d), float(r["radius_m"]) / d)
-               for r in rows(out / "heap_particles.csv")]
+    x, z, radius = particles
+    spheres = [Circle((xi / d, (zi - plate["top_m"]) / d), ri / d) for xi, zi, ri in zip(x, z, radius)]
     ax.add_collection(PatchCollection(spheres, facecolor="0.85", edgecolor="0.55", linewidth=0.4))
-    styles = {"profile_bins.csv": ("C0", "s", "highest top per bin"), "profile_alpha.csv": ("C2", ".", "alpha-shape surface")}
+    styles = {"bins": ("C0", "s", "highest top per bin"), "alpha": ("C2", ".", "alpha-shape surface")}
     for name, (color, marker, label) in styles.items():
-        points = rows(out / name)
-        ax.plot([float(p["x_m"]) / d for p in points], [float(p["height_m"]) / d for p in points],
-                marker, color=color, markersize=4, linestyle="none", label=label)
+        xs = [v for side in ("left", "right") for v in profiles[name][side]["x_m"]]
+        hs = [v for side in ("left", "right") for v in profiles[name][side]["height_m"]]
+        ax.plot([v / d for v in xs], [v / d for v in hs], marker, color=color, markersize=4, linestyle="none", label=label)
     for key, color in (("result", "C3"), ("alpha_shape_result", "C1")):
         result = angle[key]
         for side, edge, sign in (("left", plate["x_min_m"], 1.0), ("right", plate["x_max_m"], -1.0)):
@@ -61,9 +66,9 @@ def heap_profile(out):
             if not fit["ok"]:
                 continue
             s = [0.0, (plate["x_max_m"] - plate["x_min_m"]) / 2]
-            x = [(edge + sign * v) / d for v in s]
+            xs = [(edge + sign * v) / d for v in s]
             h = [(fit["intercept_m"] + fit["slope"] * v) / d for v in s]
-            ax.plot(x, h, "-", color=color, linewidth=1.2,
+            ax.plot(xs, h, "-", color=color, linewidth=1.2,
                     label=f"{key.replace('_', ' ')} {side}: {fit['angle_degrees']:.1f}°")
     ax.axhline(0.0, color="k", linewidth=2)
     ax.set_aspect("equal")
@@ -73,23 +78,54 @@ def heap_profile(out):
     title = f"t = {angle['time']:.2f} s, {angle['heap_particles']} spheres on the plate"
     if r["ok"]:
         title += f"; angle {r['angle_degrees']:.1f} ± {r['angle_error_degrees']:.1f}°"
+    elif r.get("no_heap"):
+        title += "; no heap"
     ax.set_title(title)
     ax.set_ylim(-1, max(2.0, angle["heap_height_m"] / d * 1.6))
     ax.legend(fontsize=7, loc="upper right", ncol=2)
     save(fig, out, "heap_profile")
 
 
-def histories(out):
-    h = rows(out / "history.csv")
-    t = [float(r["time_s"]) for r in h]
+def histories(history, out):
+    """history: sandpile.history's dict of arrays."""
+    t = history["time_s"]
     fig, (a, b) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
-    a.plot(t, [float(r["tangential_force_Ft"]) for r in h], "o-")
+    a.plot(t, history["tangential_force_Ft"], "o-")
     a.set_ylabel("F_t (dimensionless)")
-    b.plot(t, [float(r["rolling_torque_M_per_s2"]) for r in h], "o-", color="C1")
+    b.plot(t, history["rolling_torque_M_per_s2"], "o-", color="C1")
     b.set_ylabel("M (1/s²)")
     b.set_xlabel("time (s)")
     a.set_title("spheres on the plate")
     save(fig, out, "histories")
+
+
+def write_csv(path, header, rows):
+    """Rows of numbers with every digit (repr), as the command line's CSVs give them."""
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows([v if isinstance(v, str) else repr(v.item() if hasattr(v, "item") else v) for v in row] for row in rows)
+
+
+def run_figures(run_file, out):
+    """Every figure of one run, and the numbers behind them, from the sandpile module."""
+    import sandpile  # only here: the study figures need no module
+    out.mkdir(parents=True, exist_ok=True)
+    frame = sandpile.read(str(run_file))
+    angle = sandpile.angle(frame)
+    profiles = {"bins": sandpile.profile(frame, "bins"), "alpha": sandpile.profile(frame, "alpha")}
+    history = sandpile.history(str(run_file))
+    x_min, x_max, top = frame.plate[:3]
+    p = frame.positions
+    on = (p[:, 2] > top) & (p[:, 0] >= x_min) & (p[:, 0] <= x_max)
+    (out / "angle.json").write_text(json.dumps(angle, indent=2) + "\n")
+    for name, profile in profiles.items():
+        write_csv(out / f"profile_{name}.csv", ["side", "distance_from_edge_m", "x_m", "height_m"],
+                  [(side, *point) for side in ("left", "right")
+                   for point in zip(profile[side]["distance_from_edge_m"], profile[side]["x_m"], profile[side]["height_m"])])
+    write_csv(out / "history.csv", list(history), zip(*history.values()))
+    heap_profile(angle, profiles, (p[on, 0], p[on, 2], frame.radii[on]), out)
+    histories(history, out)
 
 
 def point_groups(table, variables):
@@ -266,8 +302,6 @@ if __name__ == "__main__":
     if len(sys.argv) == 4 and sys.argv[1] == "--study":
         study(Path(sys.argv[2]), Path(sys.argv[3]))
         sys.exit(0)
-    if len(sys.argv) != 2:
-        sys.exit("usage: make_figures.py DIR  |  make_figures.py --study DATA_DIR OUT_DIR")
-    out = Path(sys.argv[1])
-    heap_profile(out)
-    histories(out)
+    if len(sys.argv) != 3:
+        sys.exit("usage: make_figures.py RUN.h5 OUT_DIR  |  make_figures.py --study DATA_DIR OUT_DIR")
+    run_figures(Path(sys.argv[1]), Path(sys.argv[2]))
