@@ -5,6 +5,7 @@
 
 #include "analysis/tail_criteria.hpp"
 #include "cli/angle_report.hpp"
+#include "cli/arches_report.hpp"
 #include "cli/base_pressure_report.hpp"
 #include "cli/history_report.hpp"
 #include "cli/network_report.hpp"
@@ -135,6 +136,15 @@ py::object base_pressure(const py::object& frames, double bin, std::optional<dou
   return to_python(text);
 }
 
+py::object arches(const PyFrame& f, int thickness_bins) {
+  std::string text;
+  {
+    py::gil_scoped_release unlocked;
+    text = cli::arches_report(f.source, *f.frame, thickness_bins).dump();
+  }
+  return to_python(text);
+}
+
 }  // namespace
 
 py::object to_python(const std::string& json_text) { return py::module_::import("json").attr("loads")(json_text); }
@@ -171,6 +181,9 @@ void bind_analysis(py::module_& m) {
         py::arg("power_law_from") = defaults.power_law_from,
         "The contact-network measures of the frame (docs/NETWORK.md): the dict `sandpile network-stats` prints. "
         "region: 'heap' (default), 'all', or a box ('box', x0, x1, y0, y1, z0, z1) in metres.");
+  m.def("arches", &arches, py::arg("frame"), py::kw_only(), py::arg("thickness_bins") = 8,
+        "How the heap's weight reaches the plate and the walls: the dict `sandpile arches` prints (a run.h5's "
+        "frame: only run files know their walls).");
   m.def("base_pressure", &base_pressure, py::arg("frames"), py::kw_only(), py::arg("bin") = 1.0,
         py::arg("centre") = py::none(), py::arg("density") = py::none(), py::arg("gravity") = py::none(),
         "The pressure on the plate under the heap against distance from its centre, and the centre-to-peak "

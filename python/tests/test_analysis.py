@@ -195,3 +195,12 @@ def test_base_pressure_keywords_are_their_options(short_run):
     path = str(short_run / "run.h5")
     got = sandpile.base_pressure(sandpile.read(path), bin=1.5, centre=0.01, density=2000, gravity=9.0)
     assert got == cli_json("base-pressure", path, "--bin", "1.5", "--centre", "0.01", "--density", "2000", "--gravity", "9")
+
+
+def test_arches_is_the_command_lines_json(short_run, liggghts_args):
+    path = str(short_run / "run.h5")
+    assert sandpile.arches(sandpile.read(path), thickness_bins=4) == cli_json("arches", path, "--thickness-bins", "4")
+    with pytest.raises(RuntimeError) as raised:
+        sandpile.arches(read_liggghts())
+    _, _, stderr = cli("arches", *liggghts_args, check=False)
+    assert stderr.strip() == "error: " + str(raised.value)
