@@ -1,8 +1,9 @@
 # The `sandpile` Python module (pybind11): python/sandpile/ is the package, _sandpile the C++ core
 # it wraps. The build tree holds a working package in build/python/sandpile (PYTHONPATH=build/python);
 # `cmake --install` puts it in the site-packages of the python3 on PATH (install_package.cmake).
-pybind11_add_module(_sandpile module.cpp bind_frame.cpp bind_analysis.cpp bind_run.cpp)
-target_link_libraries(_sandpile PRIVATE sandpile_frontend sandpile_sim sandpile_analysis nlohmann_json::nlohmann_json)
+pybind11_add_module(_sandpile module.cpp bind_frame.cpp bind_analysis.cpp bind_run.cpp bind_sweep.cpp)
+target_link_libraries(_sandpile PRIVATE sandpile_frontend sandpile_sweep sandpile_sim sandpile_analysis
+                      nlohmann_json::nlohmann_json)
 target_include_directories(_sandpile PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(_sandpile PRIVATE -Wall -Wextra)
 set(package_dir ${PROJECT_BINARY_DIR}/python/sandpile)

@@ -37,6 +37,7 @@ cli::FrameSource frame_source(const Path& path, const FrameIndex& frame, std::op
 void bind_frame(pybind11::module_& m);
 void bind_analysis(pybind11::module_& m);
 void bind_run(pybind11::module_& m);
+void bind_sweep(pybind11::module_& m);
 
 // An nlohmann JSON document as the plain Python objects json.loads gives.
 pybind11::object to_python(const std::string& json_text);

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_sandpile, m) {
   sandpile::python::bind_frame(m);
   sandpile::python::bind_analysis(m);
   sandpile::python::bind_run(m);
+  sandpile::python::bind_sweep(m);
 }

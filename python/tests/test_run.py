@@ -205,3 +205,18 @@ def test_ctrl_c_still_interrupts_python_after_overlapping_runs(tmp_path):
     r = run_signal_script(tmp_path, "overlap")
     assert "interrupted after" in r.stdout, (r.stdout, r.stderr)
     assert float(r.stdout.split("interrupted after")[1].split()[0]) < 2.0  # not held until the fallback write
+
+
+def test_a_sweep_point_is_the_command_lines(tmp_path):
+    from conftest import SOURCE, cli
+    sweep = str(SOURCE / "tests" / "data" / "sweeps" / "farm_small.toml")
+    result = sandpile.sweep_point(sweep, str(tmp_path / "py"), 1, quick=True)
+    cli("sweep", sweep, "--out", tmp_path / "cli", "--point", 1, "--quick")
+    want = json.loads((tmp_path / "cli" / "points" / "0001" / "result.json").read_text())
+    assert result["status"] == "ok" and result["overrides"] == want["overrides"]
+    for key in ("steps", "spheres_on_plate", "heap_formed", "sensitivity_range_degrees"):
+        assert result[key] == want[key], key
+    counts = sandpile.sweep_table(sweep, str(tmp_path / "py"), quick=True)
+    assert counts["finished"] == 1 and counts["pending"] == 1
+    with pytest.raises(ValueError, match="has 2 points"):
+        sandpile.sweep_point(sweep, str(tmp_path / "py"), 7, quick=True)
