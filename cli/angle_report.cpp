@@ -134,6 +134,11 @@ Json angle_report(const Frame& frame, const PlateGeometry& plate, const AngleOpt
     heap["reason"] = verdict.reason;
     mark_no_heap(result, verdict.reason);
     mark_no_heap(alpha_result, verdict.reason);
+    // Every criterion's entry too: the method comparison (scripts/compare-angle-methods) must not
+    // count a layer's fit as an angle.
+    for (Json* methods : {&bins_methods, &alpha_methods}) {
+      for (auto& [name, entry] : methods->items()) mark_no_heap(entry, verdict.reason);
+    }
   }
   alpha_result["exposed_spheres"] = exposed.left.size() + exposed.right.size();
   alpha_result["probe_radius_m"] = options.alpha_probe * d;

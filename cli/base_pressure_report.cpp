@@ -52,8 +52,18 @@ Json base_pressure_report(const std::vector<MeasuredFrame>& frames, const BasePr
     if (measured.empty()) {
       diameter = typical_diameter(*m.frame, plate);
       first_plate = plate;
-    } else if (plate.x_min != first_plate.x_min || plate.x_max != first_plate.x_max || plate.top != first_plate.top) {
-      throw std::runtime_error(input + ": its plate differs from the first input's; pool frames of one scene");
+    } else if (plate.x_min != first_plate.x_min || plate.x_max != first_plate.x_max || plate.top != first_plate.top ||
+               plate.y_min != first_plate.y_min || plate.y_max != first_plate.y_max) {
+      throw std::runtime_error(input + ": its plate or container depth differs from the first input's; pool frames "
+                               "of one scene");
+    }
+    if (request.centre && !(*request.centre >= plate.x_min && *request.centre <= plate.x_max)) {
+      throw std::runtime_error("--centre: " + std::to_string(*request.centre) + " m lies off the plate (x " +
+                               std::to_string(plate.x_min) + " to " + std::to_string(plate.x_max) + " m)");
+    }
+    if (!(request.bin * diameter * 1e6 >= plate.x_max - plate.x_min)) {
+      throw std::runtime_error("--bin: " + std::to_string(request.bin) + " diameters gives more than 1e6 bins across "
+                               "the plate; expected a width of about 1");
     }
     o.bin_width = request.bin * diameter;
     o.centre_x = request.centre.value_or(plate.centre());

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "analysis/network/base_pressure.hpp"
 
@@ -136,6 +137,42 @@ TEST(BasePressure, PooledFramesGiveTheMeanAndItsStandardError) {
   EXPECT_NEAR(p.mean.centre_to_peak_ratio, 1.0, 1e-12);
   EXPECT_NEAR(p.centre_to_peak_ratio_error, 0.0, 1e-12);
   EXPECT_NEAR(pool_base_pressure({a}).pressure_error[0], 0.0, 0.0);
+  EXPECT_EQ(p.mean.plate_contacts, 10u);  // the mean count, not the sum
+}
+
+// The ratio is that of the pooled profile, not the mean of the frames' ratios (each frame's peak
+// is the largest of its noisy bins, biased high). Frames with bins (1, 2) and (3, 2) Pa: ratios
+// 0.5 and 1, but the pooled profile (2, 2) has ratio 1 and peak 2. The jackknife: leaving one
+// frame out leaves the other's ratio, 1 or 0.5; sqrt((n - 1)/n sum (r_i - 0.75)^2) = 0.25.
+TEST(BasePressure, ThePooledRatioIsTheMeanProfilesWithAJackknifeError) {
+  auto frame = [](double centre, double flank) {
+    BasePressure b;
+    b.profile = {PressureBin{0.0, 0.01, 0.0, centre, 1}, PressureBin{0.01, 0.02, 0.0, flank, 1}};
+    std::tie(b.peak_pressure, b.centre_to_peak_ratio) = peak_and_ratio(b.profile);
+    return b;
+  };
+  const PooledBasePressure p = pool_base_pressure({frame(1.0, 2.0), frame(3.0, 2.0)});
+  EXPECT_DOUBLE_EQ(p.mean.centre_to_peak_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(p.mean.peak_pressure, 2.0);
+  EXPECT_NEAR(p.centre_to_peak_ratio_error, 0.25, 1e-12);
+  BasePressure other = frame(1.0, 2.0);
+  other.profile[1].to = 0.025;  // another bin width or plate: refused, not pooled
+  EXPECT_THROW(pool_base_pressure({frame(1.0, 2.0), other}), std::invalid_argument);
+}
+
+// A bin that reaches past the plate's edge counts only the plate's area in it, and a contact
+// point beyond the edge on the plate's level is not the plate's.
+TEST(BasePressure, APartialLastBinAndAPointBeyondTheEdge) {
+  Frame f = row_on_plate();
+  f.contacts[9].point.x() = 0.0505;  // sphere at x = 0.045 (10 N): its point beyond x_max, at the top's level
+  const BasePressure b = base_pressure(f, plate(), options(0.03));
+  // Bins of 3 cm: [0, 3), [3, 5) cm, the last 2 cm wide on the plate.
+  ASSERT_EQ(b.profile.size(), 2u);
+  EXPECT_NEAR(b.profile[1].to, 0.05, 1e-15);
+  // Bin 1: x = -0.045 (1 N), -0.035 (2 N) and 0.035 (9 N); the 10 N one at 0.045 left out; 2 x 2 cm x 2 cm.
+  EXPECT_EQ(b.profile[1].contacts, 3u);
+  EXPECT_NEAR(b.profile[1].pressure, 12.0 / (2 * 0.02 * 0.02), 1e-9);
+  EXPECT_NEAR(b.plate_normal_force, 45.0, 1e-12);
 }
 
 TEST(BasePressure, RefusesWhatItCannotMeasure) {

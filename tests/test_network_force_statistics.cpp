@@ -140,7 +140,7 @@ TEST(NetworkForceStatistics, FrictionMobilisationOfHandBuiltContacts) {
 
 // m_r = |M| / (mu_r |F_n|) on hand-built contacts: mu_r = 5e-5 m and |F_n| = 0.4 N bound the
 // torque at 2e-5 N m, so torques 0, 5e-6, 1e-5 and 2e-5 N m give 0, 0.25, 0.5 and 1 (at the
-// limit); a contact without normal force is left out.
+// limit); a contact without normal force is left out; the larger of the two spheres' torques counts.
 TEST(RollingMobilisation, TorqueOverItsBoundBinnedAndAtTheLimit) {
   ContactList list;
   for (const double torque : {0.0, 5e-6, 1e-5, 2e-5}) {
@@ -152,13 +152,18 @@ TEST(RollingMobilisation, TorqueOverItsBoundBinnedAndAtTheLimit) {
   PairContact open;
   open.rolling_torque = Vec3(1.0, 0.0, 0.0);
   list.pairs.push_back(open);
+  // The constant torque acts on the sphere that turns: here only the second one (0.5 of the bound).
+  PairContact second;
+  second.normal_force = Vec3(0.0, 0.0, -0.4);
+  second.rolling_torque_j = Vec3(1e-5, 0.0, 0.0);
+  list.pairs.push_back(second);
   const RollingMobilisation m = rolling_mobilisation(list, 5e-5, 1e-3, 4);
-  EXPECT_EQ(m.contacts, 4u);
+  EXPECT_EQ(m.contacts, 5u);
   EXPECT_EQ(m.at_limit, 1u);
-  EXPECT_DOUBLE_EQ(m.at_limit_share, 0.25);
-  EXPECT_NEAR(m.mean, (0.0 + 0.25 + 0.5 + 1.0) / 4.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.at_limit_share, 0.2);
+  EXPECT_NEAR(m.mean, (0.0 + 0.25 + 0.5 + 1.0 + 0.5) / 5.0, 1e-12);
   ASSERT_EQ(m.bins.size(), 5u);  // [0, .25) [.25, .5) [.5, .75) [.75, 1) [1, inf)
-  const std::vector<std::size_t> counts{1, 1, 1, 0, 1};
+  const std::vector<std::size_t> counts{1, 1, 2, 0, 1};
   for (std::size_t k = 0; k < counts.size(); ++k) EXPECT_EQ(m.bins[k].count, counts[k]) << "bin " << k;
   EXPECT_THROW(rolling_mobilisation(list, 5e-5, 1.0), std::invalid_argument);
   EXPECT_THROW(rolling_mobilisation(list, 0.0), std::invalid_argument);

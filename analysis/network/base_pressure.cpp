@@ -23,6 +23,12 @@ std::pair<double, double> mean_and_error(const std::vector<double>& values) {
 
 }  // namespace
 
+std::pair<double, double> peak_and_ratio(const std::vector<PressureBin>& profile) {
+  double peak = 0.0;
+  for (const PressureBin& bin : profile) peak = std::max(peak, bin.pressure);
+  return {peak, peak > 0.0 && !profile.empty() ? profile.front().pressure / peak : 0.0};
+}
+
 BasePressure base_pressure(const Frame& frame, const PlateGeometry& plate, const BasePressureOptions& o) {
   if (!(o.bin_width > 0.0)) throw std::invalid_argument("base pressure: the bin width must be positive");
   if (!(o.density > 0.0)) throw std::invalid_argument("base pressure: the density must be positive");
@@ -69,9 +75,8 @@ BasePressure base_pressure(const Frame& frame, const PlateGeometry& plate, const
                          std::clamp(o.centre_x + bin.from, plate.x_min, plate.x_max);
     const double area = (left + right) * depth;
     bin.pressure = area > 0.0 ? bin.force / area : 0.0;
-    out.peak_pressure = std::max(out.peak_pressure, bin.pressure);
   }
-  out.centre_to_peak_ratio = out.peak_pressure > 0.0 && !out.profile.empty() ? out.profile[0].pressure / out.peak_pressure : 0.0;
+  std::tie(out.peak_pressure, out.centre_to_peak_ratio) = peak_and_ratio(out.profile);
   return out;
 }
 
@@ -79,9 +84,13 @@ PooledBasePressure pool_base_pressure(const std::vector<BasePressure>& frames) {
   PooledBasePressure pooled;
   pooled.frames = frames.size();
   if (frames.empty()) return pooled;
-  const std::size_t bins = frames.front().profile.size();
+  const std::vector<PressureBin>& first = frames.front().profile;
   for (const BasePressure& f : frames) {
-    if (f.profile.size() != bins) throw std::invalid_argument("base pressure: the frames' plates differ (their bins do not match)");
+    bool same = f.profile.size() == first.size();
+    for (std::size_t b = 0; same && b < first.size(); ++b) {
+      same = f.profile[b].from == first[b].from && f.profile[b].to == first[b].to;
+    }
+    if (!same) throw std::invalid_argument("base pressure: the frames' bins differ (another plate, centre or bin width)");
   }
   auto over_frames = [&](auto value) {
     std::vector<double> v;
@@ -91,18 +100,36 @@ PooledBasePressure pool_base_pressure(const std::vector<BasePressure>& frames) {
   std::tie(pooled.mean.heap_weight, pooled.heap_weight_error) = over_frames([](const BasePressure& f) { return f.heap_weight; });
   std::tie(pooled.mean.plate_normal_force, pooled.plate_normal_force_error) =
       over_frames([](const BasePressure& f) { return f.plate_normal_force; });
-  std::tie(pooled.mean.centre_to_peak_ratio, pooled.centre_to_peak_ratio_error) =
-      over_frames([](const BasePressure& f) { return f.centre_to_peak_ratio; });
   pooled.mean.plate_contacts = std::size_t(std::lround(over_frames([](const BasePressure& f) { return double(f.plate_contacts); }).first));
-  pooled.mean.peak_pressure = over_frames([](const BasePressure& f) { return f.peak_pressure; }).first;
-  pooled.mean.profile = frames.front().profile;
-  for (std::size_t b = 0; b < bins; ++b) {
+  pooled.mean.profile = first;
+  for (std::size_t b = 0; b < first.size(); ++b) {
     PressureBin& bin = pooled.mean.profile[b];
     bin.force = over_frames([&](const BasePressure& f) { return f.profile[b].force; }).first;
     double error = 0.0;
     std::tie(bin.pressure, error) = over_frames([&](const BasePressure& f) { return f.profile[b].pressure; });
     bin.contacts = std::size_t(std::lround(over_frames([&](const BasePressure& f) { return double(f.profile[b].contacts); }).first));
     pooled.pressure_error.push_back(error);
+  }
+  // The peak and the ratio of the mean profile: each frame's own peak is the largest of many noisy
+  // bins, and the mean of such ratios stays biased low however many seeds are pooled. The ratio's
+  // error: a jackknife over the frames (the profile pooled without each one in turn).
+  std::tie(pooled.mean.peak_pressure, pooled.mean.centre_to_peak_ratio) = peak_and_ratio(pooled.mean.profile);
+  const std::size_t n = frames.size();
+  if (n > 1) {
+    std::vector<double> ratios;
+    for (std::size_t left_out = 0; left_out < n; ++left_out) {
+      std::vector<PressureBin> rest = first;
+      for (std::size_t b = 0; b < rest.size(); ++b) {
+        double sum = 0.0;
+        for (std::size_t k = 0; k < n; ++k) sum += k == left_out ? 0.0 : frames[k].profile[b].pressure;
+        rest[b].pressure = sum / double(n - 1);
+      }
+      ratios.push_back(peak_and_ratio(rest).second);
+    }
+    double mean = 0.0, squares = 0.0;
+    for (double r : ratios) mean += r / double(n);
+    for (double r : ratios) squares += (r - mean) * (r - mean);
+    pooled.centre_to_peak_ratio_error = std::sqrt(double(n - 1) / double(n) * squares);
   }
   return pooled;
 }

@@ -4,6 +4,7 @@
 // pressure to the peak, the "pressure dip" of sandpiles (Vanel et al. 1999; Zhou et al. 1999 on
 // rolling friction). Pooled over several frames (seeds) with standard errors. docs/NETWORK.md.
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "analysis/frame.hpp"
@@ -40,8 +41,14 @@ struct BasePressure {
 // not positive, or a plate without depth.
 BasePressure base_pressure(const Frame& frame, const PlateGeometry& plate, const BasePressureOptions& options);
 
+// The largest bin's pressure of a profile, and the first bin's over it (0 without pressure).
+std::pair<double, double> peak_and_ratio(const std::vector<PressureBin>& profile);
+
 // Several frames (seeds) of the same heap: each bin's mean and the standard error of the mean
-// (sample standard deviation over sqrt(n)), the ratio's likewise; errors are 0 for one frame.
+// (sample standard deviation over sqrt(n)); the peak and the centre-to-peak ratio of that mean
+// profile (a frame's own peak is the largest of many noisy bins: the mean of the frames' ratios
+// would stay biased low), the ratio's error a jackknife over the frames; errors are 0 for one frame.
+// Throws std::invalid_argument when the frames' bins differ.
 struct PooledBasePressure {
   std::size_t frames = 0;
   BasePressure mean;

@@ -121,6 +121,7 @@ ContactList build_contact_list(const Frame& frame, const NetworkRegion& region) 
     p.normal_force = c.normal_force;
     p.tangential_force = c.tangential_force;
     p.rolling_torque = c.rolling_torque_a;
+    p.rolling_torque_j = c.rolling_torque_b;
     list.pairs.push_back(p);
   }
   return list;

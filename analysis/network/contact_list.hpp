@@ -22,7 +22,8 @@ struct PairContact {
   // From i's centre to the contact point, (R_i - delta/2) n with delta = R_i + R_j - |branch|,
   // so i's part plus j's part is the branch.
   Vec3 branch_i = Vec3::Zero();
-  Vec3 rolling_torque = Vec3::Zero();  // on i (N m); zero where the input gives none
+  Vec3 rolling_torque = Vec3::Zero();    // on i (N m); zero where the input gives none
+  Vec3 rolling_torque_j = Vec3::Zero();  // on j: the constant-torque model opposes each sphere's own spin
   Vec3 normal() const { return branch.normalized(); }  // from i towards j
   // The force i exerts on j: positive along the normal for a repulsive contact.
   Vec3 force_on_j() const { return -(normal_force + tangential_force); }

@@ -20,7 +20,9 @@ RollingMobilisation rolling_mobilisation(const ContactList& list, double rolling
   for (const PairContact& p : list.pairs) {
     const double bound = rolling_friction * p.normal_force.norm();
     if (!(bound > 0.0)) continue;
-    const double m = p.rolling_torque.norm() / bound;
+    // The larger of the two spheres' torques: the constant torque is at its bound on a sphere
+    // that turns, whichever of the two it is (an EPSD spring's are equal and opposite).
+    const double m = std::max(p.rolling_torque.norm(), p.rolling_torque_j.norm()) / bound;
     ++out.contacts;
     sum += m;
     if (m >= 1.0 - tolerance) ++out.at_limit;

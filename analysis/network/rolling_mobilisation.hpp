@@ -1,6 +1,8 @@
 #pragma once
 // How close each pair contact's rolling resistance is to its bound: m_r = |M| / (mu_r |F_n|), with
-// M the rolling torque on the first sphere and mu_r the particle-particle rolling friction length.
+// |M| the larger of the rolling torques on its two spheres and mu_r the particle-particle rolling
+// friction length. |F_n| includes damping where the law bounds by the elastic part: in a moving
+// contact m_r can pass 1 (at rest the two agree).
 // The paper's constant-torque model is at its bound (m_r = 1) whenever the sphere turns and 0 when
 // it does not; an elastic-plastic spring-dashpot (EPSD) model takes any value up to 1. Only inputs
 // that store the rolling torque (run.h5) can give it: the command leaves it out for dumps.

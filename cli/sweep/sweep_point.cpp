@@ -48,8 +48,10 @@ json analyse(const Scene& scene, const std::filesystem::path& run_file) {
   }
   if (!verdict.formed) j["angle_problem"] = "no heap: " + verdict.reason;
   else if (!m.result.problem.empty()) j["angle_problem"] = m.result.problem;
-  j["left"] = side_json(m.result.left);
-  j["right"] = side_json(m.result.right);
+  // A run without a heap has no side angles either (the table's angle columns stay empty).
+  const json no_side = {{"ok", false}, {"problem", "no heap"}};
+  j["left"] = verdict.formed ? side_json(m.result.left) : no_side;
+  j["right"] = verdict.formed ? side_json(m.result.right) : no_side;
   j["sensitivity_range_degrees"] = m.sensitivity_range_degrees;
   j["sensitivity_range_left_degrees"] = m.sensitivity_range_left;
   j["sensitivity_range_right_degrees"] = m.sensitivity_range_right;
@@ -57,7 +59,7 @@ json analyse(const Scene& scene, const std::filesystem::path& run_file) {
   json methods = json::object();
   for (AngleMethod a : all_angle_methods()) {
     const MeasuredAngle c = measure_with_sensitivity(profile, a, d);
-    methods[method_name(a)] = {{"angle_degrees", c.result.ok ? json(c.result.angle_degrees) : json()},
+    methods[method_name(a)] = {{"angle_degrees", c.result.ok && verdict.formed ? json(c.result.angle_degrees) : json()},
                                {"sensitivity_range_degrees", c.sensitivity_range_degrees}};
   }
   j["methods"] = methods;
