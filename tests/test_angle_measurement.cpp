@@ -505,3 +505,27 @@ TEST(FixedWindow, KeepsThePointsOnItsBounds) {
   EXPECT_DOUBLE_EQ(fit.from, side[2].distance_from_edge);
   EXPECT_DOUBLE_EQ(fit.to, side[6].distance_from_edge);
 }
+
+// The verdict's edges: exactly 2 d high is a heap's height; no spheres, and a tall heap whose
+// fit failed, are no heap with their own reasons.
+TEST(HeapVerdict, ItsEdgesAndItsOtherReasons) {
+  SurfaceProfile p;
+  p.heap_particles = 300;
+  p.heap_height = 2.0 * kD;
+  AngleResult rising;
+  rising.ok = true;
+  rising.angle_degrees = 25.0;
+  rising.angle_error_degrees = 1.0;
+  EXPECT_TRUE(heap_verdict(p, rising, kD).formed);
+  SurfaceProfile none = p;
+  none.heap_particles = 0;
+  const HeapVerdict empty = heap_verdict(none, rising, kD);
+  EXPECT_FALSE(empty.formed);
+  EXPECT_EQ(empty.reason, "no spheres on the plate");
+  AngleResult failed;
+  failed.problem = "only 2 profile points in the window (3 needed)";
+  p.heap_height = 6.0 * kD;
+  const HeapVerdict unfitted = heap_verdict(p, failed, kD);
+  EXPECT_FALSE(unfitted.formed);
+  EXPECT_NE(unfitted.reason.find("no slope could be fitted: only 2 profile points"), std::string::npos) << unfitted.reason;
+}

@@ -168,3 +168,14 @@ TEST(RollingMobilisation, TorqueOverItsBoundBinnedAndAtTheLimit) {
   EXPECT_THROW(rolling_mobilisation(list, 5e-5, 1.0), std::invalid_argument);
   EXPECT_THROW(rolling_mobilisation(list, 0.0), std::invalid_argument);
 }
+
+// At the limit within the tolerance: m_r = 0.9995 counts as rolling with 1e-3, not with 1e-4.
+TEST(RollingMobilisation, TheToleranceDecidesWhatIsAtTheLimit) {
+  ContactList list;
+  PairContact p;
+  p.normal_force = Vec3(0.0, 0.0, -1.0);
+  p.rolling_torque = Vec3(0.9995 * 5e-5, 0.0, 0.0);
+  list.pairs.push_back(p);
+  EXPECT_EQ(rolling_mobilisation(list, 5e-5, 1e-3).at_limit, 1u);
+  EXPECT_EQ(rolling_mobilisation(list, 5e-5, 1e-4).at_limit, 0u);
+}
