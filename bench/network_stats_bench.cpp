@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
 
   const Frame frame = fcc_frame(particles, 0.01, seed);
   std::cout << "particles " << frame.size() << ", contacts " << frame.contacts.size() << "\n";
-  ContactList list;
+  NetworkContactList list;
   ForceRatios normal;
   ForceDistribution pdf;
   double checksum = 0.0;  // keeps every result alive, and says the same run was timed

@@ -80,7 +80,7 @@ std::optional<double> sliding_friction_of(const FrameSource& source, const Netwo
 // Two contacts within their friction cones can hold a sphere; without friction, normal forces
 // need d + 1 = 4 (docs/NETWORK.md). The contacts are frictional when mu_s > 0 is known, or, with
 // no mu_s, when some pair carries a tangential force.
-int default_rattler_rule(const ContactList& list, const std::optional<double>& mu) {
+int default_rattler_rule(const NetworkContactList& list, const std::optional<double>& mu) {
   bool frictional = mu && *mu > 0.0;
   if (!mu) {
     for (const PairContact& c : list.pairs) frictional = frictional || c.tangential_force.squaredNorm() > 0.0;
@@ -129,7 +129,7 @@ std::string pdf_csv(const ForceDistribution& normal, const ForceDistribution& ta
   return csv.str();
 }
 
-std::string particle_stress_csv(const ContactList& list, const std::vector<Mat3>& stress,
+std::string particle_stress_csv(const NetworkContactList& list, const std::vector<Mat3>& stress,
                                 const MechanicalCoordination& m) {
   std::ostringstream csv;
   csv.precision(10);
@@ -166,7 +166,7 @@ NetworkReport network_report(const FrameSource& source, const Frame& frame, cons
                              " has no contacts; network-stats needs contact forces (for dumps, give --contacts "
                              "FILE with --contact-columns or --liggghts-contacts)");
   }
-  const ContactList list = build_contact_list(frame, region);
+  const NetworkContactList list = build_contact_list(frame, region);
   if (list.region_particles == 0) {
     throw std::runtime_error("--region: no particle centre lies in " + region.describe() + " (" + where +
                              ", step " + std::to_string(frame.step) + ", " + std::to_string(frame.size()) +

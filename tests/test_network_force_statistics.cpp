@@ -51,7 +51,7 @@ TEST(NetworkForceStatistics, NormalForceRatiosAreOverTheirMean) {
   Frame f = simple_cubic_block(3, 1, 1, 0.01);
   f.contacts.push_back(pair_contact(f, 0, 1, 1.0, Vec3(0, 0.3, 0)));
   f.contacts.push_back(pair_contact(f, 1, 2, 3.0, Vec3(0, 0, 0.1)));
-  const ContactList list = build_contact_list(f, NetworkRegion::all());
+  const NetworkContactList list = build_contact_list(f, NetworkRegion::all());
   const ForceRatios normal = normal_force_ratios(list);
   EXPECT_DOUBLE_EQ(normal.mean, 2.0);
   ASSERT_EQ(normal.ratios.size(), 2u);
@@ -142,7 +142,7 @@ TEST(NetworkForceStatistics, FrictionMobilisationOfHandBuiltContacts) {
 // torque at 2e-5 N m, so torques 0, 5e-6, 1e-5 and 2e-5 N m give 0, 0.25, 0.5 and 1 (at the
 // limit); a contact without normal force is left out; the larger of the two spheres' torques counts.
 TEST(RollingMobilisation, TorqueOverItsBoundBinnedAndAtTheLimit) {
-  ContactList list;
+  NetworkContactList list;
   for (const double torque : {0.0, 5e-6, 1e-5, 2e-5}) {
     PairContact p;
     p.normal_force = Vec3(0.0, 0.0, -0.4);
@@ -171,7 +171,7 @@ TEST(RollingMobilisation, TorqueOverItsBoundBinnedAndAtTheLimit) {
 
 // At the limit within the tolerance: m_r = 0.9995 counts as rolling with 1e-3, not with 1e-4.
 TEST(RollingMobilisation, TheToleranceDecidesWhatIsAtTheLimit) {
-  ContactList list;
+  NetworkContactList list;
   PairContact p;
   p.normal_force = Vec3(0.0, 0.0, -1.0);
   p.rolling_torque = Vec3(0.9995 * 5e-5, 0.0, 0.0);

@@ -37,7 +37,7 @@ TEST(NetworkStress, TwoSpheresGiveTheExactLoveStress) {
 
   // A box around both: sigma = (1/V) f (x) l, f the force on b, l = x_b - x_a.
   const double lo = -0.02, hi = 0.06, volume = std::pow(hi - lo, 3);
-  const ContactList list = build_contact_list(f, NetworkRegion::box({lo, hi, lo, hi, lo, hi}));
+  const NetworkContactList list = build_contact_list(f, NetworkRegion::box({lo, hi, lo, hi, lo, hi}));
   const RegionStress s = region_stress(list, NetworkRegion::box({lo, hi, lo, hi, lo, hi}).volume());
   ASSERT_TRUE(s.stress);
   const Vec3 on_b = fn * n - ft, branch = x_b - x_a;
@@ -65,7 +65,7 @@ TEST(NetworkStress, TwoSpheresGiveTheExactLoveStress) {
   EXPECT_LT((sum - s.moment()).norm(), 1e-14);
 
   // A box around a alone: only a's part of the branch, up to the contact point.
-  const ContactList only_a = build_contact_list(f, NetworkRegion::box({0.008, 0.012, 0.018, 0.022, 0.028, 0.032}));
+  const NetworkContactList only_a = build_contact_list(f, NetworkRegion::box({0.008, 0.012, 0.018, 0.022, 0.028, 0.032}));
   ASSERT_EQ(only_a.region_particles, 1u);
   const Mat3 part = region_stress(only_a, std::nullopt).moment();
   EXPECT_LT((part - on_b * (contact_point - x_a).transpose()).norm(), 1e-14);
@@ -96,7 +96,7 @@ TEST(NetworkStress, CubicStackOnAPlateCarriesTheWeightAboveEachLayer) {
     // A slab holding layer k: sigma_zz = the weight above its mid-plane over the footprint.
     const NetworkRegion slab = NetworkRegion::box({-0.5 * d, (nx - 0.5) * d, -0.5 * d, (ny - 0.5) * d, (k - 0.5) * d,
                                                    (k + 0.49) * d});
-    const ContactList list = build_contact_list(f, slab);
+    const NetworkContactList list = build_contact_list(f, slab);
     ASSERT_EQ(list.region_particles, std::size_t(nx * ny));
     const RegionStress s = region_stress(list, area * d);
     const double above = nx * ny * (nz - k - 0.5) * weight;
@@ -108,7 +108,7 @@ TEST(NetworkStress, CubicStackOnAPlateCarriesTheWeightAboveEachLayer) {
     else EXPECT_EQ(s.wall_moment, Mat3::Zero());
   }
   // Per sphere: sigma_zz V_i = (force above + force below) d/2 = the weight above its centre times d.
-  const ContactList all = build_contact_list(f, NetworkRegion::all());
+  const NetworkContactList all = build_contact_list(f, NetworkRegion::all());
   const std::vector<Mat3> per = particle_stresses(all);
   for (std::size_t i = 0; i < all.region_particles; ++i) {
     const int k = int(std::lround(all.particles[i].position.z() / d));

@@ -30,7 +30,7 @@ TEST(NetworkStructure, SimpleCubicBlockCountedByHand) {
   const int nx = 4, ny = 5, nz = 6;
   Frame f = simple_cubic_block(nx, ny, nz, kD);
   touching_contacts(f, unit_force);
-  const ContactList list = build_contact_list(f, NetworkRegion::all());
+  const NetworkContactList list = build_contact_list(f, NetworkRegion::all());
 
   // Neighbours along x: (nx - 1) per row of nx, ny nz rows; likewise along y and z.
   const double along_x = (nx - 1) * ny * nz, along_y = nx * (ny - 1) * nz, along_z = nx * ny * (nz - 1);
@@ -59,7 +59,7 @@ TEST(NetworkStructure, CubeOfEqualSidesHasIsotropicFabricAndZOfSixTimesNMinusOne
   const int n = 4;
   Frame f = simple_cubic_block(n, n, n, kD);
   touching_contacts(f, unit_force);
-  const ContactList list = build_contact_list(f, NetworkRegion::all());
+  const NetworkContactList list = build_contact_list(f, NetworkRegion::all());
   // 3 n^2 (n - 1) contacts among n^3 spheres.
   EXPECT_DOUBLE_EQ(coordination(list).coordination_number, 6.0 * (n - 1) / n);
   const Fabric phi = fabric(list);
@@ -72,7 +72,7 @@ TEST(NetworkStructure, CubeOfEqualSidesHasIsotropicFabricAndZOfSixTimesNMinusOne
 TEST(NetworkStructure, InteriorSphereOfCubicBlockHasSixContactsAllCrossingItsBox) {
   Frame f = simple_cubic_block(5, 5, 5, kD);
   touching_contacts(f, unit_force);
-  const ContactList list = build_contact_list(f, box_around(2.0 * kD * Vec3(1, 1, 1), 0.1 * kD));
+  const NetworkContactList list = build_contact_list(f, box_around(2.0 * kD * Vec3(1, 1, 1), 0.1 * kD));
   const Coordination z = coordination(list);
   EXPECT_EQ(z.particles, 1u);
   EXPECT_EQ(z.pair_contacts, 6u);
@@ -95,7 +95,7 @@ TEST(NetworkStructure, VerticalChainIsFullyAnisotropic) {
   floor.normal_force = Vec3(0, 0, n);
   floor.point = f.position[0] - Vec3(0, 0, 0.5 * kD);
   f.contacts.push_back(floor);
-  const ContactList list = build_contact_list(f, NetworkRegion::all());
+  const NetworkContactList list = build_contact_list(f, NetworkRegion::all());
   const Coordination z = coordination(list);
   EXPECT_EQ(z.pair_contacts, std::size_t(n - 1));
   EXPECT_DOUBLE_EQ(z.coordination_number, 2.0 * (n - 1) / n);
@@ -113,7 +113,7 @@ TEST(NetworkStructure, FccInteriorHasTwelveContactsAndIsotropicFabric) {
   Frame f = fcc_block(4, a);
   touching_contacts(f, unit_force);
   // One interior site: its 12 neighbours along <110>; 12 (1/2) in each diagonal entry over 12.
-  const ContactList one = build_contact_list(f, box_around(a * Vec3(1.5, 1.5, 2.0), 0.05 * a));
+  const NetworkContactList one = build_contact_list(f, box_around(a * Vec3(1.5, 1.5, 2.0), 0.05 * a));
   ASSERT_EQ(coordination(one).particles, 1u);
   EXPECT_DOUBLE_EQ(coordination(one).coordination_number, 12.0);
   const Fabric phi = fabric(one);
@@ -158,7 +158,7 @@ TEST(NetworkStructure, RattlersAreRemovedUntilNoneIsLeft) {
   wall.point = f.position[8] - Vec3(0, 0, 0.004);
   f.contacts.push_back(wall);
 
-  const ContactList list = build_contact_list(f, NetworkRegion::all());
+  const NetworkContactList list = build_contact_list(f, NetworkRegion::all());
   // Pair contacts: 10 in the core, 2 each from 5 and 6 to it, 5-6, 6-7, 3 each from 7 and 8, 4 from 9.
   EXPECT_DOUBLE_EQ(coordination(list).coordination_number, 2.0 * (10 + 2 + 2 + 1 + 1 + 3 + 3 + 4) / 10.0);
   const MechanicalCoordination m = mechanical_coordination(list);
@@ -176,7 +176,7 @@ TEST(NetworkStructure, ContactListKeepsTheRegionAndItsCrossingPartners) {
   Frame f = simple_cubic_block(3, 1, 1, kD);
   touching_contacts(f, unit_force);
   // The first two spheres only: the contact 0-1 inside, 1-2 crossing, sphere 2 an outside partner.
-  const ContactList list = build_contact_list(f, NetworkRegion::box({-0.5 * kD, 1.2 * kD, -kD, kD, -kD, kD}));
+  const NetworkContactList list = build_contact_list(f, NetworkRegion::box({-0.5 * kD, 1.2 * kD, -kD, kD, -kD, kD}));
   EXPECT_EQ(list.region_particles, 2u);
   EXPECT_EQ(list.particles.size(), 3u);
   EXPECT_FALSE(list.particles[2].in_region);
@@ -213,7 +213,7 @@ TEST(NetworkStructure, SparseNegativeAndUnknownIdsGiveTheSameList) {
   Frame dense = simple_cubic_block(4, 3, 2, kD);
   touching_contacts(dense, unit_force);
   const NetworkRegion region = NetworkRegion::box({-0.5 * kD, 2.2 * kD, -kD, 3 * kD, -kD, 2 * kD});
-  const ContactList reference = build_contact_list(dense, region);
+  const NetworkContactList reference = build_contact_list(dense, region);
   ASSERT_GT(reference.pairs.size(), 10u);
   ASSERT_LT(reference.region_particles, dense.size());  // some partners lie outside
   for (const auto& relabel : {std::function<std::int64_t(std::int64_t)>([](std::int64_t id) { return id * 1000000000007LL; }),
@@ -224,7 +224,7 @@ TEST(NetworkStructure, SparseNegativeAndUnknownIdsGiveTheSameList) {
     FrameContact stray = f.contacts.front();
     stray.b = relabel(999);  // no such sphere
     f.contacts.push_back(stray);
-    const ContactList list = build_contact_list(f, region);
+    const NetworkContactList list = build_contact_list(f, region);
     ASSERT_EQ(list.particles.size(), reference.particles.size());
     EXPECT_EQ(list.region_particles, reference.region_particles);
     ASSERT_EQ(list.pairs.size(), reference.pairs.size());

@@ -53,8 +53,8 @@ class RowOfId {
 
 }  // namespace
 
-ContactList build_contact_list(const Frame& frame, const NetworkRegion& region) {
-  ContactList list;
+NetworkContactList build_contact_list(const Frame& frame, const NetworkRegion& region) {
+  NetworkContactList list;
   list.source = frame.source;
   list.step = frame.step;
   list.time = frame.time;
@@ -127,7 +127,7 @@ ContactList build_contact_list(const Frame& frame, const NetworkRegion& region) 
   return list;
 }
 
-std::size_t crossing_pairs(const ContactList& list) {
+std::size_t crossing_pairs(const NetworkContactList& list) {
   std::size_t n = 0;
   for (const PairContact& p : list.pairs) {
     n += (p.i < list.region_particles) != (p.j < list.region_particles);

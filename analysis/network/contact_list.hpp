@@ -12,7 +12,7 @@
 
 namespace sandpile {
 
-// A contact between two particles. i and j index ContactList::particles. Forces are those on i
+// A contact between two particles. i and j index NetworkContactList::particles. Forces are those on i
 // (j feels the opposite), as in FrameContact.
 struct PairContact {
   std::size_t i = 0, j = 0;
@@ -45,7 +45,7 @@ struct NetworkParticle {
   bool in_region = false;  // else a partner outside the region of a contact that crosses its boundary
 };
 
-struct ContactList {
+struct NetworkContactList {
   std::vector<NetworkParticle> particles;  // the region's particles first, then outside partners
   std::size_t region_particles = 0;        // particles[0 .. region_particles) are in the region
   std::vector<PairContact> pairs;  // every pair contact with at least one particle in the region
@@ -58,9 +58,9 @@ struct ContactList {
 // Contacts naming a particle that is not in the frame are skipped (the readers refuse them).
 // Throws std::invalid_argument for a pair whose two centres coincide (it has no normal) and for
 // a wall contact whose point is not within a diameter of the particle's centre.
-ContactList build_contact_list(const Frame& frame, const NetworkRegion& region);
+NetworkContactList build_contact_list(const Frame& frame, const NetworkRegion& region);
 
 // How many of the list's pair contacts cross the region's boundary (one particle outside).
-std::size_t crossing_pairs(const ContactList& list);
+std::size_t crossing_pairs(const NetworkContactList& list);
 
 }  // namespace sandpile

@@ -4,7 +4,7 @@
 
 namespace sandpile {
 
-Coordination coordination(const ContactList& list) {
+Coordination coordination(const NetworkContactList& list) {
   Coordination out;
   out.particles = list.region_particles;
   out.pair_contacts = list.pairs.size();
@@ -18,7 +18,7 @@ Coordination coordination(const ContactList& list) {
   return out;
 }
 
-MechanicalCoordination mechanical_coordination(const ContactList& list, double force_threshold, int min_contacts) {
+MechanicalCoordination mechanical_coordination(const NetworkContactList& list, double force_threshold, int min_contacts) {
   MechanicalCoordination out;
   out.min_contacts = min_contacts;
   out.force_threshold = force_threshold;

@@ -18,7 +18,7 @@ struct Coordination {
   double wall_contacts_per_particle = 0.0;
 };
 
-Coordination coordination(const ContactList& list);
+Coordination coordination(const NetworkContactList& list);
 
 // Rattlers: region particles with fewer than `min_contacts` force-bearing contacts (normal force
 // above force_threshold; wall contacts count, being fixed supports), removed one after another
@@ -31,10 +31,10 @@ struct MechanicalCoordination {
   std::size_t rattlers = 0;
   double rattler_fraction = 0.0;  // rattlers / N
   double mechanical_coordination_number = 0.0;  // Z_m; 0 when every particle is a rattler
-  std::vector<bool> rattler;  // per ContactList particle (false for outside partners)
+  std::vector<bool> rattler;  // per NetworkContactList particle (false for outside partners)
 };
 
-MechanicalCoordination mechanical_coordination(const ContactList& list, double force_threshold = 0.0,
+MechanicalCoordination mechanical_coordination(const NetworkContactList& list, double force_threshold = 0.0,
                                                int min_contacts = 4);
 
 }  // namespace sandpile

@@ -2,7 +2,7 @@
 
 namespace sandpile {
 
-Fabric fabric(const ContactList& list) {
+Fabric fabric(const NetworkContactList& list) {
   Fabric out;
   out.contacts = list.pairs.size();
   if (out.contacts == 0) return out;

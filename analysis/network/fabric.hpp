@@ -18,6 +18,6 @@ struct Fabric {
 
 // Pair contacts only (wall contacts are not part of the packing's fabric). An empty list gives
 // contacts = 0 and a zero tensor.
-Fabric fabric(const ContactList& list);
+Fabric fabric(const NetworkContactList& list);
 
 }  // namespace sandpile

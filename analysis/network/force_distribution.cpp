@@ -9,7 +9,7 @@ namespace sandpile {
 namespace {
 
 template <class Size>
-ForceRatios ratios_of(const ContactList& list, Size size) {
+ForceRatios ratios_of(const NetworkContactList& list, Size size) {
   ForceRatios out;
   out.ratios.reserve(list.pairs.size());
   for (const PairContact& p : list.pairs) out.ratios.push_back(size(p));
@@ -23,11 +23,11 @@ ForceRatios ratios_of(const ContactList& list, Size size) {
 
 }  // namespace
 
-ForceRatios normal_force_ratios(const ContactList& list) {
+ForceRatios normal_force_ratios(const NetworkContactList& list) {
   return ratios_of(list, [](const PairContact& p) { return p.normal_force.norm(); });
 }
 
-ForceRatios tangential_force_ratios(const ContactList& list) {
+ForceRatios tangential_force_ratios(const NetworkContactList& list) {
   return ratios_of(list, [](const PairContact& p) { return p.tangential_force.norm(); });
 }
 

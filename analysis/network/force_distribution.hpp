@@ -12,8 +12,8 @@ struct ForceRatios {
   double mean = 0.0;
   std::vector<double> ratios;
 };
-ForceRatios normal_force_ratios(const ContactList& list);
-ForceRatios tangential_force_ratios(const ContactList& list);
+ForceRatios normal_force_ratios(const NetworkContactList& list);
+ForceRatios tangential_force_ratios(const NetworkContactList& list);
 
 struct LogBin {
   double lower = 0.0, upper = 0.0;  // of f/<f>; upper / lower = 10^(1 / bins_per_decade)

@@ -6,7 +6,7 @@
 
 namespace sandpile {
 
-FrictionMobilisation friction_mobilisation(const ContactList& list, double sliding_friction, double tolerance,
+FrictionMobilisation friction_mobilisation(const NetworkContactList& list, double sliding_friction, double tolerance,
                                            int bins) {
   if (!(sliding_friction > 0.0)) throw std::invalid_argument("the sliding friction mu_s must be positive");
   if (!(tolerance >= 0.0 && tolerance < 1.0)) throw std::invalid_argument("the sliding tolerance must be in [0, 1)");

@@ -25,7 +25,7 @@ struct FrictionMobilisation {
 };
 
 // Throws std::invalid_argument unless sliding_friction > 0, tolerance in [0, 1) and bins > 0.
-FrictionMobilisation friction_mobilisation(const ContactList& list, double sliding_friction,
+FrictionMobilisation friction_mobilisation(const NetworkContactList& list, double sliding_friction,
                                            double tolerance = 1e-3, int bins = 20);
 
 }  // namespace sandpile

@@ -5,14 +5,14 @@
 
 namespace sandpile {
 
-Vec3 branch_inside(const ContactList& list, const PairContact& p) {
+Vec3 branch_inside(const NetworkContactList& list, const PairContact& p) {
   Vec3 inside = Vec3::Zero();
   if (p.i < list.region_particles) inside += p.branch_i;
   if (p.j < list.region_particles) inside += p.branch - p.branch_i;
   return inside;
 }
 
-Mat3 pair_stress_moment(const ContactList& list, const PairContact& p) {
+Mat3 pair_stress_moment(const NetworkContactList& list, const PairContact& p) {
   return p.force_on_j() * branch_inside(list, p).transpose();
 }
 
@@ -20,7 +20,7 @@ Mat3 wall_stress_moment(const WallContact& w) {
   return -(w.normal_force + w.tangential_force) * w.branch.transpose();
 }
 
-RegionStress region_stress(const ContactList& list, std::optional<double> volume) {
+RegionStress region_stress(const NetworkContactList& list, std::optional<double> volume) {
   RegionStress out;
   for (const PairContact& p : list.pairs) out.pair_moment += pair_stress_moment(list, p);
   for (const WallContact& w : list.walls) out.wall_moment += wall_stress_moment(w);
@@ -29,7 +29,7 @@ RegionStress region_stress(const ContactList& list, std::optional<double> volume
   return out;
 }
 
-std::vector<Mat3> particle_stresses(const ContactList& list) {
+std::vector<Mat3> particle_stresses(const NetworkContactList& list) {
   std::vector<Mat3> moment(list.region_particles, Mat3::Zero());
   for (const PairContact& p : list.pairs) {
     // i feels F, j feels -F; each takes its own part of the branch.

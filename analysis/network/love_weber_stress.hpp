@@ -13,9 +13,9 @@ namespace sandpile {
 
 // The part of a pair's branch that belongs to the region's particles: the whole branch when
 // both are inside, the inside particle's part (to the contact point) when the pair crosses.
-Vec3 branch_inside(const ContactList& list, const PairContact& p);
+Vec3 branch_inside(const NetworkContactList& list, const PairContact& p);
 // f_c (x) l_c with the inside branch (N m).
-Mat3 pair_stress_moment(const ContactList& list, const PairContact& p);
+Mat3 pair_stress_moment(const NetworkContactList& list, const PairContact& p);
 // -F (x) r, F the wall's force on the particle, r from its centre to the contact point (N m).
 Mat3 wall_stress_moment(const WallContact& w);
 
@@ -26,11 +26,11 @@ struct RegionStress {
   std::optional<double> volume;     // m^3, when the region has one
   std::optional<Mat3> stress;       // moment / volume (Pa)
 };
-RegionStress region_stress(const ContactList& list, std::optional<double> volume);
+RegionStress region_stress(const NetworkContactList& list, std::optional<double> volume);
 
 // sigma_i = (1/V_i) sum over i's contacts of -F_i (x) r_i, V_i = 4/3 pi R_i^3 (the sphere's own
 // volume, as Yade's bodyStressTensors), for each of the region's particles in list order.
-std::vector<Mat3> particle_stresses(const ContactList& list);
+std::vector<Mat3> particle_stresses(const NetworkContactList& list);
 
 // p = tr(sigma) / 3 and q = sqrt(3/2 s : s), s the deviator of sigma's symmetric part.
 double mean_stress(const Mat3& sigma);

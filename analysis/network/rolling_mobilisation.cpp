@@ -6,7 +6,7 @@
 
 namespace sandpile {
 
-RollingMobilisation rolling_mobilisation(const ContactList& list, double rolling_friction, double tolerance,
+RollingMobilisation rolling_mobilisation(const NetworkContactList& list, double rolling_friction, double tolerance,
                                          int bins) {
   if (!(rolling_friction > 0.0)) throw std::invalid_argument("the rolling friction mu_r must be positive");
   if (!(tolerance >= 0.0 && tolerance < 1.0)) throw std::invalid_argument("the rolling tolerance must be in [0, 1)");

@@ -21,7 +21,7 @@ struct RollingMobilisation {
 };
 
 // Throws std::invalid_argument unless rolling_friction > 0, tolerance in [0, 1) and bins > 0.
-RollingMobilisation rolling_mobilisation(const ContactList& list, double rolling_friction, double tolerance = 1e-3,
+RollingMobilisation rolling_mobilisation(const NetworkContactList& list, double rolling_friction, double tolerance = 1e-3,
                                          int bins = 20);
 
 }  // namespace sandpile

@@ -4,7 +4,7 @@
 
 namespace sandpile {
 
-StrongNetwork strong_network(const ContactList& list) {
+StrongNetwork strong_network(const NetworkContactList& list) {
   StrongNetwork out;
   out.contacts = list.pairs.size();
   if (out.contacts == 0) return out;

@@ -18,6 +18,6 @@ struct StrongNetwork {
 };
 
 // All shares are 0 without pair contacts or when no contact carries a force.
-StrongNetwork strong_network(const ContactList& list);
+StrongNetwork strong_network(const NetworkContactList& list);
 
 }  // namespace sandpile
