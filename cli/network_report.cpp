@@ -62,7 +62,8 @@ NetworkRegion region_of(const FrameSource& source, const NetworkOptions& options
 }
 
 // mu_s of particle-particle contacts: the option, else --scene, else the scene stored in run.h5.
-std::optional<double> sliding_friction_of(const FrameSource& source, const NetworkOptions& options) {
+std::optional<double> sliding_friction_of(const FrameSource& source, const NetworkOptions& options,
+                                          const std::optional<Scene>& stored) {
   if (options.sliding_friction) {
     if (!(std::isfinite(*options.sliding_friction) && *options.sliding_friction > 0.0)) {
       throw std::runtime_error("--sliding-friction: expected a positive mu_s, got " +
@@ -71,9 +72,7 @@ std::optional<double> sliding_friction_of(const FrameSource& source, const Netwo
     return options.sliding_friction;
   }
   if (!source.scene.empty()) return load_scene(source.scene).particle_particle.sliding_friction;
-  if (source.is_run_file()) {
-    if (const auto scene = read_run_scene(source.input())) return scene->particle_particle.sliding_friction;
-  }
+  if (stored) return stored->particle_particle.sliding_friction;
   return std::nullopt;
 }
 
@@ -86,6 +85,15 @@ int default_rattler_rule(const NetworkContactList& list, const std::optional<dou
     for (const PairContact& c : list.pairs) frictional = frictional || c.tangential_force.squaredNorm() > 0.0;
   }
   return frictional ? 2 : 4;
+}
+
+Json mobilisation_bins_json(const std::vector<MobilisationBin>& bins) {
+  Json out = Json::array();
+  for (const MobilisationBin& b : bins) {
+    out.push_back({{"lower", b.lower}, {"upper", std::isfinite(b.upper) ? Json(b.upper) : Json(nullptr)},
+                   {"count", b.count}});
+  }
+  return out;
 }
 
 Json matrix(const Mat3& m) {
@@ -157,7 +165,9 @@ NetworkReport network_report(const FrameSource& source, const Frame& frame, cons
   check_finite(options.force_threshold, "--force-threshold");
   check_finite(options.tail_bin_width, "--tail-bin-width");
   check_finite(options.power_law_from, "--power-law-from");
-  const std::optional<double> mu = sliding_friction_of(source, options);
+  // The scene a run file stores (read once): mu_s where no other is given, and mu_r.
+  const std::optional<Scene> stored = source.is_run_file() ? read_run_scene(source.input()) : std::nullopt;
+  const std::optional<double> mu = sliding_friction_of(source, options, stored);
   const std::string& input = source.input();
   const NetworkRegion region = region_of(source, options);
   const std::string where = frame.source.empty() ? input : frame.source;
@@ -225,34 +235,24 @@ NetworkReport network_report(const FrameSource& source, const Frame& frame, cons
 
   if (mu && *mu > 0.0) {
     const FrictionMobilisation fm = friction_mobilisation(list, *mu, options.sliding_tolerance);
-    Json bins = Json::array();
-    for (const MobilisationBin& b : fm.bins) {
-      bins.push_back({{"lower", b.lower}, {"upper", std::isfinite(b.upper) ? Json(b.upper) : Json(nullptr)},
-                      {"count", b.count}});
-    }
     j["friction_mobilisation"] = {{"sliding_friction", fm.sliding_friction}, {"tolerance", fm.tolerance},
                                   {"contacts", fm.contacts}, {"sliding_contacts", fm.sliding},
-                                  {"sliding_share", fm.sliding_share}, {"mean", fm.mean}, {"bins", bins}};
+                                  {"sliding_share", fm.sliding_share}, {"mean", fm.mean},
+                                  {"bins", mobilisation_bins_json(fm.bins)}};
   } else {
     j["friction_mobilisation"] = nullptr;
     report.without_sliding_friction = true;
   }
 
   // Only run.h5 stores rolling torques (a dump's would read as zero), and its scene gives mu_r.
-  const std::optional<Scene> stored = source.is_run_file() ? read_run_scene(source.input()) : std::nullopt;
   const double mu_r = stored ? stored->particle_particle.rolling_friction : 0.0;
   const RollingMobilisation rolling =
       mu_r > 0.0 ? rolling_mobilisation(list, mu_r, options.sliding_tolerance) : RollingMobilisation{};
   if (rolling.contacts > 0) {
-    Json bins = Json::array();
-    for (const MobilisationBin& b : rolling.bins) {
-      bins.push_back({{"lower", b.lower}, {"upper", std::isfinite(b.upper) ? Json(b.upper) : Json(nullptr)},
-                      {"count", b.count}});
-    }
     j["rolling_mobilisation"] = {{"rolling_friction_m", rolling.rolling_friction}, {"tolerance", rolling.tolerance},
                                  {"contacts", rolling.contacts},
                                  {"at_limit_contacts", rolling.at_limit}, {"at_limit_share", rolling.at_limit_share},
-                                 {"mean", rolling.mean}, {"bins", bins}};
+                                 {"mean", rolling.mean}, {"bins", mobilisation_bins_json(rolling.bins)}};
   } else {
     j["rolling_mobilisation"] = nullptr;  // a dump (no rolling torques), or no rolling friction
   }

@@ -24,6 +24,16 @@ struct FrictionMobilisation {
   std::vector<MobilisationBin> bins;
 };
 
+// A mobilisation's tally, shared by the sliding and the rolling one: `values` (each contact's m)
+// counted in the bins above, the count at the limit (m >= 1 - tolerance) and the mean.
+// Throws std::invalid_argument unless tolerance is in [0, 1) and bins > 0.
+struct MobilisationTally {
+  std::size_t contacts = 0, at_limit = 0;
+  double at_limit_share = 0.0, mean = 0.0;
+  std::vector<MobilisationBin> bins;
+};
+MobilisationTally tally_mobilisation(const std::vector<double>& values, double tolerance, int bins);
+
 // Throws std::invalid_argument unless sliding_friction > 0, tolerance in [0, 1) and bins > 0.
 FrictionMobilisation friction_mobilisation(const NetworkContactList& list, double sliding_friction,
                                            double tolerance = 1e-3, int bins = 20);
