@@ -204,17 +204,18 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
       const double elapsed = seconds_since(start);
       const Observables o = observe(sim);
       const double rate = double(s - session_first_step) / elapsed;
+      const double eta = double(last_step - s) / rate;
       std::ostringstream line;  // its own stream, so the log's number format is untouched
       line << std::fixed << std::setprecision(3) << "t = " << sim.time() << " s  steps/s = "
            << std::setprecision(0) << rate << "  particles = " << o.particle_count
            << "  above plate = " << o.particles_above_plate << std::scientific
            << std::setprecision(3) << "  KE = " << o.kinetic_energy() << " J" << std::fixed
-           << std::setprecision(0) << "  ETA <= " << double(last_step - s) / rate << " s\n";
+           << std::setprecision(0) << "  ETA <= " << eta << " s\n";
       log << line.str();
       log.flush();
       if (options.on_progress) {
         caller_stops = !options.on_progress({sim.time(), s, rate, o.particle_count, o.particles_above_plate,
-                                             o.kinetic_energy(), double(last_step - s) / rate});
+                                             o.kinetic_energy(), eta});
       }
     }
   }
