@@ -76,17 +76,6 @@ std::optional<double> sliding_friction_of(const FrameSource& source, const Netwo
   return std::nullopt;
 }
 
-// Two contacts within their friction cones can hold a sphere; without friction, normal forces
-// need d + 1 = 4 (docs/NETWORK.md). The contacts are frictional when mu_s > 0 is known, or, with
-// no mu_s, when some pair carries a tangential force.
-int default_rattler_rule(const NetworkContactList& list, const std::optional<double>& mu) {
-  bool frictional = mu && *mu > 0.0;
-  if (!mu) {
-    for (const PairContact& c : list.pairs) frictional = frictional || c.tangential_force.squaredNorm() > 0.0;
-  }
-  return frictional ? 2 : 4;
-}
-
 Json mobilisation_bins_json(const std::vector<MobilisationBin>& bins) {
   Json out = Json::array();
   for (const MobilisationBin& b : bins) {
@@ -189,7 +178,7 @@ NetworkReport network_report(const FrameSource& source, const Frame& frame, cons
 
   const Coordination z = coordination(list);
   const MechanicalCoordination zm =
-      mechanical_coordination(list, options.force_threshold, options.rattler_min_contacts.value_or(default_rattler_rule(list, mu)));
+      mechanical_coordination(list, options.force_threshold, options.rattler_min_contacts.value_or(default_rattler_min_contacts(list, mu)));
   const Fabric phi = fabric(list);
   const ForceRatios normal = normal_force_ratios(list), tangential = tangential_force_ratios(list);
   const ForceDistribution normal_pdf = log_binned_distribution(normal.ratios, options.bins_per_decade);

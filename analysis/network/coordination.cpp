@@ -66,4 +66,12 @@ MechanicalCoordination mechanical_coordination(const NetworkContactList& list, d
   return out;
 }
 
+int default_rattler_min_contacts(const NetworkContactList& list, const std::optional<double>& sliding_friction) {
+  if (sliding_friction) return *sliding_friction > 0.0 ? 2 : 4;
+  for (const PairContact& c : list.pairs) {
+    if (c.tangential_force.squaredNorm() > 0.0) return 2;
+  }
+  return 4;
+}
+
 }  // namespace sandpile

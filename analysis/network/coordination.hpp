@@ -1,6 +1,7 @@
 #pragma once
 // Coordination numbers of a region: Z over pair contacts, wall contacts counted apart, and the
 // mechanical coordination Z_m once rattlers are removed (docs/NETWORK.md gives the definitions).
+#include <optional>
 #include <vector>
 
 #include "analysis/network/contact_list.hpp"
@@ -33,6 +34,11 @@ struct MechanicalCoordination {
   double mechanical_coordination_number = 0.0;  // Z_m; 0 when every particle is a rattler
   std::vector<bool> rattler;  // per NetworkContactList particle (false for outside partners)
 };
+
+// The rattler rule's k where none is asked for: two contacts within their friction cones can hold
+// a sphere, while without friction normal forces need d + 1 = 4 (docs/NETWORK.md). The contacts are
+// frictional when mu_s > 0 is known, or, with no mu_s, when some pair carries a tangential force.
+int default_rattler_min_contacts(const NetworkContactList& list, const std::optional<double>& sliding_friction);
 
 MechanicalCoordination mechanical_coordination(const NetworkContactList& list, double force_threshold = 0.0,
                                                int min_contacts = 4);
