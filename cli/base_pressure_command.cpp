@@ -34,11 +34,7 @@ void add_base_pressure_command(CLI::App& app) {
       // Several run files are seeds of one heap, each read as its own source; dump files are one series.
       std::vector<FrameSource> sources;
       const auto& inputs = args->source.inputs;
-      const bool run_files = std::all_of(inputs.begin(), inputs.end(), [&](const std::string& path) {
-        FrameSource one = args->source;
-        one.inputs = {path};
-        return one.is_run_file();
-      });
+      const bool run_files = std::all_of(inputs.begin(), inputs.end(), is_run_file_name);
       if (run_files && inputs.size() > 1) {
         for (const std::string& path : inputs) {
           sources.push_back(args->source);

@@ -14,7 +14,6 @@
 namespace sandpile::cli {
 namespace {
 
-bool is_h5(const std::string& path) { return path.ends_with(".h5") || path.ends_with(".hdf5"); }
 
 long parse_index(const std::string& frame) {
   try {
@@ -56,7 +55,9 @@ void FrameSource::add_options(CLI::App& command) {
       ->delimiter(',');
 }
 
-bool FrameSource::is_run_file() const { return inputs.size() == 1 && is_h5(inputs.front()); }
+bool is_run_file_name(const std::string& path) { return path.ends_with(".h5") || path.ends_with(".hdf5"); }
+
+bool FrameSource::is_run_file() const { return inputs.size() == 1 && is_run_file_name(inputs.front()); }
 
 Frame FrameSource::load(bool with_contacts) const {
   // CLI11 reads "nan" and "inf" as doubles; the closest frame to NaN would silently be frame 0.
@@ -109,7 +110,7 @@ std::vector<Frame> FrameSource::load_series(bool with_contacts) const {
 std::vector<Frame> FrameSource::pooled_dump_frames() const {
   std::vector<Frame> frames;
   for (const std::string& file : inputs) {
-    if (is_h5(file)) throw std::runtime_error(file + ": give one run.h5, or dump files, not both");
+    if (is_run_file_name(file)) throw std::runtime_error(file + ": give one run.h5, or dump files, not both");
     for (Frame& f : read_dump_frames(file)) frames.push_back(std::move(f));
   }
   std::stable_sort(frames.begin(), frames.end(), [](const Frame& a, const Frame& b) { return a.step < b.step; });

@@ -41,6 +41,9 @@ struct FrameSource {
                               const std::vector<ContactFrame>& walls) const;
 };
 
+// Whether a path names a run file (our HDF5) rather than a dump: by its extension, .h5 or .hdf5.
+bool is_run_file_name(const std::string& path);
+
 // Twice the median radius of the spheres on the plate (all spheres if none are): the d that
 // bin widths and windows are given in.
 double typical_diameter(const Frame& frame, const PlateGeometry& plate);
