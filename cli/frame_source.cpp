@@ -1,5 +1,7 @@
 #include "cli/frame_source.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

@@ -1,14 +1,18 @@
 #pragma once
 // What the analysis subcommands share: which files and frame to read, where the plate is, and
 // for dumps the contact files and what their columns mean.
-#include <CLI/CLI.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/formats/contact_dump_reader.hpp"
 #include "analysis/frame.hpp"
+
+// Declared, not included: CLI11 is header-only and costs seconds of every file that includes it,
+// and the reports and the Python module read frames without parsing any option.
+namespace CLI {
+class App;
+}
 
 namespace sandpile::cli {
 
