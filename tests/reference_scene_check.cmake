@@ -40,7 +40,14 @@ execute_process(COMMAND ${SANDPILE} angle --method ${method} ${OUT}/run.h5
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "sandpile angle --method ${method} failed (${result}): ${errors}")
 endif()
-string(JSON angle GET "${angle_json}" result angle_degrees)
+# The band is over every seed's fitted angle, weak heaps included (its low end is below level):
+# where the heap verdict says "no heap" the result's angle is null and the fit is fitted_angle_degrees.
+string(JSON angle_kind TYPE "${angle_json}" result angle_degrees)
+if(angle_kind STREQUAL "NULL")
+  string(JSON angle ERROR_VARIABLE no_fit GET "${angle_json}" result fitted_angle_degrees)
+else()
+  string(JSON angle GET "${angle_json}" result angle_degrees)
+endif()
 if(NOT angle MATCHES "^[0-9.eE+-]+$")  # null when no slope could be fitted; LESS would be false
   message(FATAL_ERROR "no angle of repose (${method}): ${angle_json}")
 endif()
