@@ -163,6 +163,15 @@ add_test(NAME lammps_runs_exported_deck
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/lammps_deck -P ${CMAKE_CURRENT_SOURCE_DIR}/lammps_check.cmake)
 set_tests_properties(lammps_runs_exported_deck PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
                      SKIP_REGULAR_EXPRESSION "LAMMPS not installed")
+find_program(DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# The CI scene's deck on 2 ranks: balanced ranks, and a heap inside the band of sandpile's seeds,
+# printed beside sandpile's own run of the scene (tests/lammps_ci_scene_check.py). Skipped without LAMMPS.
+add_test(NAME lammps_deck_balances_and_heaps_as_sandpile
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lammps_ci_scene_check.py $<TARGET_FILE:sandpile>
+                 ${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml ${PROJECT_SOURCE_DIR}/data/reference_ci/band.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/reference_ci ${CMAKE_CURRENT_BINARY_DIR}/lammps_ci_deck)
+set_tests_properties(lammps_deck_balances_and_heaps_as_sandpile PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77 FIXTURES_REQUIRED reference_ci_run)
 add_test(NAME liggghts_runs_exported_deck
          COMMAND ${CMAKE_COMMAND} -DSANDPILE=$<TARGET_FILE:sandpile>
                  -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/lammps/tiny_discharge.toml
@@ -171,7 +180,6 @@ set_tests_properties(liggghts_runs_exported_deck PROPERTIES LABELS integration T
                      SKIP_REGULAR_EXPRESSION "LIGGGHTS not installed")
 
 # docs/PYTHON.md's h5py snippet, and MDAnalysis's H5MD reader, on the CI scene's run.h5.
-find_program(DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME python_snippet_of_docs
          COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON} -DDOC=${PROJECT_SOURCE_DIR}/docs/PYTHON.md
                  -DRUN=${CMAKE_CURRENT_BINARY_DIR}/reference_ci -DOUT=${CMAKE_CURRENT_BINARY_DIR}
@@ -196,6 +204,10 @@ set_tests_properties(mdanalysis_reads_run_file PROPERTIES LABELS integration FIX
 add_test(NAME performance_doc_is_generated_from_its_data
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/performance_doc_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(performance_doc_is_generated_from_its_data PROPERTIES LABELS unit)
+# docs/SCALING.md's tables against what scripts/make-scaling-doc makes of lammps_scaling.csv.
+add_test(NAME scaling_doc_is_generated_from_its_data
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scaling_doc_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(scaling_doc_is_generated_from_its_data PROPERTIES LABELS unit)
 
 # viz/paraview/load_run.py under pvpython (ParaView is not a dependency: skipped where absent).
 find_program(PVPYTHON pvpython)

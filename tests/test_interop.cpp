@@ -349,6 +349,11 @@ TEST(LammpsDeck, CiSceneBecomesADeckWithItsWallsGatesAndDumps) {
   EXPECT_NE(in.find("region plate_1_0 block -0.08 0.08 0 0.02 0.1199 0.12 side out"), std::string::npos) << in;
   EXPECT_NE(in.find("dump particles all custom"), std::string::npos);
   EXPECT_NE(in.find("fix sink all evaporate"), std::string::npos);
+  // Ranks cut by recursive bisection, set before the spheres are read and re-cut as they flow.
+  EXPECT_LT(in.find("comm_style tiled\n"), in.find("read_data "));
+  EXPECT_GT(in.find("balance 1.1 rcb\n"), in.find("read_data "));
+  EXPECT_NE(in.find("fix balance all balance 1000 1.1 rcb\n"), std::string::npos);
+  EXPECT_NE(in.find("neigh_modify delay 0 every 1 check yes\n"), std::string::npos);
   // The data file holds the same random fill as `sandpile run` starts from, ids from 1.
   const Frame data = read_lammps_data(deck.data);
   const auto particles = initial_particles(scene);

@@ -16,6 +16,10 @@ namespace {
 // Our damping c sqrt(6 m* E* a) is Tsuji's alpha sqrt(m* k_n) with k_n = 4/3 E* a: alpha = c sqrt(9/2).
 constexpr double kAlphaPerDamping = 2.1213203435596424;
 
+// How often the deck re-cuts the ranks' domains: a cut costs about one step of communication, and
+// in 1000 steps (about 0.05 s of the base scene) a flowing heap moves a few diameters at most.
+constexpr int kRebalanceSteps = 1000;
+
 // The granular model arguments of one pairing (pair_coeff or wall fix).
 std::string model_arguments(const Scene& scene, const ContactCoefficients& c, double youngs_modulus,
                             double reduced_radius, double reduced_mass, double inertia) {
@@ -120,11 +124,22 @@ LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& di
      << "# Run: mpirun -np 4 lmp -in in.sandpile. How its contact model differs from sandpile's:\n"
      << "# docs/MODEL.md, \"Model differences in the LAMMPS deck\". Tested with LAMMPS 29 Sep 2021.\n"
      << "units si\natom_style sphere\natom_modify map array\nboundary m m m\nnewton off\ncomm_modify vel yes\n"
+     // Ranks own cells of a recursive bisection of the spheres, not slabs of the box: a heap sits
+     // in the box's lower part, so equal slabs would leave most spheres to one rank
+     // (bench/lammps_scaling measures both; docs/SCALING.md).
+     << "comm_style tiled\n"
      << "read_data " << deck.data.filename().string() << "\n"
-     << "neighbor " << deck_number(scene.neighbor_skin) << " bin\nneigh_modify delay 0\n"
+     << "neighbor " << deck_number(scene.neighbor_skin) << " bin\n"
+     // Rebuilt as soon as a sphere may have moved half the skin (checked every step), as our own
+     // grid does: granular flow has no typical delay to wait out.
+     << "neigh_modify delay 0 every 1 check yes\n"
      << "pair_style granular\npair_coeff * * " << pair_model << "\n"
      << "timestep " << deck_number(time_step) << "\n"
-     << "fix integrate all nve/sphere\n";
+     << "balance 1.1 rcb\n"  // once the spheres and the pair's cutoff are known
+     << "fix integrate all nve/sphere\n"
+     // Re-cut as the spheres flow (fill, discharge), when the busiest rank holds 10% more than the
+     // mean; checked every kRebalanceSteps steps.
+     << "fix balance all balance " << kRebalanceSteps << " 1.1 rcb\n";
   if (scene.gravity.norm() > 0.0) {
     const Vec3 g = scene.gravity;
     in << "fix gravity all gravity " << deck_number(g.norm()) << " vector " << deck_number(g.x()) << " "
