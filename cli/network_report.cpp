@@ -17,49 +17,13 @@
 #include "analysis/network/rolling_mobilisation.hpp"
 #include "analysis/network/strong_network.hpp"
 #include "cli/frame_source.hpp"
+#include "cli/region_option.hpp"
 #include "sim/scene/scene_parser.hpp"
 
 namespace sandpile::cli {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-constexpr const char* kRegionUsage = "expected --region heap, --region all or --region box x0 x1 y0 y1 z0 z1 (m)";
-
-NetworkRegion region_of(const FrameSource& source, const NetworkOptions& options) {
-  const std::vector<std::string>& words = options.region;
-  if (words.size() == 1 && words[0] == "heap") {
-    try {
-      return NetworkRegion::heap(source.plate_geometry());
-    } catch (const std::runtime_error& e) {  // the heap needs a plate; a box or the whole frame do not
-      throw std::runtime_error(std::string(e.what()) + "; or measure --region all or --region box x0 x1 y0 y1 z0 z1");
-    }
-  }
-  if (words.size() == 1 && words[0] == "all") return NetworkRegion::all();
-  if (words.empty()) throw std::runtime_error(std::string("--region: ") + kRegionUsage);
-  if (words[0] != "box") throw std::runtime_error("--region " + words[0] + ": " + kRegionUsage);
-  if (words.size() != 7) {
-    throw std::runtime_error("--region box: got " + std::to_string(words.size() - 1) + " numbers; " + kRegionUsage);
-  }
-  std::array<double, 6> bounds{};
-  for (std::size_t k = 0; k < 6; ++k) {
-    const std::string& word = words[k + 1];
-    std::size_t used = 0;
-    try {
-      bounds[k] = std::stod(word, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != word.size()) {
-      throw std::runtime_error("--region box: \"" + word + "\" is not a number; " + kRegionUsage);
-    }
-  }
-  try {
-    return NetworkRegion::box(bounds);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("--region ") + e.what());
-  }
-}
 
 // mu_s of particle-particle contacts: the option, else --scene, else the scene stored in run.h5.
 std::optional<double> sliding_friction_of(const FrameSource& source, const NetworkOptions& options,
@@ -158,7 +122,7 @@ NetworkReport network_report(const FrameSource& source, const Frame& frame, cons
   const std::optional<Scene> stored = source.is_run_file() ? read_run_scene(source.input()) : std::nullopt;
   const std::optional<double> mu = sliding_friction_of(source, options, stored);
   const std::string& input = source.input();
-  const NetworkRegion region = region_of(source, options);
+  const NetworkRegion region = region_option(source, options.region);
   const std::string where = frame.source.empty() ? input : frame.source;
   if (frame.contacts.empty()) {
     throw std::runtime_error(where + ": the frame of step " + std::to_string(frame.step) +

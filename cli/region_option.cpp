@@ -1,0 +1,47 @@
+#include "cli/region_option.hpp"
+
+#include <array>
+#include <stdexcept>
+
+namespace sandpile::cli {
+namespace {
+
+constexpr const char* kRegionUsage = "expected --region heap, --region all or --region box x0 x1 y0 y1 z0 z1 (m)";
+
+}  // namespace
+
+NetworkRegion region_option(const FrameSource& source, const std::vector<std::string>& words) {
+  if (words.size() == 1 && words[0] == "heap") {
+    try {
+      return NetworkRegion::heap(source.plate_geometry());
+    } catch (const std::runtime_error& e) {  // the heap needs a plate; a box or the whole frame do not
+      throw std::runtime_error(std::string(e.what()) + "; or measure --region all or --region box x0 x1 y0 y1 z0 z1");
+    }
+  }
+  if (words.size() == 1 && words[0] == "all") return NetworkRegion::all();
+  if (words.empty()) throw std::runtime_error(std::string("--region: ") + kRegionUsage);
+  if (words[0] != "box") throw std::runtime_error("--region " + words[0] + ": " + kRegionUsage);
+  if (words.size() != 7) {
+    throw std::runtime_error("--region box: got " + std::to_string(words.size() - 1) + " numbers; " + kRegionUsage);
+  }
+  std::array<double, 6> bounds{};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const std::string& word = words[k + 1];
+    std::size_t used = 0;
+    try {
+      bounds[k] = std::stod(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != word.size()) {
+      throw std::runtime_error("--region box: \"" + word + "\" is not a number; " + kRegionUsage);
+    }
+  }
+  try {
+    return NetworkRegion::box(bounds);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("--region ") + e.what());
+  }
+}
+
+}  // namespace sandpile::cli
