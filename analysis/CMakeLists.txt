@@ -1,6 +1,7 @@
 # The analysis library: readers into Frame and writers of other codes' files (formats/), heap profile
 # and repose angle (GSL fits), force network, arches, thickness law, and the contact-network
-# measures (network/: coordination, fabric, force statistics, Love-Weber stress). CGAL stays inside
+# measures (network/: coordination, fabric, force statistics, Love-Weber stress), and continuum
+# fields coarse-grained from particles and contacts (fields/). CGAL stays inside
 # alpha_surface.cpp, zlib inside formats/line_source.cpp.
 add_library(sandpile_analysis
   alpha_surface.cpp
@@ -13,6 +14,10 @@ add_library(sandpile_analysis
   tail_criteria.cpp
   thickness_fit.cpp
   wall_arches.cpp
+  fields/coarse_grain.cpp
+  fields/field_balance.cpp
+  fields/field_grid.cpp
+  fields/kernel.cpp
   formats/contact_dump_reader.cpp
   formats/deck_geometry.cpp
   formats/dump_reader.cpp

@@ -1,12 +1,13 @@
 # What the command line and the Python module (python/) share: reading frames as the analysis
-# commands do, the angle, arches, base-pressure, history and network reports, and where a run writes.
+# commands do, the angle, arches, base-pressure, history, network and stress-field reports, and where a
+# run writes.
 add_library(sandpile_frontend STATIC frame_source.cpp angle_report.cpp arches_report.cpp base_pressure_report.cpp
-            history_report.cpp network_report.cpp region_option.cpp run_output.cpp)
+            history_report.cpp network_report.cpp region_option.cpp run_output.cpp stress_report.cpp)
 target_include_directories(sandpile_frontend PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_frontend PUBLIC sandpile_sim sandpile_analysis CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(sandpile_frontend PRIVATE -Wall -Wextra)
 
-add_executable(sandpile main.cpp run_command.cpp angle_command.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp network_stats_command.cpp base_pressure_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp sweep_command.cpp study_command.cpp
+add_executable(sandpile main.cpp run_command.cpp angle_command.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp network_stats_command.cpp stress_command.cpp base_pressure_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp sweep_command.cpp study_command.cpp
                study/accuracy_probes.cpp)
 target_link_libraries(sandpile PRIVATE sandpile_frontend sandpile_sim sandpile_analysis sandpile_viz CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include "cli/base_pressure_report.hpp"
 #include "cli/history_report.hpp"
 #include "cli/network_report.hpp"
+#include "cli/stress_report.hpp"
 #include "python/bindings.hpp"
 
 namespace py = pybind11;
@@ -120,6 +121,68 @@ py::object network_stats(const PyFrame& f, const py::object& region, std::option
   return to_python(text);
 }
 
+// A grid field as a numpy array indexed [k, j, i] (z, y, x), with `components` trailing axes.
+template <class Value>
+py::array_t<double> grid_array(const FieldGrid& g, const std::vector<Value>& values, const std::vector<py::ssize_t>& components,
+                               void (*copy)(const Value&, double*)) {
+  std::vector<py::ssize_t> shape{g.points[2], g.points[1], g.points[0]};
+  shape.insert(shape.end(), components.begin(), components.end());
+  py::array_t<double> a(shape);
+  double* out = a.mutable_data();
+  py::ssize_t per = 1;
+  for (py::ssize_t c : components) per *= c;
+  for (std::size_t n = 0; n < values.size(); ++n) copy(values[n], out + py::ssize_t(n) * per);  // x fastest, as the grid
+  return a;
+}
+
+void copy_scalar(const double& v, double* out) { out[0] = v; }
+void copy_vector(const Vec3& v, double* out) {
+  for (int a = 0; a < 3; ++a) out[a] = v[a];
+}
+void copy_tensor(const Mat3& t, double* out) {
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) out[3 * a + b] = t(a, b);
+  }
+}
+
+py::object stress_fields(const PyFrame& f, const py::object& region, const std::string& kernel, std::optional<double> width,
+                         std::optional<double> spacing, std::optional<double> density, double material_share) {
+  cli::StressOptions o;
+  o.region = region_words(region);
+  o.kernel = kernel;
+  o.width = width;
+  o.spacing = spacing;
+  o.density = density;
+  o.material_share = material_share;
+  std::optional<cli::StressReport> report;
+  {
+    py::gil_scoped_release unlocked;
+    report.emplace(cli::stress_report(f.source, *f.frame, o));
+  }
+  py::dict out = to_python(report->json.dump()).cast<py::dict>();
+  const CoarseGrainedFields& c = report->fields;
+  const FieldGrid& g = c.grid;
+  py::dict fields;
+  for (int a = 0; a < 3; ++a) {
+    py::array_t<double> axis(g.points[a]);
+    for (int n = 0; n < g.points[a]; ++n) axis.mutable_at(n) = g.origin[a] + n * g.spacing;
+    fields[a == 0 ? "x" : a == 1 ? "y" : "z"] = axis;
+  }
+  std::vector<Vec3> velocity(g.size());
+  std::vector<Mat3> stress(g.size());
+  for (std::size_t n = 0; n < g.size(); ++n) velocity[n] = c.velocity(n), stress[n] = c.stress(n);
+  fields["density"] = grid_array(g, c.density, {}, copy_scalar);
+  fields["velocity"] = grid_array(g, velocity, {3}, copy_vector);
+  fields["stress"] = grid_array(g, stress, {3, 3}, copy_tensor);
+  fields["contact_stress"] = grid_array(g, c.contact_stress, {3, 3}, copy_tensor);
+  fields["wall_stress"] = grid_array(g, c.wall_stress, {3, 3}, copy_tensor);
+  fields["kinetic_stress"] = grid_array(g, c.kinetic_stress, {3, 3}, copy_tensor);
+  fields["wall_force_density"] = grid_array(g, c.wall_force_density, {3}, copy_vector);
+  fields["balance_residual"] = grid_array(g, report->balance.residual, {3}, copy_vector);
+  out["fields"] = fields;
+  return out;
+}
+
 // One Frame, or several (seeds of one heap), as `sandpile base-pressure` pools its inputs.
 py::object base_pressure(const py::object& frames, double bin, std::optional<double> centre,
                          std::optional<double> density, std::optional<double> gravity) {
@@ -181,6 +244,14 @@ void bind_analysis(py::module_& m) {
         py::arg("power_law_from") = defaults.power_law_from,
         "The contact-network measures of the frame (docs/NETWORK.md): the dict `sandpile network-stats` prints. "
         "region: 'heap' (default), 'all', or a box ('box', x0, x1, y0, y1, z0, z1) in metres.");
+  const cli::StressOptions stress_defaults;
+  m.def("stress_fields", &stress_fields, py::arg("frame"), py::kw_only(), py::arg("region") = "heap",
+        py::arg("kernel") = stress_defaults.kernel, py::arg("width") = py::none(), py::arg("spacing") = py::none(),
+        py::arg("density") = py::none(), py::arg("material_share") = stress_defaults.material_share,
+        "Coarse-grained fields of the frame (docs/NETWORK.md): the frame's entry of `sandpile stress`'s "
+        "stress.json, plus 'fields': the grid's axes x, y, z and numpy arrays indexed [z, y, x] (density; "
+        "velocity, wall_force_density, balance_residual [..., 3]; stress, contact_stress, wall_stress, "
+        "kinetic_stress [..., 3, 3], compression positive). width and spacing in metres.");
   m.def("arches", &arches, py::arg("frame"), py::kw_only(), py::arg("thickness_bins") = 8,
         "How the heap's weight reaches the plate and the walls: the dict `sandpile arches` prints (a run.h5's "
         "frame: only run files know their walls).");

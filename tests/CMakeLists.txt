@@ -56,8 +56,10 @@ sandpile_test(test_wall_arches)
 target_link_libraries(test_wall_arches PRIVATE sandpile_analysis)
 sandpile_test(test_thickness_fit)
 target_link_libraries(test_thickness_fit PRIVATE sandpile_analysis)
-# The contact-network measures (analysis/network/) on hand-built packings.
-foreach(t test_network_structure test_network_stress test_network_force_statistics test_network_base_pressure)
+# The contact-network measures (analysis/network/) and the coarse-grained fields (analysis/fields/)
+# on hand-built packings.
+foreach(t test_network_structure test_network_stress test_network_force_statistics test_network_base_pressure
+          test_coarse_grain)
   sandpile_test(${t})
   target_link_libraries(${t} PRIVATE sandpile_analysis)
 endforeach()
@@ -178,6 +180,12 @@ add_test(NAME liggghts_runs_exported_deck
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/liggghts_deck -P ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_check.cmake)
 set_tests_properties(liggghts_runs_exported_deck PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
                      SKIP_REGULAR_EXPRESSION "LIGGGHTS not installed")
+
+# `sandpile stress` on the CI scene's heap at rest: its files, the walls carrying the weight, the balance.
+add_test(NAME stress_fields_of_the_ci_heap
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stress_fields_check.py $<TARGET_FILE:sandpile>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reference_ci ${CMAKE_CURRENT_BINARY_DIR}/stress_fields)
+set_tests_properties(stress_fields_of_the_ci_heap PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run)
 
 # docs/PYTHON.md's h5py snippet, and MDAnalysis's H5MD reader, on the CI scene's run.h5.
 add_test(NAME python_snippet_of_docs

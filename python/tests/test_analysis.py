@@ -4,6 +4,7 @@ import csv
 import json
 import io
 
+import numpy as np
 import pytest
 
 import sandpile
@@ -117,6 +118,26 @@ def test_the_rattler_rule_follows_the_contacts_friction(tmp_path):
     # A given mu_s > 0 says frictional whatever the forces; an explicit k wins over both.
     assert sandpile.network_stats(frame, sliding_friction=0.5)["rattler_rule"]["min_force_bearing_contacts"] == 2
     assert sandpile.network_stats(frame, rattler_min_contacts=3)["rattler_rule"]["min_force_bearing_contacts"] == 3
+
+
+def test_stress_fields_are_the_command_lines(short_run, tmp_path):
+    path = str(short_run / "run.h5")
+    cli("stress", path, "--out", tmp_path, "--csv", "--width", "0.01", "--spacing", "0.004")
+    want = json.loads((tmp_path / "stress.json").read_text())["frames"][0]
+    got = sandpile.stress_fields(sandpile.read(path), width=0.01, spacing=0.004)
+    fields = got.pop("fields")
+    csv_file = tmp_path / want.pop("files")["csv"]
+    assert got == want
+    # The arrays are the CSV's columns, point for point (x fastest, so [z, y, x] in C order).
+    rows = np.loadtxt(csv_file, delimiter=",", skiprows=1)
+    nz, ny, nx = fields["density"].shape
+    assert (nx, ny, nz) == tuple(want["grid"]["points"])
+    np.testing.assert_allclose(rows[:, 3], fields["density"].ravel(), rtol=1e-9)
+    np.testing.assert_allclose(rows[:, 7:16], fields["stress"].reshape(-1, 9), rtol=1e-9, atol=1e-9 * np.abs(rows[:, 7:16]).max())
+    np.testing.assert_allclose(rows[:, 0], np.tile(fields["x"], ny * nz), rtol=1e-9, atol=1e-12)  # 10 digits
+    np.testing.assert_allclose(rows[:, 2], np.repeat(fields["z"], nx * ny), rtol=1e-9, atol=1e-12)
+    with pytest.raises(RuntimeError, match="--kernel"):
+        sandpile.stress_fields(sandpile.read(path), kernel="cubic")
 
 
 def test_base_pressure_is_the_command_lines_json(short_run, tmp_path):

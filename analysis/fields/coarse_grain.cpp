@@ -1,0 +1,145 @@
+#include "analysis/fields/coarse_grain.hpp"
+
+#include <gsl/gsl_integration.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace sandpile {
+namespace {
+
+// The grid's index range along each axis within `reach` of the box [lo, hi]; empty when outside.
+struct IndexBox {
+  std::array<int, 3> from{}, to{};  // inclusive
+  bool empty = false;
+};
+
+IndexBox indices_near(const FieldGrid& grid, const Vec3& lo, const Vec3& hi, double reach) {
+  IndexBox box;
+  for (int a = 0; a < 3; ++a) {
+    box.from[a] = std::max(0, int(std::ceil((lo[a] - reach - grid.origin[a]) / grid.spacing)));
+    box.to[a] = std::min(grid.points[a] - 1, int(std::floor((hi[a] + reach - grid.origin[a]) / grid.spacing)));
+    if (box.from[a] > box.to[a]) box.empty = true;
+  }
+  return box;
+}
+
+template <class Add>
+void for_points_near(const FieldGrid& grid, const Vec3& lo, const Vec3& hi, double reach, Add add) {
+  const IndexBox box = indices_near(grid, lo, hi, reach);
+  if (box.empty) return;
+  for (int k = box.from[2]; k <= box.to[2]; ++k) {
+    for (int j = box.from[1]; j <= box.to[1]; ++j) {
+      for (int i = box.from[0]; i <= box.to[0]; ++i) add(grid.index(i, j, k), grid.point(i, j, k));
+    }
+  }
+}
+
+// Gauss-Legendre tables by point count, made once per call of coarse_grain.
+class LineQuadrature {
+ public:
+  struct Node {
+    double s, weight;
+  };
+  const std::vector<Node>& nodes(int n) {
+    if (std::size_t(n) >= tables_.size()) tables_.resize(std::size_t(n) + 1);
+    std::vector<Node>& nodes = tables_[std::size_t(n)];
+    if (nodes.empty()) {
+      std::unique_ptr<gsl_integration_glfixed_table, decltype(&gsl_integration_glfixed_table_free)> table(
+          gsl_integration_glfixed_table_alloc(std::size_t(n)), gsl_integration_glfixed_table_free);
+      for (int q = 0; q < n; ++q) {
+        Node node{};
+        gsl_integration_glfixed_point(0.0, 1.0, std::size_t(q), &node.s, &node.weight, table.get());
+        nodes.push_back(node);
+      }
+    }
+    return nodes;
+  }
+
+ private:
+  std::vector<std::vector<Node>> tables_;
+};
+
+// Adds moment * int_0^1 phi(r - start - s segment) ds to `field` at every grid point it reaches.
+void spread_along(std::vector<Mat3>& field, const Mat3& moment, const Vec3& start, const Vec3& segment, const FieldGrid& grid,
+                  const CoarseGrainingKernel& kernel, LineQuadrature& quadrature) {
+  const auto& nodes = quadrature.nodes(line_quadrature_points(segment.norm(), kernel));
+  const Vec3 end = start + segment;
+  for_points_near(grid, start.cwiseMin(end), start.cwiseMax(end), kernel.cutoff(), [&](std::size_t n, const Vec3& r) {
+    double weight = 0.0;
+    for (const auto& node : nodes) weight += node.weight * kernel((r - start - node.s * segment).norm());
+    if (weight > 0.0) field[n] += weight * moment;
+  });
+}
+
+}  // namespace
+
+int line_quadrature_points(double length, const CoarseGrainingKernel& kernel) {
+  return std::max(4, int(std::ceil(2.0 * length / kernel.width())) + 1);
+}
+
+Vec3 CoarseGrainedFields::velocity(std::size_t n) const {
+  return density[n] > 0.0 ? Vec3(momentum[n] / density[n]) : Vec3::Zero();
+}
+
+Mat3 CoarseGrainedFields::stress(std::size_t n) const { return kinetic_stress[n] + contact_stress[n] + wall_stress[n]; }
+
+CoarseGrainedFields coarse_grain(const Frame& frame, const std::vector<double>& masses, const NetworkContactList& contacts,
+                                 const FieldGrid& grid, const CoarseGrainingKernel& kernel) {
+  if (masses.size() != frame.size()) {
+    throw std::invalid_argument("coarse_grain: " + std::to_string(masses.size()) + " masses for " +
+                                std::to_string(frame.size()) + " particles");
+  }
+  CoarseGrainedFields fields;
+  fields.grid = grid;
+  const std::size_t size = grid.size();
+  fields.density.assign(size, 0.0);
+  fields.momentum.assign(size, Vec3::Zero());
+  fields.kinetic_stress.assign(size, Mat3::Zero());
+  fields.contact_stress.assign(size, Mat3::Zero());
+  fields.wall_stress.assign(size, Mat3::Zero());
+  fields.wall_force_density.assign(size, Vec3::Zero());
+
+  // sum m v (x) v phi first; the kinetic stress is that less rho V (x) V, the same sum with each
+  // velocity taken relative to the field's own (the cross terms cancel).
+  std::vector<Mat3> momentum_flux(size, Mat3::Zero());
+  for (std::size_t p = 0; p < frame.size(); ++p) {
+    const Vec3& x = frame.position[p];
+    const Vec3 v = frame.velocity.empty() ? Vec3::Zero() : frame.velocity[p];
+    const double m = masses[p];
+    const Mat3 flux = m * v * v.transpose();
+    for_points_near(grid, x, x, kernel.cutoff(), [&](std::size_t n, const Vec3& r) {
+      const double phi = kernel((r - x).norm());
+      if (phi == 0.0) return;
+      fields.density[n] += m * phi;
+      fields.momentum[n] += m * phi * v;
+      momentum_flux[n] += phi * flux;
+    });
+  }
+  for (std::size_t n = 0; n < size; ++n) {
+    if (fields.density[n] > 0.0) {
+      fields.kinetic_stress[n] = momentum_flux[n] - fields.momentum[n] * fields.momentum[n].transpose() / fields.density[n];
+    }
+  }
+
+  LineQuadrature quadrature;
+  for (const PairContact& c : contacts.pairs) {
+    const Vec3 force_on_j = c.force_on_j();
+    spread_along(fields.contact_stress, force_on_j * c.branch.transpose(), contacts.particles[c.i].position, c.branch, grid,
+                 kernel, quadrature);
+  }
+  for (const WallContact& w : contacts.walls) {
+    const Vec3 force = w.normal_force + w.tangential_force;  // the wall's, on the particle
+    const Vec3& x = contacts.particles[w.i].position;
+    spread_along(fields.wall_stress, -force * w.branch.transpose(), x, w.branch, grid, kernel, quadrature);
+    const Vec3 point = x + w.branch;
+    for_points_near(grid, point, point, kernel.cutoff(), [&](std::size_t n, const Vec3& r) {
+      fields.wall_force_density[n] += kernel((r - point).norm()) * force;
+    });
+  }
+  return fields;
+}
+
+}  // namespace sandpile

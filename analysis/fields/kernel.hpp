@@ -1,0 +1,37 @@
+#pragma once
+// The coarse-graining functions of Goldhirsch (2010) and Weinhart et al. (2012): a particle's mass,
+// momentum and forces spread over space by a normalised kernel phi(r), integral 1 over all space.
+// Both are described by one width w, the kernel's standard deviation along each axis:
+//   gaussian: exp(-r^2 / 2w^2), cut at 3w and scaled so that it still integrates to 1 (the cut
+//             leaves a step of e^-4.5 of the peak at 3w);
+//   lucy:     (105 / 16 pi c^3) (1 + 3r/c) (1 - r/c)^3 for r < c, c = sqrt(12) w: a polynomial,
+//             smooth to its second derivative at the cutoff (Lucy 1977; MercuryCG's default).
+#include <string>
+
+namespace sandpile {
+
+enum class KernelShape { gaussian, lucy };
+
+class CoarseGrainingKernel {
+ public:
+  // Throws std::invalid_argument unless the width is finite and positive.
+  CoarseGrainingKernel(KernelShape shape, double width);
+
+  KernelShape shape() const { return shape_; }
+  double width() const { return width_; }    // m: the standard deviation along each axis
+  double cutoff() const { return cutoff_; }  // m: phi is zero beyond it
+  // phi at a distance r from the centre (1/m^3).
+  double operator()(double r) const;
+  // "gaussian" or "lucy".
+  std::string name() const;
+
+ private:
+  KernelShape shape_;
+  double width_, cutoff_;
+  double scale_;  // the normalising factor
+};
+
+// "gaussian" or "lucy"; throws std::invalid_argument naming the two otherwise.
+KernelShape kernel_shape_from_name(const std::string& name);
+
+}  // namespace sandpile
