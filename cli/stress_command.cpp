@@ -33,14 +33,25 @@ void run_stress(Arguments& args) {
     throw std::runtime_error(input + ": written with [output] contacts = false, so it holds no contact forces and no "
                              "contact stress (run the scene again with contacts = true)");
   }
-  const std::vector<Frame> frames = args.all_frames ? args.source.load_series() : std::vector<Frame>{args.source.load()};
+  std::vector<Frame> frames = args.all_frames ? args.source.load_series() : std::vector<Frame>{args.source.load()};
+  if (args.all_frames) {
+    // A run's first frame (and any before the first contact) has no contacts: skipped, and said.
+    std::size_t skipped = 0;
+    std::erase_if(frames, [&](const Frame& f) { return f.contacts.empty() ? (++skipped, true) : false; });
+    if (frames.empty()) throw std::runtime_error(input + ": no frame has contacts; the stress fields need contact forces");
+    if (skipped) std::cout << "skipped " << skipped << " frame(s) without contacts\n";
+  }
   const std::filesystem::path dir(args.out);
   nlohmann::ordered_json summary;
   summary["frames"] = nlohmann::ordered_json::array();
   std::vector<PvdEntry> series;
   for (const Frame& frame : frames) {
     StressReport report = stress_report(args.source, frame, args.options);
-    std::filesystem::create_directories(dir);  // only once a frame was measured: a refusal leaves nothing behind
+    try {  // only once a frame was measured: a refusal leaves nothing behind
+      std::filesystem::create_directories(dir);
+    } catch (const std::filesystem::filesystem_error& e) {
+      throw std::runtime_error("--out " + args.out + ": cannot make the directory (" + e.code().message() + ")");
+    }
     const std::string stem = "fields_" + std::to_string(frame.step);
     write_fields_vti(report.fields, report.balance, dir / (stem + ".vti"));
     report.json["files"] = {{"vti", stem + ".vti"}};
@@ -51,8 +62,12 @@ void run_stress(Arguments& args) {
     series.push_back({frame.time, stem + ".vti"});
     const auto& b = report.json["balance"];
     std::cout << "step " << frame.step << ": " << report.fields.grid.size() << " grid points, balance residual "
-              << b["relative_residual"].get<double>() << " of rho g over " << b["interior_points"].get<std::size_t>()
+              << b["relative_residual"].dump() << " of rho g over " << b["interior_points"].get<std::size_t>()
               << " interior points, walls carry " << report.json["wall_force_over_weight"].dump() << " of the region's weight\n";
+    if (report.json["wall_contacts"].get<std::size_t>() == 0) {
+      std::cout << "note: the frame has no wall contacts (for dumps, give --wall-contacts): no wall force, no base traction, "
+                   "and the balance misses the walls' support\n";
+    }
     summary["frames"].push_back(std::move(report.json));
     // Written after every frame: a stopped command keeps what it measured.
     write_pvd(series, dir / "fields.pvd");
@@ -69,7 +84,7 @@ void add_stress_command(CLI::App& app) {
       "stress", "coarse-grained density, velocity and stress fields of a frame on a grid (VTK image data), with their "
                 "momentum balance and the walls' traction on the base (DIR/stress.json; docs/NETWORK.md)");
   args->source.add_options(*command);
-  command->add_option("--out", args->out, "output directory (created)")->required();
+  command->add_option("--out", args->out, "output directory (created)")->required()->check(CLI::NonexistentPath | CLI::ExistingDirectory);
   command->add_option("--region", args->options.region,
                       "the grid covers --region heap (default: the heap on the plate), --region all or --region box x0 x1 "
                       "y0 y1 z0 z1 (m), with one kernel cutoff around it")

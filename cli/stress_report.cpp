@@ -50,7 +50,10 @@ std::pair<Vec3, Vec3> grid_box(const NetworkRegion& region, const FrameSource& s
     const PlateGeometry plate = source.plate_geometry();
     lo.x() = plate.x_min, hi.x() = plate.x_max;
     lo.z() = plate.top;
-    if (plate.y_max > plate.y_min) lo.y() = plate.y_min, hi.y() = plate.y_max;
+    // A plate given without its depth has y from -inf to inf: the particles' extent stands then.
+    if (std::isfinite(plate.y_min) && std::isfinite(plate.y_max) && plate.y_max > plate.y_min) {
+      lo.y() = plate.y_min, hi.y() = plate.y_max;
+    }
   }
   return {lo - Vec3::Constant(reach), hi + Vec3::Constant(reach)};
 }
@@ -128,6 +131,15 @@ StressReport stress_report(const FrameSource& source, const Frame& frame, const 
     throw std::runtime_error(std::string("--") + e.what());
   }
   const double spacing = options.spacing ? positive_option("--spacing", options.spacing, "metres") : 0.5 * width;
+  // Coarser than the kernel, the grid's points would miss most of each particle's spread (and its
+  // integrals of mass and force would not be the particles' own).
+  if (spacing > width) {
+    throw std::runtime_error("--spacing " + number_text(spacing) + " m is coarser than the kernel's width " + number_text(width) +
+                             " m: give a spacing of at most the width (default: half of it)");
+  }
+  if (!(std::isfinite(kernel(0.0)) && kernel(0.0) > 0.0 && std::isfinite(spacing * spacing * spacing))) {
+    throw std::runtime_error("--width " + number_text(width) + " m: the kernel cannot be evaluated in double precision");
+  }
   if (!(options.material_share > 0.0 && options.material_share <= 1.0)) {
     throw std::runtime_error("--material-share: expected a share in (0, 1], got " + number_text(options.material_share));
   }
@@ -146,7 +158,7 @@ StressReport stress_report(const FrameSource& source, const Frame& frame, const 
   try {
     grid = FieldGrid::covering(lo, hi, spacing);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("--spacing: ") + e.what());
+    throw std::runtime_error(std::string("the grid over ") + region.describe() + " (--region, --spacing, --width): " + e.what());
   }
 
   // Every contact of the frame: the fields at the region's edge feel the particles beyond it.
@@ -188,16 +200,20 @@ StressReport stress_report(const FrameSource& source, const Frame& frame, const 
       {"interior_points", b.interior_points},
       {"rms_residual_N_m3", b.rms_residual},
       {"rms_gravity_N_m3", b.rms_gravity},
-      {"relative_residual", b.relative_residual()},
+      {"relative_residual", b.interior_points ? Json(b.relative_residual()) : Json(nullptr)},
       {"max_residual_N_m3", b.max_residual}};
+  j["wall_contacts"] = contacts.walls.size();
   j["wall_force_N"] = vector_json(b.wall_force);
   j["wall_contact_force_N"] = vector_json(wall_contact_force);
   j["region_weight_N"] = weight;
-  j["wall_force_over_weight"] = weight > 0.0 ? Json(std::abs(b.wall_force.dot(gravity.normalized())) / weight) : Json(nullptr);
+  // Signed: at rest the walls push against gravity, so the ratio is 1, and a wall force of the
+  // wrong sign shows as -1.
+  j["wall_force_over_weight"] = weight > 0.0 ? Json(-b.wall_force.dot(gravity.normalized()) / weight) : Json(nullptr);
   if (region.kind() == NetworkRegion::Kind::heap) {
     // The container's depth where the plate knows it (a scene), else the grid's.
     const PlateGeometry plate = source.plate_geometry();
-    const double depth = plate.y_max > plate.y_min ? plate.y_max - plate.y_min : grid.spacing * (grid.points[1] - 1);
+    const bool known = std::isfinite(plate.y_min) && std::isfinite(plate.y_max) && plate.y_max > plate.y_min;
+    const double depth = known ? plate.y_max - plate.y_min : grid.spacing * (grid.points[1] - 1);
     j["base_depth_m"] = depth;
     j["base_traction"] = base_traction_json(report.fields, plate.top, kernel.cutoff(), depth);
   }

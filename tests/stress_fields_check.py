@@ -12,9 +12,9 @@
 3. The base traction integrates, over x, times the base's depth, to the vertical wall force within
    one cutoff of the plate: positive, and no more than the weight (the front and rear walls' friction
    holds up the rest, Janssen's effect).
-4. The momentum balance residual is finite and below the |rho g| it is measured against: a field
-   whose stress did not balance gravity (a sign, a factor of two) would leave a residual of the order
-   of rho g or more.
+4. The momentum balance residual is finite and below a fifth of the |rho g| it is measured against:
+   a field whose stress did not balance gravity (a sign, a factor of two) leaves a residual of the
+   order of rho g; at rest what remains is the grid's differences (tests/test_coarse_grain.cpp).
 """
 import json
 import math
@@ -55,7 +55,7 @@ def main():
         failures.append(f"the base traction integrates to {base_force} N, against the heap's weight {weight} N")
 
     balance = frame["balance"]
-    if not (balance["interior_points"] > 0 and math.isfinite(balance["relative_residual"]) and balance["relative_residual"] < 1.0):
+    if not (balance["interior_points"] > 0 and math.isfinite(balance["relative_residual"]) and balance["relative_residual"] < 0.2):
         failures.append(f"the momentum balance: {balance}")
     print(f"walls carry {frame['wall_force_over_weight']:.4f} of the weight; base traction {base_force:.4g} N of "
           f"{field_force[2]:.4g} N; balance residual {balance['relative_residual']:.3g} of rho g over "

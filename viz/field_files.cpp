@@ -65,7 +65,8 @@ void write_fields_vti(const CoarseGrainedFields& fields, const MomentumBalance& 
   writer->SetInputData(image);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error(file.string() + ": VTK could not write the file");
+  // VTK reports some failures (a directory it cannot write in) by its error code alone.
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw std::runtime_error(file.string() + ": VTK could not write the file");
 }
 
 }  // namespace sandpile

@@ -21,8 +21,9 @@ struct FieldGrid {
 
   // Points from lo at every spacing up to the first at or beyond hi, along each axis. Throws
   // std::invalid_argument for a non-positive spacing, bounds that are not finite or not ordered,
-  // or more than max_points points (a spacing far too fine for the box).
-  static FieldGrid covering(const Vec3& lo, const Vec3& hi, double spacing, std::size_t max_points = 50'000'000);
+  // or more than max_points points (a spacing far too fine for the box; the fields take about 700
+  // bytes a point, so the default cap is a few GB).
+  static FieldGrid covering(const Vec3& lo, const Vec3& hi, double spacing, std::size_t max_points = 5'000'000);
 };
 
 }  // namespace sandpile
