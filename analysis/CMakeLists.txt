@@ -33,6 +33,7 @@ add_library(sandpile_analysis
   network/contact_list.cpp
   network/fabric.cpp
   network/force_distribution.cpp
+  network/force_chains.cpp
   network/force_fits.cpp
   network/friction_mobilisation.cpp
   network/love_weber_stress.cpp

@@ -7,7 +7,7 @@ target_include_directories(sandpile_frontend PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_frontend PUBLIC sandpile_sim sandpile_analysis CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(sandpile_frontend PRIVATE -Wall -Wextra)
 
-add_executable(sandpile main.cpp run_command.cpp angle_command.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp network_stats_command.cpp stress_command.cpp base_pressure_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp sweep_command.cpp study_command.cpp
+add_executable(sandpile main.cpp run_command.cpp angle_command.cpp history_command.cpp fit_command.cpp arches_command.cpp network_command.cpp network_stats_command.cpp stress_command.cpp chains_command.cpp base_pressure_command.cpp viz_commands.cpp figures_command.cpp restitution_command.cpp export_command.cpp sweep_command.cpp study_command.cpp
                study/accuracy_probes.cpp)
 target_link_libraries(sandpile PRIVATE sandpile_frontend sandpile_sim sandpile_analysis sandpile_viz CLI11::CLI11
                       nlohmann_json::nlohmann_json)

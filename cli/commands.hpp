@@ -15,6 +15,7 @@ void add_network_command(CLI::App& app);
 void add_network_stats_command(CLI::App& app);  // network-stats
 void add_base_pressure_command(CLI::App& app);  // base-pressure
 void add_stress_command(CLI::App& app);  // stress: coarse-grained fields
+void add_chains_command(CLI::App& app);  // chains: force chains
 void add_viz_commands(CLI::App& app);  // vtk, render
 void add_figures_command(CLI::App& app);
 void add_restitution_command(CLI::App& app);  // e <-> c of the contact law

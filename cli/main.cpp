@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   sandpile::cli::add_network_stats_command(app);
   sandpile::cli::add_base_pressure_command(app);
   sandpile::cli::add_stress_command(app);
+  sandpile::cli::add_chains_command(app);
   sandpile::cli::add_viz_commands(app);
   sandpile::cli::add_figures_command(app);
   sandpile::cli::add_restitution_command(app);

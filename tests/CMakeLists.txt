@@ -59,7 +59,7 @@ target_link_libraries(test_thickness_fit PRIVATE sandpile_analysis)
 # The contact-network measures (analysis/network/) and the coarse-grained fields (analysis/fields/)
 # on hand-built packings.
 foreach(t test_network_structure test_network_stress test_network_force_statistics test_network_base_pressure
-          test_coarse_grain)
+          test_coarse_grain test_force_chains)
   sandpile_test(${t})
   target_link_libraries(${t} PRIVATE sandpile_analysis)
 endforeach()
@@ -186,6 +186,12 @@ add_test(NAME stress_fields_of_the_ci_heap
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stress_fields_check.py $<TARGET_FILE:sandpile>
                  ${CMAKE_CURRENT_BINARY_DIR}/reference_ci ${CMAKE_CURRENT_BINARY_DIR}/stress_fields)
 set_tests_properties(stress_fields_of_the_ci_heap PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run)
+
+# `sandpile chains` on the same heap: a report that agrees with itself and a polyline per chain.
+add_test(NAME force_chains_of_the_ci_heap
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/force_chains_check.py $<TARGET_FILE:sandpile>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reference_ci ${CMAKE_CURRENT_BINARY_DIR}/force_chains)
+set_tests_properties(force_chains_of_the_ci_heap PROPERTIES LABELS integration FIXTURES_REQUIRED reference_ci_run)
 
 # docs/PYTHON.md's h5py snippet, and MDAnalysis's H5MD reader, on the CI scene's run.h5.
 add_test(NAME python_snippet_of_docs

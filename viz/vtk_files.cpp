@@ -121,6 +121,35 @@ void write_network_vtp(const ForceNetwork& network, const std::filesystem::path&
   write(data, file);
 }
 
+void write_chains_vtp(const std::vector<ChainPolyline>& chains, const std::filesystem::path& file) {
+  const vtkIdType n = vtkIdType(chains.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto stress = named_array("mean_major_stress", 1, n);
+  vtkNew<vtkIntArray> length, closed;
+  length->SetName("length");
+  length->SetNumberOfTuples(n);
+  closed->SetName("closed");
+  closed->SetNumberOfTuples(n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    const ChainPolyline& c = chains[std::size_t(k)];
+    std::vector<vtkIdType> ids;
+    for (const Vec3& x : c.centres) ids.push_back(points->InsertNextPoint(x.data()));
+    if (c.closed && !ids.empty()) ids.push_back(ids.front());
+    lines->InsertNextCell(vtkIdType(ids.size()), ids.data());
+    stress->SetValue(k, c.mean_major_stress);
+    length->SetValue(k, int(c.centres.size()));
+    closed->SetValue(k, c.closed ? 1 : 0);
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{stress, length, closed}) data->GetCellData()->AddArray(a);
+  data->GetCellData()->SetActiveScalars("mean_major_stress");
+  write(data, file);
+}
+
 void write_walls_vtp(const std::vector<Wall>& walls, double time, const Vec3& centre, double plane_size,
                      const std::filesystem::path& file) {
   vtkNew<vtkPoints> points;

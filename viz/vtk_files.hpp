@@ -23,6 +23,15 @@ void write_network_vtp(const ForceNetwork& network, const std::filesystem::path&
 void write_walls_vtp(const std::vector<Wall>& walls, double time, const Vec3& centre, double plane_size,
                      const std::filesystem::path& file);
 
+// A force chain (analysis/network/force_chains.hpp) as a polyline through its particles' centres;
+// cell data length (particles), mean_major_stress (Pa) and closed (a loop: the line returns to its start).
+struct ChainPolyline {
+  std::vector<Vec3> centres;
+  double mean_major_stress = 0.0;
+  bool closed = false;
+};
+void write_chains_vtp(const std::vector<ChainPolyline>& chains, const std::filesystem::path& file);
+
 struct PvdEntry {
   double time;
   std::string file;  // relative to the .pvd
