@@ -1,41 +1,23 @@
 // `sandpile chains`: the force chains of a frame's contact network after Peters et al. (2005)
 // (analysis/network/force_chains.hpp), as JSON, and as VTK polylines for ParaView on request.
-#include <cmath>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <numbers>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/formats/run_file_reader.hpp"
-#include "analysis/network/contact_list.hpp"
-#include "analysis/network/force_chains.hpp"
+#include "cli/chains_report.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
-#include "cli/region_option.hpp"
 #include "viz/vtk_files.hpp"
 
 namespace sandpile::cli {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
 struct Arguments {
   FrameSource source;
-  std::vector<std::string> region{"heap"};
-  ForceChainOptions options;
+  ChainsOptions options;
   std::string out, vtp;
 };
-
-// The angle of a chain's end-to-end vector from the vertical (degrees, 0 to 90).
-double angle_from_vertical(const NetworkContactList& list, const ForceChain& c) {
-  const Vec3 span = list.particles[c.particles.back()].position - list.particles[c.particles.front()].position;
-  if (!(span.norm() > 0.0)) return std::nan("");
-  return std::acos(std::min(1.0, std::abs(span.z()) / span.norm())) * 180.0 / std::numbers::pi;
-}
 
 void run_chains(Arguments& args) {
   const std::string& input = args.source.input();
@@ -43,74 +25,9 @@ void run_chains(Arguments& args) {
     throw std::runtime_error(input + ": written with [output] contacts = false, so it holds no contact forces and no "
                              "force chains (run the scene again with contacts = true)");
   }
-  const Frame frame = args.source.load();
-  const std::string where = frame.source.empty() ? input : frame.source;
-  if (frame.contacts.empty()) {
-    throw std::runtime_error(where + ": the frame of step " + std::to_string(frame.step) +
-                             " has no contacts; force chains need contact forces (for dumps, give --contacts FILE with "
-                             "--contact-columns or --liggghts-contacts)");
-  }
-  if (!(args.options.max_angle_degrees > 0.0 && args.options.max_angle_degrees <= 90.0)) {
-    std::ostringstream message;
-    message << "--max-angle: expected an angle in (0, 90] degrees, got " << args.options.max_angle_degrees;
-    throw std::runtime_error(message.str());
-  }
-  const NetworkRegion region = region_option(args.source, args.region);
-  const NetworkContactList list = build_contact_list(frame, region);
-  if (list.region_particles == 0) {
-    throw std::runtime_error("--region: no particle centre lies in " + region.describe() + " (" + where + ")");
-  }
-  const ForceChains found = find_force_chains(list, args.options);
-
-  std::size_t highly = 0;
-  for (bool h : found.highly_stressed) highly += h ? 1 : 0;
-  std::map<std::size_t, std::size_t> by_length;
-  double angle_sum = 0.0, length_sum = 0.0;
-  std::size_t open_chains = 0;
-  Json each = Json::array();
-  std::vector<ChainPolyline> lines;
-  for (const ForceChain& c : found.chains) {
-    ++by_length[c.particles.size()];
-    length_sum += double(c.particles.size());
-    ChainPolyline line;
-    line.closed = c.closed;
-    Json ids = Json::array();
-    for (std::size_t i : c.particles) {
-      ids.push_back(list.particles[i].id);
-      line.centres.push_back(list.particles[i].position);
-      line.mean_major_stress += found.major_stress[i] / double(c.particles.size());
-    }
-    const double angle = c.closed ? std::nan("") : angle_from_vertical(list, c);
-    if (std::isfinite(angle)) angle_sum += angle, ++open_chains;
-    each.push_back({{"ids", ids}, {"length", c.particles.size()}, {"closed", c.closed},
-                    {"angle_from_vertical_degrees", std::isfinite(angle) ? Json(angle) : Json(nullptr)},
-                    {"mean_major_stress_Pa", line.mean_major_stress}});
-    lines.push_back(std::move(line));
-  }
-  Json j;
-  j["input"] = input;
-  j["step"] = frame.step;
-  j["time"] = frame.time;
-  j["region"] = {{"kind", args.region.front()}, {"description", region.describe()}, {"particles", list.region_particles}};
-  j["definition"] = "Peters et al., Phys. Rev. E 72, 041307 (2005): paths of highly stressed particles (major principal "
-                    "stress above the region's mean) linked through mutual contacts whose branch lies within max_angle "
-                    "of both particles' major principal direction (docs/NETWORK.md)";
-  j["max_angle_degrees"] = args.options.max_angle_degrees;
-  j["min_length"] = args.options.min_length;
-  j["mean_major_stress_Pa"] = found.mean_major_stress;
-  j["highly_stressed_particles"] = highly;
-  j["chains"] = found.chains.size();
-  j["particles_in_chains"] = found.particles_in_chains();
-  j["chain_particle_fraction"] = double(found.particles_in_chains()) / double(list.region_particles);
-  j["highly_stressed_in_chains_fraction"] = highly ? Json(double(found.particles_in_chains()) / double(highly)) : Json(nullptr);
-  j["mean_length"] = found.chains.empty() ? Json(nullptr) : Json(length_sum / double(found.chains.size()));
-  j["mean_angle_from_vertical_degrees"] = open_chains ? Json(angle_sum / double(open_chains)) : Json(nullptr);
-  Json lengths = Json::array();
-  for (const auto& [length, count] : by_length) lengths.push_back({{"length", length}, {"chains", count}});
-  j["length_counts"] = lengths;
-  j["list"] = each;
-  if (!args.vtp.empty()) write_chains_vtp(lines, args.vtp);
-  const std::string text = j.dump(2) + "\n";
+  const ChainsReport report = chains_report(args.source, args.source.load(), args.options);
+  if (!args.vtp.empty()) write_chains_vtp(report.chains, args.vtp);
+  const std::string text = report.json.dump(2) + "\n";
   if (args.out.empty()) std::cout << text;
   else if (!(std::ofstream(args.out) << text)) throw std::runtime_error(args.out + ": cannot write");
 }
@@ -123,13 +40,13 @@ void add_chains_command(CLI::App& app) {
       "chains", "force chains of a frame's contacts after Peters et al. 2005: paths of highly stressed particles along "
                 "their major principal stress (JSON; VTK polylines with --vtp; docs/NETWORK.md)");
   args->source.add_options(*command);
-  command->add_option("--region", args->region,
+  command->add_option("--region", args->options.region,
                       "expected --region heap, --region all or --region box x0 x1 y0 y1 z0 z1 (m); default heap")
       ->expected(1, 7);
-  command->add_option("--max-angle", args->options.max_angle_degrees,
+  command->add_option("--max-angle", args->options.chain.max_angle_degrees,
                       "a link's branch lies within this angle of both particles' major principal direction (degrees)")
       ->capture_default_str();
-  command->add_option("--min-length", args->options.min_length, "a chain has at least this many particles")
+  command->add_option("--min-length", args->options.chain.min_length, "a chain has at least this many particles")
       ->capture_default_str()->check(CLI::Range(2, 1000000));
   command->add_option("--out", args->out, "write the JSON here instead of standard output");
   command->add_option("--vtp", args->vtp, "also write the chains as VTK polylines (.vtp) here");

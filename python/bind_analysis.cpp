@@ -7,6 +7,7 @@
 #include "cli/angle_report.hpp"
 #include "cli/arches_report.hpp"
 #include "cli/base_pressure_report.hpp"
+#include "cli/chains_report.hpp"
 #include "cli/history_report.hpp"
 #include "cli/network_report.hpp"
 #include "cli/stress_report.hpp"
@@ -183,6 +184,19 @@ py::object stress_fields(const PyFrame& f, const py::object& region, const std::
   return out;
 }
 
+py::object chains(const PyFrame& f, const py::object& region, double max_angle, std::size_t min_length) {
+  cli::ChainsOptions o;
+  o.region = region_words(region);
+  o.chain.max_angle_degrees = max_angle;
+  o.chain.min_length = min_length;
+  std::string text;
+  {
+    py::gil_scoped_release unlocked;
+    text = cli::chains_report(f.source, *f.frame, o).json.dump();
+  }
+  return to_python(text);
+}
+
 // One Frame, or several (seeds of one heap), as `sandpile base-pressure` pools its inputs.
 py::object base_pressure(const py::object& frames, double bin, std::optional<double> centre,
                          std::optional<double> density, std::optional<double> gravity) {
@@ -252,6 +266,11 @@ void bind_analysis(py::module_& m) {
         "stress.json, plus 'fields': the grid's axes x, y, z and numpy arrays indexed [z, y, x] (density; "
         "velocity, wall_force_density, balance_residual [..., 3]; stress, contact_stress, wall_stress, "
         "kinetic_stress [..., 3, 3], compression positive). width and spacing in metres.");
+  const ForceChainOptions chain_defaults;
+  m.def("chains", &chains, py::arg("frame"), py::kw_only(), py::arg("region") = "heap",
+        py::arg("max_angle") = chain_defaults.max_angle_degrees, py::arg("min_length") = chain_defaults.min_length,
+        "The force chains of the frame after Peters et al. 2005 (docs/NETWORK.md): the dict `sandpile chains` prints. "
+        "max_angle in degrees.");
   m.def("arches", &arches, py::arg("frame"), py::kw_only(), py::arg("thickness_bins") = 8,
         "How the heap's weight reaches the plate and the walls: the dict `sandpile arches` prints (a run.h5's "
         "frame: only run files know their walls).");

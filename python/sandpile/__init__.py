@@ -16,7 +16,7 @@ import functools
 import os
 
 from . import _sandpile
-from ._sandpile import Frame, SceneError, angle, arches, base_pressure, network_stats, profile, stress_fields, sweep_point, sweep_table
+from ._sandpile import Frame, SceneError, angle, arches, base_pressure, chains, network_stats, profile, stress_fields, sweep_point, sweep_table
 
 
 def _path(p):
@@ -43,7 +43,7 @@ def run(scene=None, **options):
             options[key] = _path(options[key])
     return _sandpile.run(_path(scene), **options)
 
-__all__ = ["Frame", "SceneError", "Toml", "angle", "arches", "base_pressure", "history", "network_stats", "profile", "read", "run",
+__all__ = ["Frame", "SceneError", "Toml", "angle", "arches", "base_pressure", "chains", "history", "network_stats", "profile", "read", "run",
            "stress_fields", "sweep_point", "sweep_table"]
 
 

@@ -120,6 +120,13 @@ def test_the_rattler_rule_follows_the_contacts_friction(tmp_path):
     assert sandpile.network_stats(frame, rattler_min_contacts=3)["rattler_rule"]["min_force_bearing_contacts"] == 3
 
 
+def test_chains_are_the_command_lines_json(liggghts_args):
+    want = json.loads(cli("chains", *liggghts_args, "--max-angle", "30")[1])
+    assert sandpile.chains(read_liggghts(), max_angle=30) == want
+    with pytest.raises(RuntimeError, match="--max-angle"):
+        sandpile.chains(read_liggghts(), max_angle=0)
+
+
 def test_stress_fields_are_the_command_lines(short_run, tmp_path):
     path = str(short_run / "run.h5")
     cli("stress", path, "--out", tmp_path, "--csv", "--width", "0.01", "--spacing", "0.004")

@@ -1,0 +1,97 @@
+#include "cli/chains_report.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/network/contact_list.hpp"
+#include "cli/region_option.hpp"
+
+namespace sandpile::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The angle of a chain's end-to-end vector from the vertical (degrees, 0 to 90).
+double angle_from_vertical(const NetworkContactList& list, const ForceChain& c) {
+  const Vec3 span = list.particles[c.particles.back()].position - list.particles[c.particles.front()].position;
+  if (!(span.norm() > 0.0)) return std::nan("");
+  return std::acos(std::min(1.0, std::abs(span.z()) / span.norm())) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace
+
+ChainsReport chains_report(const FrameSource& source, const Frame& frame, const ChainsOptions& options) {
+  const std::string& input = source.input();
+  ChainsReport report;
+  const std::string where = frame.source.empty() ? input : frame.source;
+  if (frame.contacts.empty()) {
+    throw std::runtime_error(where + ": the frame of step " + std::to_string(frame.step) +
+                             " has no contacts; force chains need contact forces (for dumps, give --contacts FILE with "
+                             "--contact-columns or --liggghts-contacts)");
+  }
+  if (!(options.chain.max_angle_degrees > 0.0 && options.chain.max_angle_degrees <= 90.0)) {
+    std::ostringstream message;
+    message << "--max-angle: expected an angle in (0, 90] degrees, got " << options.chain.max_angle_degrees;
+    throw std::runtime_error(message.str());
+  }
+  const NetworkRegion region = region_option(source, options.region);
+  const NetworkContactList list = build_contact_list(frame, region);
+  if (list.region_particles == 0) {
+    throw std::runtime_error("--region: no particle centre lies in " + region.describe() + " (" + where + ")");
+  }
+  const ForceChains found = find_force_chains(list, options.chain);
+
+  std::size_t highly = 0;
+  for (bool h : found.highly_stressed) highly += h ? 1 : 0;
+  std::map<std::size_t, std::size_t> by_length;
+  double angle_sum = 0.0, length_sum = 0.0;
+  std::size_t open_chains = 0;
+  Json each = Json::array();
+  std::vector<ChainPolyline>& lines = report.chains;
+  for (const ForceChain& c : found.chains) {
+    ++by_length[c.particles.size()];
+    length_sum += double(c.particles.size());
+    ChainPolyline line;
+    line.closed = c.closed;
+    Json ids = Json::array();
+    for (std::size_t i : c.particles) {
+      ids.push_back(list.particles[i].id);
+      line.centres.push_back(list.particles[i].position);
+      line.mean_major_stress += found.major_stress[i] / double(c.particles.size());
+    }
+    const double angle = c.closed ? std::nan("") : angle_from_vertical(list, c);
+    if (std::isfinite(angle)) angle_sum += angle, ++open_chains;
+    each.push_back({{"ids", ids}, {"length", c.particles.size()}, {"closed", c.closed},
+                    {"angle_from_vertical_degrees", std::isfinite(angle) ? Json(angle) : Json(nullptr)},
+                    {"mean_major_stress_Pa", line.mean_major_stress}});
+    lines.push_back(std::move(line));
+  }
+  Json& j = report.json;
+  j["input"] = input;
+  j["step"] = frame.step;
+  j["time"] = frame.time;
+  j["region"] = {{"kind", options.region.front()}, {"description", region.describe()}, {"particles", list.region_particles}};
+  j["definition"] = "Peters et al., Phys. Rev. E 72, 041307 (2005): paths of highly stressed particles (major principal "
+                    "stress above the region's mean) linked through mutual contacts whose branch lies within max_angle "
+                    "of both particles' major principal direction (docs/NETWORK.md)";
+  j["max_angle_degrees"] = options.chain.max_angle_degrees;
+  j["min_length"] = options.chain.min_length;
+  j["mean_major_stress_Pa"] = found.mean_major_stress;
+  j["highly_stressed_particles"] = highly;
+  j["chains"] = found.chains.size();
+  j["particles_in_chains"] = found.particles_in_chains();
+  j["chain_particle_fraction"] = double(found.particles_in_chains()) / double(list.region_particles);
+  j["highly_stressed_in_chains_fraction"] = highly ? Json(double(found.particles_in_chains()) / double(highly)) : Json(nullptr);
+  j["mean_length"] = found.chains.empty() ? Json(nullptr) : Json(length_sum / double(found.chains.size()));
+  j["mean_angle_from_vertical_degrees"] = open_chains ? Json(angle_sum / double(open_chains)) : Json(nullptr);
+  Json lengths = Json::array();
+  for (const auto& [length, count] : by_length) lengths.push_back({{"length", length}, {"chains", count}});
+  j["length_counts"] = lengths;
+  j["list"] = each;
+  return report;
+}
+
+}  // namespace sandpile::cli
