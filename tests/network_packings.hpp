@@ -32,6 +32,19 @@ inline FrameContact pair_contact(const Frame& f, std::size_t a, std::size_t b, d
   return c;
 }
 
+// A contact of row a with wall `wall` at `point`, with these normal and tangential forces on a.
+inline FrameContact wall_contact(const Frame& f, std::size_t a, const Vec3& point, const Vec3& normal_force,
+                                 const Vec3& tangential_force = Vec3::Zero(), std::int64_t wall = 0) {
+  FrameContact c;
+  c.a = f.id[a];
+  c.b = wall;
+  c.with_wall = true;
+  c.point = point;
+  c.normal_force = normal_force;
+  c.tangential_force = tangential_force;
+  return c;
+}
+
 // Every pair of rows whose centres are within a diameter (1e-9 relative) becomes a contact,
 // with the force `force(a, b)` (N, repulsive) on a; a < b.
 inline void touching_contacts(Frame& f, const std::function<double(std::size_t, std::size_t)>& force) {

@@ -76,23 +76,10 @@ Frame stack_on_plate(double shear = 0.0) {
   }
   const std::size_t layer = std::size_t(kNx * kNy);
   for (std::size_t i = 0; i < layer; ++i) {
-    FrameContact plate;
-    plate.a = f.id[i];
-    plate.b = 0;
-    plate.with_wall = true;
-    plate.normal_force = Vec3(0, 0, kNz * weight);
-    plate.tangential_force = -tangential;
-    plate.point = f.position[i] - Vec3(0, 0, 0.5 * kD);
-    f.contacts.push_back(plate);
+    f.contacts.push_back(wall_contact(f, i, f.position[i] - Vec3(0, 0, 0.5 * kD), Vec3(0, 0, kNz * weight), -tangential));
     if (shear > 0.0) {
-      FrameContact lid = plate;
       const std::size_t top = i + (kNz - 1) * layer;
-      lid.a = f.id[top];
-      lid.b = 1;
-      lid.normal_force = Vec3::Zero();
-      lid.tangential_force = tangential;
-      lid.point = f.position[top] + Vec3(0, 0, 0.5 * kD);
-      f.contacts.push_back(lid);
+      f.contacts.push_back(wall_contact(f, top, f.position[top] + Vec3(0, 0, 0.5 * kD), Vec3::Zero(), tangential, 1));
     }
   }
   return f;

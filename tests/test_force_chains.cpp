@@ -18,17 +18,6 @@ namespace {
 
 constexpr double kD = 0.01;
 
-// A wall contact on row i at `point` carrying `force` (on the particle).
-FrameContact wall_contact(const Frame& f, std::size_t i, const Vec3& point, const Vec3& force) {
-  FrameContact c;
-  c.a = f.id[i];
-  c.b = 0;
-  c.with_wall = true;
-  c.normal_force = force;
-  c.point = point;
-  return c;
-}
-
 // A row of n touching spheres from `start` along `axis`, squeezed end to end by two walls with
 // `force` (N): every contact and both walls carry it.
 void add_squeezed_row(Frame& f, const Vec3& start, const Vec3& axis, int n, double force) {

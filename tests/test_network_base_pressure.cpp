@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "analysis/network/base_pressure.hpp"
+#include "tests/network_packings.hpp"
 
 using namespace sandpile;
 
@@ -31,14 +32,7 @@ void add_sphere(Frame& f, double x, double z) {
 }
 
 void add_wall_contact(Frame& f, std::size_t a, const Vec3& point, const Vec3& normal, const Vec3& tangential = Vec3::Zero()) {
-  FrameContact c;
-  c.a = f.id[a];
-  c.b = 0;
-  c.with_wall = true;
-  c.point = point;
-  c.normal_force = normal;
-  c.tangential_force = tangential;
-  f.contacts.push_back(c);
+  f.contacts.push_back(sandpile::testing::wall_contact(f, a, point, normal, tangential));
 }
 
 // Ten spheres on the plate at x = -0.045 .. 0.045, sphere k pressed down with 1 + k N.
