@@ -7,9 +7,9 @@
 #include <vtkXMLImageDataWriter.h>
 
 #include <functional>
-#include <stdexcept>
 
 #include "analysis/network/love_weber_stress.hpp"
+#include "viz/vtk_xml_write.hpp"
 
 namespace sandpile {
 namespace {
@@ -60,13 +60,7 @@ void write_fields_vti(const CoarseGrainedFields& fields, const MomentumBalance& 
   add_array(image, "balance_residual", 3, size, [&](std::size_t n, double* out) { vector_tuple(balance.residual[n], out); });
   image->GetPointData()->SetActiveScalars("pressure");
 
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetFileName(file.c_str());
-  writer->SetInputData(image);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  // VTK reports some failures (a directory it cannot write in) by its error code alone.
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw std::runtime_error(file.string() + ": VTK could not write the file");
+  write_vtk_xml<vtkXMLImageDataWriter>(image.GetPointer(), file);
 }
 
 }  // namespace sandpile

@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "viz/vtk_xml_write.hpp"
+
 namespace sandpile {
 namespace {
 
@@ -25,14 +27,7 @@ vtkNew<vtkDoubleArray> named_array(const char* name, int components, vtkIdType t
   return a;
 }
 
-void write(vtkPolyData* data, const std::filesystem::path& file) {
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(file.c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error(file.string() + ": VTK could not write the file");
-}
+void write(vtkPolyData* data, const std::filesystem::path& file) { write_vtk_xml<vtkXMLPolyDataWriter>(data, file); }
 
 }  // namespace
 
