@@ -45,10 +45,7 @@ void add_base_pressure_command(CLI::App& app) {
       }
       std::vector<Frame> frames;
       for (const FrameSource& s : sources) {
-        if (s.is_run_file() && !run_has_contacts(s.input())) {
-          throw std::runtime_error(s.input() + ": written with [output] contacts = false, so it holds no contact forces "
-                                   "and no pressure under the heap (run the scene again with contacts = true)");
-        }
+        s.require_run_contacts("pressure under the heap");
         frames.push_back(s.load());
       }
       std::vector<MeasuredFrame> measured;

@@ -4,7 +4,6 @@
 #include <iostream>
 #include <memory>
 
-#include "analysis/formats/run_file_reader.hpp"
 #include "cli/chains_report.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
@@ -20,11 +19,7 @@ struct Arguments {
 };
 
 void run_chains(Arguments& args) {
-  const std::string& input = args.source.input();
-  if (args.source.is_run_file() && !run_has_contacts(input)) {
-    throw std::runtime_error(input + ": written with [output] contacts = false, so it holds no contact forces and no "
-                             "force chains (run the scene again with contacts = true)");
-  }
+  args.source.require_run_contacts("force chains");
   const ChainsReport report = chains_report(args.source, args.source.load(), args.options);
   if (!args.vtp.empty()) write_chains_vtp(report.chains, args.vtp);
   const std::string text = report.json.dump(2) + "\n";

@@ -27,11 +27,7 @@ ChainsReport chains_report(const FrameSource& source, const Frame& frame, const 
   const std::string& input = source.input();
   ChainsReport report;
   const std::string where = frame.source.empty() ? input : frame.source;
-  if (frame.contacts.empty()) {
-    throw std::runtime_error(where + ": the frame of step " + std::to_string(frame.step) +
-                             " has no contacts; force chains need contact forces (for dumps, give --contacts FILE with "
-                             "--contact-columns or --liggghts-contacts)");
-  }
+  source.require_contacts(frame, "force chains need");
   if (!(options.chain.max_angle_degrees > 0.0 && options.chain.max_angle_degrees <= 90.0)) {
     std::ostringstream message;
     message << "--max-angle: expected an angle in (0, 90] degrees, got " << options.chain.max_angle_degrees;

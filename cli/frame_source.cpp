@@ -147,6 +147,21 @@ void FrameSource::attach_dumped_contacts(Frame& frame, const std::vector<Contact
   }
 }
 
+void FrameSource::require_run_contacts(const std::string& and_no) const {
+  if (is_run_file() && !run_has_contacts(input())) {
+    throw std::runtime_error(input() + ": written with [output] contacts = false, so it holds no contact forces" +
+                             (and_no.empty() ? std::string() : " and no " + and_no) +
+                             " (run the scene again with contacts = true)");
+  }
+}
+
+void FrameSource::require_contacts(const Frame& frame, const std::string& measure_needs) const {
+  if (!frame.contacts.empty()) return;
+  throw std::runtime_error((frame.source.empty() ? input() : frame.source) + ": the frame of step " + std::to_string(frame.step) +
+                           " has no contacts; " + measure_needs + " contact forces (for dumps, give --contacts FILE with "
+                           "--contact-columns or --liggghts-contacts)");
+}
+
 PlateGeometry FrameSource::plate_geometry() const {
   if (!plate.empty()) {
     static const char* const kNames[] = {"x_min", "x_max", "top", "y_front", "y_rear"};

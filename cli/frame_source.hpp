@@ -34,6 +34,12 @@ struct FrameSource {
   // Every frame in order (run file frames, or all dump files pooled by timestep), each file
   // read once; contacts attached as load() does.
   std::vector<Frame> load_series(bool with_contacts = true) const;
+  // A run file written with [output] contacts = false holds no contact forces: throws
+  // std::runtime_error saying so (and that it holds no `and_no`, the measure asked for).
+  void require_run_contacts(const std::string& and_no = "") const;
+  // A frame without contacts (a dump read without --contacts, a run's first frame): throws
+  // std::runtime_error naming the frame's file and step and that `measure_needs` contact forces.
+  void require_contacts(const Frame& frame, const std::string& measure_needs) const;
   // From --plate, else --scene, else the scene stored in run.h5; throws saying what to give.
   PlateGeometry plate_geometry() const;
 

@@ -4,7 +4,6 @@
 #include <memory>
 
 #include "analysis/force_network.hpp"
-#include "analysis/formats/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 
@@ -29,10 +28,7 @@ void add_network_command(CLI::App& app) {
   network->add_option("--out", args->out, "write the CSV here instead of standard output");
   network->callback([args] {
     run_reporting_errors([&] {
-      if (args->source.is_run_file() && !run_has_contacts(args->source.input())) {
-        throw std::runtime_error(args->source.input() + ": written with [output] contacts = false, so it holds no "
-                                 "contact forces and no network (run the scene again with contacts = true)");
-      }
+      args->source.require_run_contacts("network");
       const Frame frame = args->source.load();
       std::optional<PlateGeometry> plate;
       if (!args->whole_container) plate = args->source.plate_geometry();

@@ -124,11 +124,7 @@ NetworkReport network_report(const FrameSource& source, const Frame& frame, cons
   const std::string& input = source.input();
   const NetworkRegion region = region_option(source, options.region);
   const std::string where = frame.source.empty() ? input : frame.source;
-  if (frame.contacts.empty()) {
-    throw std::runtime_error(where + ": the frame of step " + std::to_string(frame.step) +
-                             " has no contacts; network-stats needs contact forces (for dumps, give --contacts "
-                             "FILE with --contact-columns or --liggghts-contacts)");
-  }
+  source.require_contacts(frame, "network-stats needs");
   const NetworkContactList list = build_contact_list(frame, region);
   if (list.region_particles == 0) {
     throw std::runtime_error("--region: no particle centre lies in " + region.describe() + " (" + where +

@@ -4,7 +4,6 @@
 #include <iostream>
 #include <memory>
 
-#include "analysis/formats/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/network_report.hpp"
@@ -23,11 +22,7 @@ void write_file(const std::string& path, const std::string& text) {
 }
 
 void run_network_stats(Arguments& args) {
-  const std::string& input = args.source.input();
-  if (args.source.is_run_file() && !run_has_contacts(input)) {
-    throw std::runtime_error(input + ": written with [output] contacts = false, so it holds no contact forces "
-                             "(run the scene again with contacts = true)");
-  }
+  args.source.require_run_contacts();
   args.options.particle_stress = !args.particle_stress_out.empty();
   const NetworkReport report = network_report(args.source, args.source.load(), args.options);
   if (report.without_sliding_friction) {

@@ -6,7 +6,6 @@
 #include <iostream>
 #include <memory>
 
-#include "analysis/formats/run_file_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/stress_report.hpp"
@@ -29,10 +28,7 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 
 void run_stress(Arguments& args) {
   const std::string& input = args.source.input();
-  if (args.source.is_run_file() && !run_has_contacts(input)) {
-    throw std::runtime_error(input + ": written with [output] contacts = false, so it holds no contact forces and no "
-                             "contact stress (run the scene again with contacts = true)");
-  }
+  args.source.require_run_contacts("contact stress");
   std::vector<Frame> frames = args.all_frames ? args.source.load_series() : std::vector<Frame>{args.source.load()};
   if (args.all_frames) {
     // A run's first frame (and any before the first contact) has no contacts: skipped, and said.

@@ -107,11 +107,7 @@ Json base_traction_json(const CoarseGrainedFields& f, double top, double reach, 
 StressReport stress_report(const FrameSource& source, const Frame& frame, const StressOptions& options) {
   const std::string& input = source.input();
   const std::string where = frame.source.empty() ? input : frame.source;
-  if (frame.contacts.empty()) {
-    throw std::runtime_error(where + ": the frame of step " + std::to_string(frame.step) +
-                             " has no contacts; the stress fields need contact forces (for dumps, give --contacts "
-                             "FILE with --contact-columns or --liggghts-contacts)");
-  }
+  source.require_contacts(frame, "the stress fields need");
   const std::optional<Scene> stored = source.is_run_file() ? read_run_scene(input) : std::nullopt;
   const std::optional<Scene> given = source.scene.empty() ? std::nullopt : std::optional<Scene>(load_scene(source.scene));
   const Scene* scene = given ? &*given : stored ? &*stored : nullptr;
