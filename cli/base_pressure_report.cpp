@@ -12,13 +12,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// The scene behind a source: --scene, else the one stored in run.h5.
-std::optional<Scene> scene_of(const FrameSource& source) {
-  if (!source.scene.empty()) return load_scene(source.scene);
-  if (source.is_run_file()) return read_run_scene(source.input());
-  return std::nullopt;
-}
-
 void require_positive(const std::optional<double>& value, const char* option) {
   if (value && !(std::isfinite(*value) && *value > 0.0)) {
     throw std::runtime_error(std::string(option) + ": expected a positive number, got " + std::to_string(*value));
@@ -47,7 +40,7 @@ Json base_pressure_report(const std::vector<MeasuredFrame>& frames, const BasePr
                                "(for dumps, give --wall-contacts with the contact point's columns)");
     }
     const PlateGeometry plate = m.source->plate_geometry();
-    const std::optional<Scene> scene = scene_of(*m.source);
+    const std::optional<Scene> scene = m.source->known_scene();
     BasePressureOptions o;
     if (measured.empty()) {
       diameter = typical_diameter(*m.frame, plate);

@@ -35,13 +35,6 @@ std::ofstream open_for_writing(const std::filesystem::path& path) {
   return out;
 }
 
-// The scene behind the input: --scene, else the one stored in run.h5.
-std::optional<Scene> scene_of(const FrameSource& source) {
-  if (!source.scene.empty()) return load_scene(source.scene);
-  if (source.is_run_file()) return read_run_scene(source.input());
-  return std::nullopt;
-}
-
 void export_frame(const Frame& frame, const std::filesystem::path& dir, const DumpBox& box, bool with_contacts,
                   bool write_data, double density) {
   const std::string step = std::to_string(frame.step);
@@ -120,7 +113,7 @@ void add_export_command(CLI::App& app) {
         write_decks(scene, dir, args->lammps_input, args->liggghts_input);
         return;
       }
-      const std::optional<Scene> scene = scene_of(args->source);
+      const std::optional<Scene> scene = args->source.known_scene();
       // Refused before any frame (or either deck) is written.
       if ((args->lammps_input || args->liggghts_input) && !scene) {
         throw std::runtime_error(std::string(args->lammps_input ? "--lammps-input" : "--liggghts-input") +

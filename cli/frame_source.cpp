@@ -147,6 +147,12 @@ void FrameSource::attach_dumped_contacts(Frame& frame, const std::vector<Contact
   }
 }
 
+std::optional<Scene> FrameSource::known_scene() const {
+  if (!scene.empty()) return load_scene(scene);
+  if (is_run_file()) return read_run_scene(input());
+  return std::nullopt;
+}
+
 void FrameSource::require_run_contacts(const std::string& and_no) const {
   if (is_run_file() && !run_has_contacts(input())) {
     throw std::runtime_error(input() + ": written with [output] contacts = false, so it holds no contact forces" +

@@ -7,6 +7,7 @@
 
 #include "analysis/formats/contact_dump_reader.hpp"
 #include "analysis/frame.hpp"
+#include "sim/scene/scene.hpp"
 
 // Declared, not included: CLI11 is header-only and costs seconds of every file that includes it,
 // and the reports and the Python module read frames without parsing any option.
@@ -40,6 +41,8 @@ struct FrameSource {
   // A frame without contacts (a dump read without --contacts, a run's first frame): throws
   // std::runtime_error naming the frame's file and step and that `measure_needs` contact forces.
   void require_contacts(const Frame& frame, const std::string& measure_needs) const;
+  // The scene behind the input: --scene, else the one stored in run.h5; none for dumps without --scene.
+  std::optional<Scene> known_scene() const;
   // From --plate, else --scene, else the scene stored in run.h5; throws saying what to give.
   PlateGeometry plate_geometry() const;
 

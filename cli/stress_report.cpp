@@ -108,9 +108,8 @@ StressReport stress_report(const FrameSource& source, const Frame& frame, const 
   const std::string& input = source.input();
   const std::string where = frame.source.empty() ? input : frame.source;
   source.require_contacts(frame, "the stress fields need");
-  const std::optional<Scene> stored = source.is_run_file() ? read_run_scene(input) : std::nullopt;
-  const std::optional<Scene> given = source.scene.empty() ? std::nullopt : std::optional<Scene>(load_scene(source.scene));
-  const Scene* scene = given ? &*given : stored ? &*stored : nullptr;
+  const std::optional<Scene> known = source.known_scene();
+  const Scene* scene = known ? &*known : nullptr;
   double density = 0.0;
   if (options.density) density = positive_option("--density", options.density, "kg/m^3");
   else if (scene) density = scene->material.density;
