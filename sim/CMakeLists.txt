@@ -1,4 +1,4 @@
-# The simulator library. toml++ is private to scene/scene_parser.cpp and HDF5 to io/snapshot_writer.cpp and io/checkpoint.cpp,
+# The simulator library. toml++ is private to the scene readers (scene/scene_parser.cpp, scene/wall_reader.cpp, ...) and HDF5 to io/snapshot_writer.cpp and io/checkpoint.cpp,
 # so a change to a contact law recompiles neither.
 add_library(sandpile_sim
   observables.cpp
@@ -30,6 +30,7 @@ add_library(sandpile_sim
   scene/scene.cpp
   scene/scene_overrides.cpp
   scene/scene_parser.cpp
+  scene/wall_reader.cpp
   scene/scene_limits.cpp
   scene/initial_geometry.cpp
 )
