@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "sim/physics/contact_history.hpp"
 #include "sim/physics/integrator.hpp"
@@ -42,6 +43,8 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
   initial_count_ = particles_.size();
   link_coplanar_rectangles(walls_);
   update_edge_cover(walls_, time_);
+  place_walls(walls_, time_);
+  walls_translate_ = std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.motion.translates(); });
   active_walls_ = active_wall_count(time_);
   compute_forces(false);  // Verlet's first kick needs the forces at t = 0 (a first rebuild is requested)
 }
@@ -54,6 +57,8 @@ void Simulation::advance(bool keep_contact_results) {
   // test, then (every thread having the test's answer) the forces and the second kick. A step
   // that rebuilds (a sphere moved half the skin, a wall goes, or a rebuild was asked for) leaves
   // the team after the test: the rebuild runs its own teams.
+  place_walls(walls_, time_ + time_step_);  // the forces below are those at the step's end
+  if (walls_travelled_half_skin()) rebuild_requested_ = true;
   const bool lists_go = rebuild_requested_ || !forces_.fits_in_team() ||
                         active_wall_count(time_ + time_step_) != active_walls_;
   bool moved = false;
@@ -80,6 +85,19 @@ void Simulation::advance(bool keep_contact_results) {
     compute_forces(moved, &second_half, keep_contact_results);
   }
   team_tuner_.record(omp_get_wtime() - started, rebuilt);
+}
+
+bool Simulation::walls_travelled_half_skin() const {
+  if (!walls_translate_) return false;
+  // A sphere and a wall each within half the skin of where they were at the rebuild cannot have
+  // met unseen. Rotation about a wall's own axis leaves its surface in place.
+  for (const Wall& w : walls_) {
+    if (!w.motion.translates()) continue;
+    const double travelled = std::abs(w.motion.travel(time_ + time_step_) - w.motion.travel(last_rebuild_time_)) *
+                             w.motion.velocity.norm();
+    if (travelled * travelled > half_skin_squared()) return true;
+  }
+  return false;
 }
 
 std::size_t Simulation::active_wall_count(double time) const {
@@ -129,6 +147,7 @@ void Simulation::rebuild() {
   carry_history(old_wall_contacts, old_ids, row_of_id, wall_contacts_, false);
 
   positions_at_rebuild_ = particles_.position;
+  last_rebuild_time_ = time_;
   kick_scales_.compute(particles_, 0.5 * time_step_);
   rebuild_requested_ = false;
   ++rebuilds_;

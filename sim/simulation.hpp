@@ -28,6 +28,7 @@ struct SimulationState {
   ParticleArrays particles;
   ContactList pairs, wall_contacts;
   RowVector<Vec3> positions_at_rebuild;
+  double last_rebuild_time = 0.0;  // where the moving walls were at the last rebuild follows from it
   std::vector<std::uint8_t> wall_removed;  // per scene wall: 1 once it is gone (gates opened)
 };
 
@@ -83,6 +84,7 @@ class Simulation {
   double half_skin_squared() const { return 0.25 * skin_ * skin_; }  // (skin / 2)^2: the rebuild trigger
   void remove_expired_walls();
   std::size_t active_wall_count(double time) const;
+  bool walls_travelled_half_skin() const;  // since the last rebuild, by the end of this step
 
   Scene scene_;  // a copy: the run outlives whoever parsed it
   Effects effects_;
@@ -92,6 +94,8 @@ class Simulation {
   ParticleArrays particles_;
   ContactList pairs_, wall_contacts_;
   RowVector<Vec3> positions_at_rebuild_;
+  double last_rebuild_time_ = 0.0;
+  bool walls_translate_ = false;  // some wall moves along: its travel can call for a rebuild
   TeamSizeTuner team_tuner_;  // the whole team or one thread, by measured step time
   ResidentTeamSlot resident_team_;  // the threads of its steps on a team, awake between steps
   KickScales kick_scales_;  // of the rows as the last rebuild (or restore) left them

@@ -22,6 +22,7 @@ SimulationState Simulation::export_state() const {
   s.pairs = pairs_;
   s.wall_contacts = wall_contacts_;
   s.positions_at_rebuild = positions_at_rebuild_;
+  s.last_rebuild_time = last_rebuild_time_;
   for (const Wall& w : walls_) s.wall_removed.push_back(is_active(w, time_) ? 0 : 1);
   return s;
 }
@@ -75,9 +76,11 @@ void Simulation::import_state(const SimulationState& s) {
   pairs_ = s.pairs;
   wall_contacts_ = s.wall_contacts;
   positions_at_rebuild_ = s.positions_at_rebuild;
+  last_rebuild_time_ = s.last_rebuild_time;
   forces_.forget_step();  // the lists now hold the saved step's results
   kick_scales_.compute(particles_, 0.5 * time_step_);
   update_edge_cover(walls_, time_);
+  place_walls(walls_, time_);
   active_walls_ = std::count_if(walls_.begin(), walls_.end(), [&](const Wall& w) { return is_active(w, time_); });
 }
 

@@ -20,7 +20,8 @@ namespace {
 
 // The CI scene with its gates opening after 60 steps' worth of time, so a continued run crosses
 // a wall removal (and the rebuild it forces).
-Scene scene_with_early_gates(const std::string& contact_table = "", const std::string& gates_time = "0.01") {
+Scene scene_with_early_gates(const std::string& contact_table = "", const std::string& gates_time = "0.01",
+                             const std::string& appended = "") {
   std::ifstream in(std::string(SANDPILE_SOURCE_DIR) + "/data/scenes/zhou2001_ci.toml");
   std::stringstream text;
   text << in.rdbuf();
@@ -28,6 +29,7 @@ Scene scene_with_early_gates(const std::string& contact_table = "", const std::s
   const std::string gates = "gates_open_at = 0.6";
   s.replace(s.find(gates), gates.size(), "gates_open_at = " + gates_time);
   if (!contact_table.empty()) s.replace(s.find("[contact.particle_particle]"), 0, contact_table);
+  s += appended;
   return parse_scene(s, "zhou2001_ci (early gates)");
 }
 
@@ -85,6 +87,7 @@ void check_continuation(const Scene& scene, int steps_before = 150, double gates
   for (int k = 0; k < 400; ++k) {
     whole.advance();
     resumed.advance();
+    ASSERT_EQ(whole.rebuilds(), resumed.rebuilds()) << "the rebuild schedules part at step " << whole.step();
   }
   EXPECT_GT(whole.time(), gates_time);            // past the gates' removal
   EXPECT_GT(whole.rebuilds(), rebuilds_before);   // and at least one rebuild
@@ -109,6 +112,23 @@ TEST(Checkpoint, EpsdRollingSpringsAreSavedAndContinueBitIdentically) {
   Simulation sim(scene, particles, choose_time_step(scene, particles).time_step);
   for (int k = 0; k < 400; ++k) sim.advance();
   EXPECT_GT(loaded_springs(sim.pair_contacts()) + loaded_springs(sim.wall_contacts()), 0u);
+}
+
+// A wall that moves: where it is follows from the time, and the rebuilds its travel calls for
+// from the last rebuild's time, which the checkpoint keeps.
+TEST(Checkpoint, AMovingWallContinuesBitIdentically) {
+  const std::string piston = R"(
+[[walls]]
+type = "plane"
+name = "piston"
+point = [0.0, 0.0, 0.9]
+normal = [0.0, 0.0, -1.0]
+velocity = [0.0, 0.0, -1.5]
+ramp = 0.002
+)";
+  const Scene scene = scene_with_early_gates("", "0.01", piston);
+  ASSERT_TRUE(scene.walls.back().motion.translates());
+  check_continuation(scene);
 }
 
 TEST(Checkpoint, AStateWithoutTheScenesRollingSpringsIsRefused) {

@@ -130,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"PoissonTooLarge", "poisson_ratio", "poisson_ratio = 1.2", R"(\[material\] poisson_ratio: a number in \(-1, 1\), got 1\.2)"},
         BadCase{"NegativeFriction", "sliding_friction = 0.4", "sliding_friction = -0.4", R"(\[contact\.particle_particle\] sliding_friction: a number >= 0)"},
         BadCase{"ShortVector", "acceleration", "acceleration = [0.0, -9.81]", R"(\[gravity\] acceleration: an array of three numbers)"},
-        BadCase{"BadWallType", "type = \"plane\"", "type = \"sphere\"", R"(\[walls\.0\] type: \"plane\" or \"rectangle\")"},
+        BadCase{"BadWallType", "type = \"plane\"", "type = \"sphere\"", R"(\[walls\.0\] type: \"plane\", \"rectangle\", \"disc\" or \"cylinder\")"},
         BadCase{"BadTimeStep", "seed = 3", "time_step = \"fast\"", R"(\[run\] time_step: \"auto\" or a positive number)"},
         BadCase{"InvalidToml", "seed = 3", "seed = = 3", R"(bad\.toml:3: not valid TOML)"},
         BadCase{"MissingTable", "[output]", "[outputs]", R"(\[outputs\]|\[top level\])"}),
@@ -182,4 +182,53 @@ TEST(SceneParser, DampingAndRestitutionTogetherOrOutOfRangeAreRefused) {
                                 std::regex(R"(restitution: a restitution coefficient in)")));
   EXPECT_TRUE(std::regex_search(error_of(with("damping = 0.4", "")),
                                 std::regex(R"(\[contact\.particle_particle\] damping: missing: .*or give restitution)")));
+}
+
+TEST(SceneParser, CylindersDiscsAndWallMotionAreRead) {
+  const std::string walls = R"(
+[[walls]]
+type = "cylinder"
+name = "tube"
+base_centre = [0, 0, 0.001]
+axis = [0, 0, 2]
+radius = 0.05
+length = 0.1
+side = "both"
+bottom = true
+velocity = [0, 0, 0.01]
+moves_from = 0.5
+ramp = 0.1
+moves_until = 1.5
+
+[[walls]]
+type = "disc"
+centre = [0, 0, 0.3]
+normal = [0, 0, -1]
+radius = 0.02
+spin = 4.0
+)";
+  const Scene s = parse_scene(std::string(kValid) + walls, "walls.toml");
+  ASSERT_EQ(s.walls.size(), 4u);  // the plane, the tube, its bottom, the disc
+  const Wall& tube = s.walls[1];
+  EXPECT_EQ(tube.shape, WallShape::cylinder);
+  EXPECT_EQ(tube.side, CylinderSide::both);
+  EXPECT_TRUE(tube.normal.isApprox(Vec3::UnitZ()));  // the axis, made unit
+  EXPECT_DOUBLE_EQ(tube.radius, 0.05);
+  EXPECT_DOUBLE_EQ(tube.length, 0.1);
+  EXPECT_TRUE(tube.closed_base);
+  EXPECT_FALSE(tube.closed_top);
+  EXPECT_TRUE(tube.motion.velocity.isApprox(Vec3(0, 0, 0.01)));
+  EXPECT_DOUBLE_EQ(tube.motion.start, 0.5);
+  EXPECT_DOUBLE_EQ(tube.motion.ramp, 0.1);
+  EXPECT_DOUBLE_EQ(tube.motion.stop, 1.5);
+  const Wall& bottom = s.walls[2];
+  EXPECT_EQ(bottom.name, "tube bottom");
+  EXPECT_EQ(bottom.shape, WallShape::disc);
+  EXPECT_TRUE(bottom.point.isApprox(Vec3(0, 0, 0.001)));
+  EXPECT_DOUBLE_EQ(bottom.radius, 0.05);
+  EXPECT_TRUE(bottom.motion.velocity.isApprox(tube.motion.velocity));  // it goes with the tube
+  const Wall& disc = s.walls[3];
+  EXPECT_EQ(disc.shape, WallShape::disc);
+  EXPECT_DOUBLE_EQ(disc.motion.spin, 4.0);
+  EXPECT_FALSE(disc.motion.translates());
 }

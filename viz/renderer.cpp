@@ -27,6 +27,7 @@
 #include <unordered_map>
 
 #include "viz/virtual_display.hpp"
+#include "viz/wall_polygons.hpp"
 
 namespace sandpile {
 namespace {
@@ -150,15 +151,15 @@ void render_heap(const Frame& frame, const std::vector<Wall>& walls, const Rende
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(spheres);
 
-  // Plates and closed gates (rectangles present at the frame's time); planes would hide the view.
+  // Plates, closed gates, discs and cylinders present at the frame's time, where their motion has
+  // them then, as wireframes; planes would hide the view.
   vtkNew<vtkPoints> corners;
   vtkNew<vtkCellArray> quads;
-  for (const Wall& w : walls) {
-    if (w.shape != WallShape::rectangle || !is_active(w, frame.time)) continue;
-    const Vec3 c[4] = {w.point, w.point + w.edge_a, w.point + w.edge_a + w.edge_b, w.point + w.edge_b};
-    vtkIdType ids[4];
-    for (int k = 0; k < 4; ++k) ids[k] = corners->InsertNextPoint(c[k].data());
-    quads->InsertNextCell(4, ids);
+  for (const WallPolygon& polygon : wall_polygons(walls, frame.time, Vec3::Zero(), 0.0, 24)) {
+    if (walls[polygon.wall].shape == WallShape::plane) continue;
+    std::vector<vtkIdType> ids;
+    for (const Vec3& corner : polygon.corners) ids.push_back(corners->InsertNextPoint(corner.data()));
+    quads->InsertNextCell(vtkIdType(ids.size()), ids.data());
   }
   if (quads->GetNumberOfCells() > 0) {
     vtkNew<vtkPolyData> plates;

@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "viz/vtk_xml_write.hpp"
+#include "viz/wall_polygons.hpp"
 
 namespace sandpile {
 namespace {
@@ -152,28 +153,11 @@ void write_walls_vtp(const std::vector<Wall>& walls, double time, const Vec3& ce
   vtkNew<vtkCellArray> polygons;
   vtkNew<vtkIntArray> index;
   index->SetName("wall");
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    const Wall& wall = walls[w];
-    if (!is_active(wall, time)) continue;  // a removed gate is absent after its time
-    Vec3 corner, a, b;
-    if (wall.shape == WallShape::rectangle) {
-      corner = wall.point;
-      a = wall.edge_a;
-      b = wall.edge_b;
-    } else {
-      // A square patch of the plane around the scene's centre, spanned by two in-plane axes.
-      const Vec3 helper = std::abs(wall.normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-      const Vec3 u = wall.normal.cross(helper).normalized(), v = wall.normal.cross(u);
-      const Vec3 foot = centre - (centre - wall.point).dot(wall.normal) * wall.normal;
-      a = plane_size * u;
-      b = plane_size * v;
-      corner = foot - 0.5 * (a + b);
-    }
-    vtkIdType quad[4];
-    const Vec3 corners[4] = {corner, corner + a, corner + a + b, corner + b};
-    for (int k = 0; k < 4; ++k) quad[k] = points->InsertNextPoint(corners[k].data());
-    polygons->InsertNextCell(4, quad);
-    index->InsertNextValue(int(w));
+  for (const WallPolygon& polygon : wall_polygons(walls, time, centre, plane_size)) {
+    std::vector<vtkIdType> ids;
+    for (const Vec3& corner : polygon.corners) ids.push_back(points->InsertNextPoint(corner.data()));
+    polygons->InsertNextCell(vtkIdType(ids.size()), ids.data());
+    index->InsertNextValue(int(polygon.wall));
   }
   vtkNew<vtkPolyData> data;
   data->SetPoints(points);

@@ -108,6 +108,15 @@ std::string damping_key(const Scene& scene, const NamedPairing& pairing) {
 void refuse_walls_decks_cannot_hold(const Scene& scene, const std::string& code) {
   for (const Wall& w : scene.walls) {
     if (!stands_at_start(w)) continue;
+    // LIGGGHTS's mesh walls and LAMMPS's wall/gran/region could hold these; the decks do not write them yet.
+    if (w.shape == WallShape::disc || w.shape == WallShape::cylinder) {
+      throw std::runtime_error(scene.source_path + ": wall \"" + w.name + "\": a " + wall_shape_name(w.shape) +
+                               "; only planes and rectangles can be written as " + code + " walls so far");
+    }
+    if (w.motion.moves()) {
+      throw std::runtime_error(scene.source_path + ": wall \"" + w.name + "\": it moves; only still walls can be written as " +
+                               code + " walls so far");
+    }
     const bool plane = w.shape == WallShape::plane;
     const bool aligned = axis_of(w.normal) >= 0 && (plane || (axis_of(w.axis_a) >= 0 && axis_of(w.axis_b) >= 0));
     if (!aligned) {

@@ -17,7 +17,7 @@ namespace {
 
 using namespace hdf5;
 
-constexpr int kFormatVersion = 2;  // 2: EPSD rolling springs, twists and torques
+constexpr int kFormatVersion = 3;  // 2: EPSD rolling springs, twists and torques; 3: the last rebuild's time
 
 template <class T> hid_t native_type();
 template <> hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
@@ -76,6 +76,7 @@ void write_file(const std::filesystem::path& path, const Checkpoint& k) {
   scalar<std::uint64_t>(file, "rebuilds", s.rebuilds);
   scalar<std::uint64_t>(file, "initial_count", s.initial_count);
   scalar<std::uint8_t>(file, "rebuild_requested", s.rebuild_requested ? 1 : 0);
+  scalar(file, "last_rebuild_time", s.last_rebuild_time);
   scalar(file, "rest_since", loop.rest_since.value_or(std::numeric_limits<double>::quiet_NaN()));
   scalar<std::uint64_t>(file, "particle_steps", loop.particle_steps);
   scalar(file, "wall_seconds", loop.wall_seconds);
@@ -246,6 +247,7 @@ Checkpoint read_file(const Reader& r) {
   s.rebuilds = r.scalar<std::uint64_t>("rebuilds");
   s.initial_count = r.scalar<std::uint64_t>("initial_count");
   s.rebuild_requested = r.scalar<std::uint8_t>("rebuild_requested") != 0;
+  s.last_rebuild_time = r.scalar<double>("last_rebuild_time");
   RunLoopState& loop = k.loop;
   const double rest = r.scalar<double>("rest_since");
   if (!std::isnan(rest)) loop.rest_since = rest;

@@ -28,7 +28,8 @@ inline void add_h5md_units(hid_t file) {
       {"contacts/particle_wall/rolling_resistance", "N m"}, {"contacts/particle_wall/overlap", "m"},
       {"contacts/particle_wall/contact_point", "m"},   {"walls/point", "m"},
       {"walls/edge_a", "m"},                            {"walls/edge_b", "m"},
-      {"walls/removed_at", "s"}};
+      {"walls/removed_at", "s"},                         {"walls/radius", "m"},
+      {"walls/length", "m"}};
   // Variable-length UTF-8, as h5py writes strings: readers get "m", not the bytes b"m" that a
   // fixed-length attribute reads as (MDAnalysis compares with str and would not recognise it).
   const Type type(H5Tcopy(H5T_C_S1), "copying the string type");

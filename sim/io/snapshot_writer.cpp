@@ -113,12 +113,14 @@ struct SnapshotWriter::Impl {
     const Group g = make_group(file, "walls");
     if (wall_list.empty()) return;
     std::vector<std::string> names, shapes;
-    std::vector<double> point, normal, edge_a, edge_b, removed;
+    std::vector<double> point, normal, edge_a, edge_b, removed, radius, length;
     for (const Wall& w : wall_list) {
       names.push_back(w.name);
-      shapes.push_back(w.shape == WallShape::plane ? "plane" : "rectangle");
+      shapes.push_back(wall_shape_name(w.shape));
+      radius.push_back(w.radius);
+      length.push_back(w.length);
       for (int k = 0; k < 3; ++k) {
-        point.push_back(w.point[k]);
+        point.push_back(w.rest_point[k]);
         normal.push_back(w.normal[k]);
         edge_a.push_back(w.edge_a[k]);
         edge_b.push_back(w.edge_b[k]);
@@ -133,6 +135,10 @@ struct SnapshotWriter::Impl {
     fixed_dataset(g, "edge_a", H5T_NATIVE_DOUBLE, {n, 3}, edge_a.data());
     fixed_dataset(g, "edge_b", H5T_NATIVE_DOUBLE, {n, 3}, edge_b.data());
     fixed_dataset(g, "removed_at", H5T_NATIVE_DOUBLE, {n}, removed.data());
+    // Discs and cylinders; 0 for planes and rectangles. A moving wall's point is where it starts:
+    // its motion is in the scene (/parameters), so any frame's walls follow from the time.
+    fixed_dataset(g, "radius", H5T_NATIVE_DOUBLE, {n}, radius.data());
+    fixed_dataset(g, "length", H5T_NATIVE_DOUBLE, {n}, length.data());
   }
 
   void create(const Simulation& sim, const std::string& time_step_explanation) {

@@ -182,7 +182,8 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
     const Vec3* const histories = contacts.tangential_displacement.data();
     for (std::int64_t c = share.begin; c < share.end; ++c) {
       const std::uint32_t i = contacts.particle[c];
-      const auto touch = closest_point(walls[contacts.other[c]], p.position[i]);
+      const Wall& wall = walls[contacts.other[c]];
+      const auto touch = closest_point(wall, p.position[i]);
       const double overlap = touch ? p.radius[i] - touch->distance : 0.0;
       if (!touch || overlap <= 0.0) {
         // Most wall candidates are apart step after step (the side walls of a thin box): a
@@ -192,9 +193,12 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
       }
       const Vec3& normal = touch->normal;
       Vec3* history = kTangential ? &contacts.tangential_displacement[c] : nullptr;
+      // A still wall (all of them in most scenes) costs this one test.
+      const Vec3 wall_velocity = wall.motion.moves() ? wall.surface_velocity(touch->point) : Vec3::Zero();
       if constexpr (kLinear) {
-        // The wall is at rest: V = -v_i - w_i x (R_i n).
-        const Vec3 relative_velocity = -p.velocity[i] - p.angular_velocity[i].cross(p.radius[i] * normal);
+        // V = v_w - v_i - w_i x (R_i n), v_w the wall's surface velocity at the contact.
+        const Vec3 relative_velocity =
+            wall_velocity - p.velocity[i] - p.angular_velocity[i].cross(p.radius[i] * normal);
         const ContactKinematics k{normal, overlap, relative_velocity, p.radius[i], p.mass[i]};
         const ContactForces f = Law::evaluate(params, k, time_step, history);
         if constexpr (kSums) {
@@ -204,7 +208,7 @@ void wall_kernel(const ContactParameters& params, const ParticleArrays& p, Conta
         }
         continue;
       }
-      batch.add(std::uint32_t(c), i, p, normal, overlap, history);
+      batch.add(std::uint32_t(c), i, p, normal, overlap, history, wall_velocity);
       if (batch.full()) flush<kDamping, kTangential, kRolling, kSums>(batch, params, time_step, contacts, sums, false);
     }
     if (batch.count > 0) flush<kDamping, kTangential, kRolling, kSums>(batch, params, time_step, contacts, sums, false);

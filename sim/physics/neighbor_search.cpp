@@ -201,14 +201,16 @@ void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wal
       const Vec3& centre = particles.position[p];
       const double reach = particles.radius[p] + skin;
       const auto within_reach = [&](const Wall& wall) {
-        const double to_plane = (centre - wall.point).dot(wall.normal);
-        // A plane's closest point is the foot of this distance: no call needed.
-        if (wall.shape == WallShape::plane) return to_plane < reach;
-        // A plate is no nearer than its plane: one dot product settles the many spheres far from
-        // it, without the closest point's square root. The margin keeps every sphere the full
-        // search would take (one a rounding away from the reach could never touch before the
-        // next rebuild anyway).
-        if (std::abs(to_plane) > reach * (1.0 + 1e-9)) return false;
+        if (wall.is_planar()) {
+          const double to_plane = (centre - wall.point).dot(wall.normal);
+          // A plane's closest point is the foot of this distance: no call needed.
+          if (wall.shape == WallShape::plane) return to_plane < reach;
+          // A plate or disc is no nearer than its plane: one dot product settles the many spheres
+          // far from it, without the closest point's square root. The margin keeps every sphere
+          // the full search would take (one a rounding away from the reach could never touch
+          // before the next rebuild anyway).
+          if (std::abs(to_plane) > reach * (1.0 + 1e-9)) return false;
+        }
         // Edge cover is ignored here: it can change before the next rebuild.
         const auto touch = closest_point(wall, centre, false);
         return touch && touch->distance < reach;

@@ -65,14 +65,17 @@ void advance_wall_rolling_springs(const ContactParameters& params, const Particl
     const std::uint32_t i = contacts.particle[c];
     // The wall kernel found this touch a moment ago; the normal is found again rather than stored
     // for every scene (wall contacts are few).
-    const auto touch = overlap > 0.0 ? closest_point(walls[contacts.other[c]], p.position[i]) : std::nullopt;
+    const Wall& wall = walls[contacts.other[c]];
+    const auto touch = overlap > 0.0 ? closest_point(wall, p.position[i]) : std::nullopt;
     if (!touch) {
       open_contact(contacts, c);
       return;
     }
     const double r = p.radius[i];
     const double normal_elastic = hertz::normal_force(params.effective_modulus, r, overlap);
-    const epsd_rolling::ContactState state{touch->normal, p.angular_velocity[i], normal_elastic, normal_elastic / overlap,
+    // Rolling is relative to the wall: a sphere carried round by a spinning drum does not roll.
+    const Vec3 relative_spin = p.angular_velocity[i] - wall.spin_now * wall.normal;
+    const epsd_rolling::ContactState state{touch->normal, relative_spin, normal_elastic, normal_elastic / overlap,
                                            epsd_rolling::rolling_inertia(p.inertia[i], p.mass[i], r)};
     store(contacts, c,
           epsd_rolling::torque(rolling, state, time_step, contacts.rolling_spring[c], twist_of(contacts, c)));

@@ -42,6 +42,7 @@ double largest_speed(const Scene& scene, const std::vector<ParticleSpec>& partic
   for (const Wall& w : scene.walls) {
     extend(w.point);
     if (w.shape == WallShape::rectangle) extend(w.point + w.edge_a + w.edge_b);
+    if (w.shape == WallShape::cylinder) extend(w.point + w.length * w.normal);
   }
   const double drop = hi > lo ? hi - lo : 0.0;
   return std::sqrt(fastest * fastest + 2.0 * g * drop);

@@ -9,7 +9,7 @@ Wall Wall::plane(std::string name, const Vec3& point, const Vec3& normal) {
   Wall w;
   w.name = std::move(name);
   w.shape = WallShape::plane;
-  w.point = point;
+  w.point = w.rest_point = point;
   w.normal = normal.normalized();
   return w;
 }
@@ -18,7 +18,7 @@ Wall Wall::rectangle(std::string name, const Vec3& corner, const Vec3& edge_a, c
   Wall w;
   w.name = std::move(name);
   w.shape = WallShape::rectangle;
-  w.point = corner;
+  w.point = w.rest_point = corner;
   w.edge_a = edge_a;
   w.edge_b = edge_b;
   w.normal = edge_a.cross(edge_b).normalized();
@@ -29,8 +29,88 @@ Wall Wall::rectangle(std::string name, const Vec3& corner, const Vec3& edge_a, c
   return w;
 }
 
+Wall Wall::disc(std::string name, const Vec3& centre, const Vec3& normal, double radius) {
+  Wall w;
+  w.name = std::move(name);
+  w.shape = WallShape::disc;
+  w.point = w.rest_point = centre;
+  w.normal = normal.normalized();
+  w.radius = radius;
+  return w;
+}
+
+Wall Wall::cylinder(std::string name, const Vec3& base_centre, const Vec3& axis, double radius,
+                    double length, CylinderSide side) {
+  Wall w;
+  w.name = std::move(name);
+  w.shape = WallShape::cylinder;
+  w.point = w.rest_point = base_centre;
+  w.normal = axis.normalized();
+  w.radius = radius;
+  w.length = length;
+  w.side = side;
+  return w;
+}
+
+namespace {
+
+// A unit vector perpendicular to the unit `axis`: the radial direction of a centre on the axis,
+// where every direction is as close.
+Vec3 any_perpendicular(const Vec3& axis) {
+  const Vec3 helper = std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  return axis.cross(helper).normalized();
+}
+
+// The touch of a point of the wall (a rim or an edge), unsigned.
+WallTouch touch_at(const Vec3& centre, const Vec3& point, const Vec3& fallback_normal) {
+  const Vec3 to_wall = point - centre;
+  const double distance = to_wall.norm();
+  return WallTouch{distance, distance > 0.0 ? Vec3(to_wall / distance) : fallback_normal, point};
+}
+
+WallTouch closest_on_disc(const Wall& wall, const Vec3& centre) {
+  const Vec3 offset = centre - wall.point;
+  const double height = offset.dot(wall.normal);
+  const Vec3 in_plane = offset - height * wall.normal;
+  const double from_axis = in_plane.norm();
+  if (from_axis <= wall.radius) {
+    // Over the face: two-sided, as a plate is; a centre on it is pushed out along -normal.
+    return WallTouch{std::abs(height), height > 0.0 ? Vec3(-wall.normal) : Vec3(wall.normal),
+                     wall.point + in_plane};
+  }
+  return touch_at(centre, wall.point + (wall.radius / from_axis) * in_plane, -wall.normal);
+}
+
+WallTouch closest_on_cylinder(const Wall& wall, const Vec3& centre) {
+  const Vec3 offset = centre - wall.point;
+  const double along = offset.dot(wall.normal);
+  const Vec3 radial = offset - along * wall.normal;
+  const double from_axis = radial.norm();
+  const Vec3 outward = from_axis > 0.0 ? Vec3(radial / from_axis) : any_perpendicular(wall.normal);
+  if (along < 0.0 || along > wall.length) {
+    // Beyond an end: the rim circle is the closest part, as a plate's edge is.
+    const double end = along < 0.0 ? 0.0 : wall.length;
+    return touch_at(centre, wall.point + end * wall.normal + wall.radius * outward, outward);
+  }
+  const Vec3 foot = wall.point + along * wall.normal + wall.radius * outward;
+  switch (wall.side) {
+    case CylinderSide::inner: return WallTouch{wall.radius - from_axis, outward, foot};
+    case CylinderSide::outer: return WallTouch{from_axis - wall.radius, -outward, foot};
+    case CylinderSide::both: break;
+  }
+  return WallTouch{std::abs(wall.radius - from_axis), from_axis <= wall.radius ? outward : Vec3(-outward), foot};
+}
+
+}  // namespace
+
 std::optional<WallTouch> closest_point(const Wall& wall, const Vec3& centre,
                                        bool respect_edge_cover) {
+  if (wall.shape == WallShape::cylinder) {
+    const double along = (centre - wall.point).dot(wall.normal);
+    if ((along < 0.0 && wall.closed_base) || (along > wall.length && wall.closed_top)) return std::nullopt;
+    return closest_on_cylinder(wall, centre);
+  }
+  if (wall.shape == WallShape::disc) return closest_on_disc(wall, centre);
   if (wall.shape == WallShape::plane) {
     const double distance = (centre - wall.point).dot(wall.normal);
     return WallTouch{distance, -wall.normal, centre - distance * wall.normal};
@@ -78,12 +158,13 @@ bool coplanar(const Wall& u, const Wall& v, double tolerance) {
 
 void link_coplanar_rectangles(std::vector<Wall>& walls) {
   for (std::size_t i = 0; i < walls.size(); ++i) {
-    if (walls[i].shape != WallShape::rectangle) continue;
+    // A moving plate leaves its neighbour: only still plates cover each other's edges.
+    if (walls[i].shape != WallShape::rectangle || walls[i].motion.moves()) continue;
     const double tolerance =
         1e-9 * std::max(walls[i].edge_a.norm(), walls[i].edge_b.norm());
     const auto edges_i = edges_of(walls[i]);
     for (std::size_t j = 0; j < walls.size(); ++j) {
-      if (j == i || walls[j].shape != WallShape::rectangle) continue;
+      if (j == i || walls[j].shape != WallShape::rectangle || walls[j].motion.moves()) continue;
       if (!coplanar(walls[i], walls[j], tolerance)) continue;
       for (const Segment& other : edges_of(walls[j])) {
         for (int e = 0; e < 4; ++e) {
@@ -101,6 +182,21 @@ void update_edge_cover(std::vector<Wall>& walls, double time) {
       w.edge_covered[e] = n >= 0 && is_active(walls[n], time);
     }
   }
+}
+
+void place_walls(std::vector<Wall>& walls, double time) {
+  for (Wall& w : walls) {
+    if (!w.motion.moves()) continue;
+    const double fraction = w.motion.speed_fraction(time);
+    w.point = w.rest_point + w.motion.travel(time) * w.motion.velocity;
+    w.velocity_now = fraction * w.motion.velocity;
+    w.spin_now = fraction * w.motion.spin;
+  }
+}
+
+std::vector<Wall> walls_at(std::vector<Wall> walls, double time) {
+  place_walls(walls, time);
+  return walls;
 }
 
 }  // namespace sandpile

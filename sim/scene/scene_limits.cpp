@@ -64,10 +64,25 @@ void check_scene_limits(const Scene& scene) {
   for (std::size_t k = 0; k < scene.walls.size(); ++k) {
     const Wall& w = scene.walls[k];
     const std::string table = "[walls." + std::to_string(k) + "] (" + w.name + ") ";
-    check_position(scene, table + (w.shape == WallShape::plane ? "point" : "corner"), w.point);
-    if (w.shape == WallShape::rectangle) {
-      check_position(scene, table + "corner + edge_a + edge_b", w.point + w.edge_a + w.edge_b);
+    switch (w.shape) {
+      case WallShape::plane: check_position(scene, table + "point", w.point); break;
+      case WallShape::rectangle:
+        check_position(scene, table + "corner", w.point);
+        check_position(scene, table + "corner + edge_a + edge_b", w.point + w.edge_a + w.edge_b);
+        break;
+      case WallShape::disc:
+        check_position(scene, table + "centre", w.point);
+        check_range(scene, table + "radius", w.radius, 0.0, SceneLimits::max_coordinate, "m");
+        break;
+      case WallShape::cylinder:
+        check_position(scene, table + "base_centre", w.point);
+        check_position(scene, table + "base_centre + length * axis", w.point + w.length * w.normal);
+        check_range(scene, table + "radius", w.radius, 0.0, SceneLimits::max_coordinate, "m");
+        break;
     }
+    check_range(scene, table + "velocity (speed)", w.motion.velocity.stableNorm(), 0.0, SceneLimits::max_speed, "m/s");
+    check_range(scene, table + "spin (times the radius)", std::abs(w.motion.spin) * w.radius, 0.0,
+                SceneLimits::max_speed, "m/s");
   }
   if (scene.max_impact_speed) {
     check_range(scene, "[run] max_impact_speed", *scene.max_impact_speed, 0.0,
