@@ -12,6 +12,7 @@ add_library(sandpile_analysis
   repose_angle.cpp
   scene_plate.cpp
   surface_profile.cpp
+  axisymmetric_heap.cpp
   tail_criteria.cpp
   thickness_fit.cpp
   wall_arches.cpp
