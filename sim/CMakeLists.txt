@@ -1,5 +1,5 @@
 # The simulator library. toml++ is private to the scene readers (scene/scene_parser.cpp, scene/wall_reader.cpp, ...) and HDF5 to io/snapshot_writer.cpp and io/checkpoint.cpp,
-# so a change to a contact law recompiles neither.
+# so a change to a contact law recompiles neither. GSL gives scene/size_distribution.cpp the normal CDF and its inverse.
 add_library(sandpile_sim
   observables.cpp
   run_cadence.cpp
@@ -30,13 +30,14 @@ add_library(sandpile_sim
   scene/scene.cpp
   scene/scene_overrides.cpp
   scene/scene_parser.cpp
+  scene/size_distribution.cpp
   scene/wall_reader.cpp
   scene/scene_limits.cpp
   scene/initial_geometry.cpp
 )
 target_include_directories(sandpile_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-                                   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
+                                   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json GSL::gsl ${HDF5_C_LIBRARIES})
 target_include_directories(sandpile_sim PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(sandpile_sim PRIVATE ${HDF5_C_DEFINITIONS})
 # -fno-math-errno (sqrt sets no errno) and -fno-trapping-math (nothing reads FP exception flags)

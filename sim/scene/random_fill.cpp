@@ -8,6 +8,7 @@
 
 #include "sim/scene/scene_error.hpp"
 #include "sim/scene/hashed_cells.hpp"
+#include "sim/scene/unit_uniform.hpp"
 
 namespace sandpile {
 namespace {
@@ -16,10 +17,6 @@ namespace {
 // at once instead of after millions of failed tries.
 constexpr double kMaxFillFraction = 0.30;
 constexpr std::uint64_t kTriesPerSphere = 20000;
-
-// A uniform number in [0, 1) from the top 53 bits: the same on every standard library, unlike
-// std::uniform_real_distribution, so a seed means the same fill everywhere.
-double unit_uniform(std::mt19937_64& engine) { return double(engine() >> 11) * 0x1.0p-53; }
 
 class OccupancyGrid {
  public:
