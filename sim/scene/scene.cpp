@@ -5,7 +5,8 @@
 namespace sandpile {
 
 double Scene::largest_diameter() const {
-  double d = fill ? fill->diameter : 0.0;
+  double d = 0.0;
+  if (fill) d = fill->size_distribution ? truncation(*fill->size_distribution).max : fill->diameter;
   for (const ParticleSpec& p : particles) d = std::max(d, p.diameter);
   return d;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/scene/material.hpp"
+#include "sim/scene/size_distribution.hpp"
 #include "sim/physics/vector.hpp"
 #include "sim/physics/wall.hpp"
 
@@ -21,8 +22,12 @@ struct ParticleSpec {
 // Spheres placed at random, without overlap, inside an axis-aligned box (their whole body inside).
 struct RandomFill {
   std::size_t count = 0;
+  // The scene's d: the one diameter, or with a size distribution its d50 (stated_diameter()).
   double diameter = 0.0;
+  // Where the centres of spheres of `diameter` may go. A sphere of another size keeps the same
+  // clearance from every side: its centre's box is narrower by the difference of the radii.
   Vec3 region_min = Vec3::Zero(), region_max = Vec3::Zero();
+  std::optional<SizeDistributionSpec> size_distribution;  // empty: every sphere has `diameter`
 };
 
 // The middle plate of the discharge container: "above the plate" means z above its top face
@@ -93,6 +98,8 @@ struct Scene {
 
   std::vector<std::string> warnings;    // accepted but worth telling (e.g. nu >= 0.5)
 
+  // The largest sphere the scene can hold: listed ones and the fill's, whose largest is the
+  // size distribution's upper truncation (known before any size is drawn).
   double largest_diameter() const;
 };
 

@@ -46,8 +46,19 @@ void check_scene_limits(const Scene& scene) {
   check_range(scene, "[material] youngs_modulus", scene.material.youngs_modulus,
               SceneLimits::min_youngs_modulus, SceneLimits::max_youngs_modulus, "Pa");
   if (scene.fill && scene.fill->count > 0) {
-    check_range(scene, "[particles] diameter", scene.fill->diameter, SceneLimits::min_diameter,
-                SceneLimits::max_diameter, "m");
+    if (const auto& sizes = scene.fill->size_distribution) {
+      // Every drawn diameter lies within the truncation; the stated d sizes the container.
+      const SizeRange range = truncation(*sizes);
+      const std::string table = "[particles.size_distribution] ";
+      check_range(scene, table + "smallest diameter (min, or the truncation)", range.min, SceneLimits::min_diameter,
+                  SceneLimits::max_diameter, "m");
+      check_range(scene, table + "largest diameter (max, or the truncation)", range.max, SceneLimits::min_diameter,
+                  SceneLimits::max_diameter, "m");
+      check_range(scene, table + "d50", scene.fill->diameter, SceneLimits::min_diameter, SceneLimits::max_diameter, "m");
+    } else {
+      check_range(scene, "[particles] diameter", scene.fill->diameter, SceneLimits::min_diameter,
+                  SceneLimits::max_diameter, "m");
+    }
     check_position(scene, "[particles] region_min", scene.fill->region_min);
     check_position(scene, "[particles] region_max", scene.fill->region_max);
   }

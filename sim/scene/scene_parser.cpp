@@ -1,15 +1,18 @@
 #include "sim/scene/scene_parser.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <toml++/toml.h>
 
 #include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/discharge_box.hpp"
 #include "sim/scene/scene_limits.hpp"
+#include "sim/scene/size_distribution.hpp"
 #include "sim/scene/toml_table_reader.hpp"
 #include "sim/scene/wall_reader.hpp"
 #include "sim/scene/scene_error.hpp"
@@ -100,9 +103,131 @@ ParticleSpec read_listed_particle(TableReader t) {
   return p;
 }
 
+// A number in a TOML array (toml++'s value<double>() is empty for an integer beyond 2^53).
+std::optional<double> number_in_array(const toml::node& n) {
+  if (n.is_integer()) return double(n.as_integer()->get());
+  if (n.is_floating_point() && std::isfinite(n.as_floating_point()->get())) return n.as_floating_point()->get();
+  return std::nullopt;
+}
+
+// `sieve = [[size_m, fraction_passing], ...]`: a cumulative mass-passing table as labs report it.
+// It must start at 0 passing: the mass below the smallest sieve would have no size to be drawn at.
+void read_sieve(TableReader& t, SizeDistributionSpec& s) {
+  const std::string expected = "an array of rows [size_m, fraction_passing], sizes increasing, passing from 0 to 1";
+  const toml::array& rows = t.array("sieve", expected);
+  if (rows.size() < 2) t.fail("sieve", "at least two rows [size_m, fraction_passing], from 0 passing to 1");
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::string row = "row " + std::to_string(k + 1) + " of " + std::to_string(rows.size());
+    const toml::array* pair = rows[k].as_array();
+    if (!pair || pair->size() != 2) t.fail("sieve", row + ": expected [size_m, fraction_passing]", &rows[k]);
+    const auto size = number_in_array(*pair->get(0)), passing = number_in_array(*pair->get(1));
+    if (!size || !(*size > 0.0)) t.fail("sieve", row + ": a positive size in m", pair->get(0));
+    if (!passing || !(*passing >= 0.0 && *passing <= 1.0)) {
+      t.fail("sieve", row + ": a fraction passing in [0, 1]", pair->get(1));
+    }
+    if (k > 0 && !(*size > s.sieve.back().size)) {
+      std::ostringstream e;
+      e << row << ": sizes increasing (row " << k << " has " << s.sieve.back().size << " m)";
+      t.fail("sieve", e.str(), pair->get(0));
+    }
+    if (k > 0 && *passing < s.sieve.back().passing) {
+      std::ostringstream e;
+      e << row << ": fractions passing that do not decrease (row " << k << " passes " << s.sieve.back().passing << ")";
+      t.fail("sieve", e.str(), pair->get(1));
+    }
+    s.sieve.push_back({*size, *passing});
+  }
+  if (s.sieve.front().passing != 0.0) {
+    t.fail("sieve", "row 1: a fraction passing of 0 at the smallest size (the mass below it would have no size to be "
+                    "drawn at; add a row [smaller size, 0] for the fines)", rows[0].as_array()->get(1));
+  }
+  if (s.sieve.back().passing != 1.0) {
+    t.fail("sieve", "row " + std::to_string(rows.size()) + ": a fraction passing of 1 at the largest size (all the mass passes it)",
+           rows[rows.size() - 1].as_array()->get(1));
+  }
+}
+
+// `[particles] size_distribution = { law = ..., ... }` (or a [particles.size_distribution] table):
+// the keys into a plain spec; sim/scene/size_distribution.cpp knows the laws.
+SizeDistributionSpec read_size_distribution(TableReader t) {
+  SizeDistributionSpec s;
+  std::vector<std::string> keys;  // the law's own keys, for a key of another law
+  if (t.has("sieve")) {
+    if (t.has("law")) t.fail("law", "no law with a sieve table (the table is the distribution)");
+    s.law = SizeLaw::sieve;
+    read_sieve(t, s);
+    keys = {"sieve", "min", "max", "by"};
+  } else {
+    const std::string expected = "\"lognormal\" (keys d50, sigma), \"normal\" (mean, sd) or \"uniform\" (min, max); "
+                                 "or a sieve table instead of a law";
+    const std::string law = t.string("law", expected);
+    if (law == "lognormal") {
+      s.law = SizeLaw::lognormal;
+      s.d50 = t.positive("d50", "m, the median diameter of the stated measure");
+      s.sigma = t.positive("sigma", "the standard deviation of ln d");
+      keys = {"law", "d50", "sigma", "min", "max", "by"};
+    } else if (law == "normal") {
+      s.law = SizeLaw::normal;
+      s.mean = t.positive("mean", "m, the mean (and median) diameter of the stated measure");
+      s.sd = t.positive("sd", "m, the standard deviation of d");
+      keys = {"law", "mean", "sd", "min", "max", "by"};
+    } else if (law == "uniform") {
+      s.law = SizeLaw::uniform;
+      keys = {"law", "min", "max", "by"};
+    } else {
+      t.fail("law", expected);
+    }
+  }
+  if (t.has("by")) {
+    const std::string expected = s.law == SizeLaw::sieve
+                                     ? "\"mass\" or left out: a sieve table gives the mass passing"
+                                     : "\"number\" (the default: the law is the share of the spheres) or \"mass\" "
+                                       "(the share of their mass)";
+    const std::string by = t.string("by", expected);
+    if (by == "mass") s.by = SizeMeasure::mass;
+    else if (by != "number" || s.law == SizeLaw::sieve) t.fail("by", expected);
+  }
+  if (s.law == SizeLaw::sieve) s.by = SizeMeasure::mass;
+  const bool bounds_required = s.law == SizeLaw::uniform;
+  const std::string bound = bounds_required ? "m, a bound of the uniform law" : "m, a truncation of the law";
+  if (bounds_required || t.has("min")) s.min = t.positive("min", bound);
+  if (bounds_required || t.has("max")) s.max = t.positive("max", bound);
+  if (s.min && s.max && !(*s.max > *s.min)) {
+    std::ostringstream e;
+    e << "more than min (" << *s.min << " m)";
+    t.fail("max", e.str());
+  }
+  for (const char* other : {"law", "d50", "sigma", "mean", "sd", "sieve"}) {
+    if (t.has(other) && std::find(keys.begin(), keys.end(), other) == keys.end()) {
+      std::string own;
+      for (const std::string& k : keys) own += (own.empty() ? "" : ", ") + k;
+      t.fail(other, std::string("not a key of ") + (s.law == SizeLaw::sieve ? "a sieve table" : "the " + std::string(law_name(s.law)) + " law") +
+                        " (its keys: " + own + ")");
+    }
+  }
+  t.finish();
+  if (const auto problem = find_problem(s)) t.fail(problem->key, problem->expected);
+  // Every drawn diameter lies in the truncation: it must be within the diameters a scene may have
+  // (sim/scene/scene_limits.hpp), blamed on the key that set each end.
+  const SizeRange range = truncation(s);
+  const char* spread = s.law == SizeLaw::lognormal ? "sigma" : s.law == SizeLaw::normal ? "sd" : "sieve";
+  for (const auto& [end, given, value] : {std::tuple{"smallest", s.min.has_value(), range.min},
+                                          std::tuple{"largest", s.max.has_value(), range.max}}) {
+    if (value >= SceneLimits::min_diameter && value <= SceneLimits::max_diameter) continue;
+    std::ostringstream e;
+    e << "a truncation within the diameters a scene may have, [" << SceneLimits::min_diameter << ", "
+      << SceneLimits::max_diameter << "] m; the " << end << " diameter would be " << value << " m";
+    t.fail(given ? (std::string(end) == "smallest" ? "min" : "max") : spread, e.str());
+  }
+  return s;
+}
+
 // `from = "file"` (and `frame`): resolved against the scene file's folder.
 void read_particle_import(TableReader& t, Scene& scene, bool has_container) {
   if (t.has("count")) t.fail("count", "no count with from: the spheres come from the file");
+  if (t.has("size_distribution")) {
+    t.fail("size_distribution", "no size_distribution with from: the spheres' sizes come from the file");
+  }
   ParticleImport import;
   const std::filesystem::path given = t.string("from", "a file name (LIGGGHTS/LAMMPS dump or LAMMPS data file)");
   import.path = given.is_absolute() ? given.string()
@@ -125,7 +250,15 @@ void read_particles(TableReader t, Scene& scene, bool has_container) {
     if (count < 0 || count > 100'000'000) t.fail("count", "a non-negative integer (at most 1e8)");
     RandomFill fill;
     fill.count = std::size_t(count);
-    fill.diameter = t.positive("diameter", "m");
+    if (const toml::table* sizes = t.subtable("size_distribution")) {
+      if (t.has("diameter")) {
+        t.fail("diameter", "no diameter with size_distribution (the scene's d is the distribution's d50)");
+      }
+      fill.size_distribution = read_size_distribution(TableReader(*sizes, t.name() + ".size_distribution", t.file()));
+      fill.diameter = stated_diameter(*fill.size_distribution);
+    } else {
+      fill.diameter = t.positive("diameter", "m");
+    }
     if (!has_container && count > 0) {
       fill.region_min = t.vector("region_min", "m, the lower corner of the fill box");
       fill.region_max = t.vector("region_max", "m, the upper corner of the fill box");
@@ -136,6 +269,8 @@ void read_particles(TableReader t, Scene& scene, bool has_container) {
     scene.fill = fill;
   } else if (has_container) {
     t.fail("count", "missing: the number of spheres to generate in the container (or from = \"file\")");
+  } else if (t.has("size_distribution")) {
+    t.fail("size_distribution", "a count too: the distribution gives the sizes of a random fill of count spheres");
   }
   if (const toml::array* list = t.array_of_tables("list")) {
     for (std::size_t k = 0; k < list->size(); ++k) {
@@ -165,7 +300,10 @@ void read_container(TableReader t, Scene& scene) {
   std::optional<double> sink;
   if (t.has("sink_below")) sink = t.non_negative("sink_below", "units of d");
   t.finish();
-  if (!scene.fill) throw SceneError(t.file() + ": [particles] count and diameter are needed with a [container]");
+  if (!scene.fill) {
+    throw SceneError(t.file() + ": [particles] count and diameter (or size_distribution) are needed with a [container]");
+  }
+  // Sized in units of the scene's d: with a size distribution, its d50.
   const double d = scene.fill->diameter;
   build_discharge_box(box, d, scene);
   if (sink) scene.sink_below_height = *sink * d;

@@ -140,6 +140,12 @@ class TableReader {
     if (!n->is_array_of_tables()) fail(key, "an array of tables ([[" + header + "]])");
     return n->as_array();
   }
+  // A required array, for a caller that checks its elements (and names them with fail's node).
+  const toml::array& array(const std::string& key, const std::string& expected) {
+    const toml::array* a = take(key, expected)->as_array();
+    if (!a) fail(key, expected);
+    return *a;
+  }
   // An array of numbers (sweep values); empty when the key is absent.
   std::vector<double> numbers(const std::string& key, const std::string& expected) {
     if (!has(key)) return {};
