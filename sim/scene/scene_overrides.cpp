@@ -106,6 +106,23 @@ std::string with_table_appended(std::string text, const std::string& table, cons
   return text + "\n[" + table + "]\n" + key + " = " + value + "\n";
 }
 
+// The file with "key = value" added as the last entry of an inline table ({ a = 1 } becomes
+// { a = 1, key = value }): toml++ places the table's end just past its closing brace.
+std::string with_key_in_inline_table(const std::string& text, const toml::table& table, const std::string& key,
+                                     const std::string& value) {
+  const std::size_t end = offset_of(text, table.source().end);
+  const std::size_t brace = text.rfind('}', end == 0 ? 0 : end - 1);
+  const std::size_t begin = offset_of(text, table.source().begin);
+  if (brace == std::string::npos || brace < begin) {
+    throw SceneError("--set: cannot find the closing brace of the inline table to add " + key + " to; add it by hand");
+  }
+  const std::string entry = (table.empty() ? " " : ", ") + key + " = " + value + " ";
+  // Before the spaces that precede the brace, so "{ a = 1 }" gets ", key = value " after the 1.
+  std::size_t at = brace;
+  while (at > begin + 1 && (text[at - 1] == ' ' || text[at - 1] == '\t')) --at;
+  return text.substr(0, at) + entry + text.substr(brace);
+}
+
 // True when line `line` (1-based) of `text` is the header [table] itself (spaces and a comment allowed).
 bool is_header_of(const std::string& text, toml::source_index line, const std::string& table) {
   std::size_t begin = 0;
@@ -164,10 +181,7 @@ std::string apply_one(const std::string& text, const std::string& source_name, c
     const std::size_t end = offset_of(text, existing->source().end);
     return text.substr(0, begin) + value + text.substr(end);
   }
-  if (parent->is_inline()) {
-    throw SceneError("--set " + o.key + ": [" + walked + "] is an inline table in " + source_name +
-                     "; add the key there by hand");
-  }
+  if (parent->is_inline()) return with_key_in_inline_table(text, *parent, parts.back(), value);
   const toml::source_index header = parent->source().begin.line;
   if (header == 0) {
     throw SceneError("--set " + o.key + ": " + source_name + " defines [" + walked +
@@ -214,6 +228,9 @@ const std::vector<std::string>& known_scene_keys() {
       "particles.count", "particles.diameter", "particles.from", "particles.frame", "particles.region_min", "particles.region_max",
       "particles.list.*.position", "particles.list.*.velocity", "particles.list.*.angular_velocity",
       "particles.list.*.diameter",
+      "particles.size_distribution.law", "particles.size_distribution.d50", "particles.size_distribution.sigma",
+      "particles.size_distribution.mean", "particles.size_distribution.sd", "particles.size_distribution.min",
+      "particles.size_distribution.max", "particles.size_distribution.by", "particles.size_distribution.sieve",
       "container.kind", "container.width", "container.thickness", "container.height",
       "container.plate_width", "container.plate_height", "container.gates_open_at",
       "container.fill_clearance", "container.sink_below",
