@@ -1,15 +1,26 @@
 // Size distributions of the random fill ([particles] size_distribution): the sampled sizes
 // against the CDFs of the laws, derived here from the laws' definitions (not from the code), by
-// number and by mass; a sieve table's mass fractions; the truncation.
+// number and by mass; a sieve table's mass fractions; the truncation. Then the chain from the
+// scene file: the keys read back, the container in units of d50, --set on the inline table, the
+// fill without overlap, its volume guard, and the time step of the smallest drawn sphere.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
+#include <numbers>
 #include <random>
+#include <sstream>
 #include <vector>
 
+#include "sim/physics/time_step.hpp"
+#include "sim/scene/random_fill.hpp"
+#include "sim/scene/scene_error.hpp"
+#include "sim/scene/scene_overrides.hpp"
+#include "sim/scene/scene_parser.hpp"
 #include "sim/scene/size_distribution.hpp"
 #include "sim/scene/unit_uniform.hpp"
 
@@ -288,4 +299,171 @@ TEST(SizeDistribution, ImpossibleTruncationsNameTheKey) {
   far.max = 0.03;
   ASSERT_TRUE(find_problem(far));
   EXPECT_EQ(find_problem(far)->key, "min");
+}
+
+// ---- The chain from the scene file: parser, fill, time step, skin ----
+
+namespace {
+
+std::string base_scene_text() {
+  std::ifstream in(std::filesystem::path(SANDPILE_SOURCE_DIR) / "data/scenes/zhou2001_base.toml");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The base scene with its `diameter = ...` line replaced by `replacement`.
+std::string base_scene_with(const std::string& replacement) {
+  std::string text = base_scene_text();
+  const std::size_t at = text.find("diameter = 0.010");
+  text.replace(at, text.find('\n', at) - at, replacement);
+  return text;
+}
+
+// A scene without a container: `count` spheres of the distribution in the box [0, side]^3.
+std::string box_scene(std::size_t count, double side, const std::string& distribution) {
+  std::ostringstream s;
+  s << "[run]\nend_time = 0.1\nseed = 5\n"
+    << "[material]\ndensity = 2500.0\nyoungs_modulus = 2.16e6\npoisson_ratio = 0.3\n"
+    << "[contact.particle_particle]\nsliding_friction = 0.4\nrolling_friction = 5e-5\ndamping = 0.4\n"
+    << "[contact.particle_wall]\nsliding_friction = 0.4\nrolling_friction = 5e-5\ndamping = 0.4\n"
+    << "[gravity]\nacceleration = [0.0, 0.0, -9.81]\n"
+    << "[particles]\ncount = " << count << "\nregion_min = [0, 0, 0]\nregion_max = [" << side << ", " << side << ", "
+    << side << "]\nsize_distribution = " << distribution << "\n"
+    << "[output]\ninterval = 0.1\n";
+  return s.str();
+}
+
+}  // namespace
+
+TEST(SizeDistributionScene, ParserReadsTheKeysAndSizesTheContainerInD50) {
+  const Scene s = parse_scene(
+      base_scene_with(R"(size_distribution = { law = "lognormal", d50 = 0.012, sigma = 0.2, by = "mass" })"), "log.toml");
+  ASSERT_TRUE(s.fill && s.fill->size_distribution);
+  const SizeDistributionSpec& d = *s.fill->size_distribution;
+  EXPECT_EQ(d.law, SizeLaw::lognormal);
+  EXPECT_EQ(d.by, SizeMeasure::mass);
+  EXPECT_EQ(d.d50, 0.012);
+  EXPECT_EQ(d.sigma, 0.2);
+  EXPECT_FALSE(d.min || d.max);
+  EXPECT_EQ(s.fill->diameter, 0.012);
+  // width = 40 d: the side walls at +-20 d50; the plate top at 20 d50.
+  double right = 0.0;
+  for (const Wall& w : s.walls) right = std::max(right, w.point.x());
+  EXPECT_NEAR(right, 20 * 0.012, 1e-15);
+  EXPECT_NEAR(s.heap_region->plate_top, 20 * 0.012, 1e-15);
+  // The skin is 0.3 of the largest diameter the distribution allows, d50 e^(3 sigma).
+  EXPECT_NEAR(s.largest_diameter(), 0.012 * std::exp(0.6), 1e-15);
+  EXPECT_NEAR(s.neighbor_skin, 0.3 * 0.012 * std::exp(0.6), 1e-15);
+}
+
+TEST(SizeDistributionScene, ParserReadsASieveTableAsATable) {
+  std::string text = base_scene_with("");
+  const std::size_t after_count = text.find('\n', text.find("count = 2000")) + 1;
+  text.insert(after_count, "[particles.size_distribution]\nsieve = [[0.004, 0.0], [0.008, 0.5], [0.016, 1.0]]\nmax = 0.012\n");
+  const Scene s = parse_scene(text, "sieve.toml");
+  ASSERT_TRUE(s.fill && s.fill->size_distribution);
+  const SizeDistributionSpec& d = *s.fill->size_distribution;
+  EXPECT_EQ(d.law, SizeLaw::sieve);
+  EXPECT_EQ(d.by, SizeMeasure::mass);
+  ASSERT_EQ(d.sieve.size(), 3u);
+  EXPECT_EQ(d.sieve[1].size, 0.008);
+  EXPECT_EQ(d.sieve[1].passing, 0.5);
+  EXPECT_EQ(*d.max, 0.012);
+  EXPECT_EQ(s.fill->diameter, 0.008);  // 50% passing
+  EXPECT_EQ(s.largest_diameter(), 0.012);
+}
+
+TEST(SizeDistributionScene, SetReachesKeysOfTheInlineTable) {
+  const std::string text =
+      base_scene_with(R"(size_distribution = { law = "lognormal", d50 = 0.01, sigma = 0.2, by = "mass" })");
+  const std::string edited = apply_overrides(
+      text, "log.toml", {parse_override("particles.size_distribution.sigma=0.3"),
+                         parse_override("particles.size_distribution.min=0.006")});
+  const Scene s = parse_scene(edited, "log.toml");
+  ASSERT_TRUE(s.fill && s.fill->size_distribution);
+  EXPECT_EQ(s.fill->size_distribution->sigma, 0.3);
+  EXPECT_EQ(s.fill->size_distribution->min, 0.006);  // added to the inline table
+  EXPECT_EQ(s.fill->size_distribution->by, SizeMeasure::mass);
+  EXPECT_EQ(s.fill->size_distribution->d50, 0.01);
+}
+
+TEST(SizeDistributionScene, FillPlacesPolydisperseSpheresWithoutOverlapInsideTheRegion) {
+  const double side = 0.12;
+  const Scene s = parse_scene(
+      box_scene(400, side, R"({ law = "lognormal", d50 = 0.01, sigma = 0.3, by = "mass" })"), "box.toml");
+  const auto spheres = initial_particles(s);
+  ASSERT_EQ(spheres.size(), 400u);
+  // Ids in drawn order: the k-th sphere has the k-th size drawn from the seed's engine.
+  const NumberSizeLaw law(*s.fill->size_distribution);
+  std::mt19937_64 engine(s.seed);
+  double smallest = 1.0, largest = 0.0;
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    EXPECT_EQ(spheres[k].diameter, law.quantile(unit_uniform(engine))) << k;
+    smallest = std::min(smallest, spheres[k].diameter);
+    largest = std::max(largest, spheres[k].diameter);
+  }
+  EXPECT_GT(largest / smallest, 2.0);  // exp(6 sigma) = 6 at most: several sizes
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    const double ri = 0.5 * spheres[i].diameter;
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GE(spheres[i].position[a] - ri, 0.0) << i;
+      EXPECT_LE(spheres[i].position[a] + ri, side) << i;
+    }
+    for (std::size_t j = i + 1; j < spheres.size(); ++j) {
+      ASSERT_GE((spheres[i].position - spheres[j].position).norm(), ri + 0.5 * spheres[j].diameter) << i << ", " << j;
+    }
+  }
+}
+
+TEST(SizeDistributionScene, FillInTheContainerKeepsEverySphereInside) {
+  const Scene s = parse_scene(
+      base_scene_with(R"(size_distribution = { law = "uniform", min = 0.006, max = 0.016 })"), "uniform.toml");
+  const double d = 0.011, half_width = 20 * d, thickness = 4 * d, plate = 20 * d, top = 60 * d;
+  for (const ParticleSpec& p : initial_particles(s)) {
+    const double r = 0.5 * p.diameter;
+    ASSERT_GE(p.position.x() - r, -half_width - 1e-15);
+    ASSERT_LE(p.position.x() + r, half_width + 1e-15);
+    ASSERT_GE(p.position.y() - r, -1e-15);
+    ASSERT_LE(p.position.y() + r, thickness + 1e-15);
+    ASSERT_GE(p.position.z() - r, plate - 1e-15);  // fill_clearance 0.5 d: a sphere may touch the plate
+    ASSERT_LE(p.position.z() + r, top + 1e-15);
+  }
+}
+
+// The guard against overfilling counts the drawn volumes, not count spheres of d50.
+TEST(SizeDistributionScene, FillFractionGuardUsesTheDrawnVolumes) {
+  // Lognormal by mass, sigma = 0.5: the mean volume by number is d50^3 exp(-4.5 sigma^2) = 0.32 of
+  // a d50 sphere's, so 0.45 counted in d50 spheres is about 0.15: it fits.
+  const double d50_volume = std::numbers::pi * 1e-6 / 6.0;
+  const double loose_side = std::cbrt(500 * d50_volume / 0.45);
+  EXPECT_NO_THROW(initial_particles(parse_scene(
+      box_scene(500, loose_side, R"({ law = "lognormal", d50 = 0.01, sigma = 0.5, by = "mass" })"), "loose.toml")));
+  // Uniform by number on [0.01, 0.03]: mean d^3 = (b^4 - a^4) / (4 (b - a)) = 1e-5 m^3, 1.25 times
+  // d50^3 = 8e-6: 0.26 counted in d50 spheres is 0.325, above the 0.30 limit.
+  const double d50 = 0.02, v50 = std::numbers::pi * d50 * d50 * d50 / 6.0;
+  const double side = std::cbrt(2000 * v50 / 0.26);
+  try {
+    initial_particles(parse_scene(box_scene(2000, side, R"({ law = "uniform", min = 0.01, max = 0.03 })"), "dense.toml"));
+    FAIL() << "a fill of 0.325 was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("they would fill 0.3"), std::string::npos) << e.what();
+  }
+}
+
+// The time step is set by the smallest sphere drawn, not by d50 nor by a listed sphere.
+TEST(SizeDistributionScene, TimeStepUsesTheSmallestDrawnSphere) {
+  std::string text = box_scene(300, 0.12, R"({ law = "lognormal", d50 = 0.01, sigma = 0.3 })");
+  text += "[[particles.list]]\nposition = [0.5, 0.5, 0.5]\ndiameter = 0.02\n";
+  const Scene s = parse_scene(text, "box.toml");
+  const auto spheres = initial_particles(s);
+  double smallest = 1.0;
+  for (std::size_t k = 1; k < spheres.size(); ++k) smallest = std::min(smallest, spheres[k].diameter);
+  ASSERT_LT(smallest, 0.009);
+  const TimeStepChoice c = choose_time_step(s, spheres);
+  // T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu)).
+  const double R = 0.5 * smallest, G = 2.16e6 / 2.6;
+  EXPECT_NEAR(c.rayleigh_time, std::numbers::pi * R * std::sqrt(2500.0 / G) / (0.1631 * 0.3 + 0.8766), 1e-18);
+  // t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5) for two of the smallest: m* = m / 2, R* = R / 2.
+  const double m = 2500.0 * std::numbers::pi * std::pow(smallest, 3) / 6.0, E_star = 2.16e6 / (2 * (1 - 0.09));
+  const double t_c = 2.87 * std::pow((0.25 * m * m) / (0.5 * R * E_star * E_star * c.impact_speed), 0.2);
+  EXPECT_NEAR(c.contact_duration, t_c, 1e-12 * t_c);
 }

@@ -128,15 +128,18 @@ std::optional<SizeProblem> find_problem(const SizeDistributionSpec& s) {
     return SizeProblem{s.min ? "max" : "min", "missing: the uniform law's bounds min and max (m)"};
   }
   const SizeRange r = truncation(s);
-  if (!(r.min > 0.0)) {
-    if (s.law == SizeLaw::normal && !s.min) {
-      std::ostringstream e;
+  if (!(r.min > 0.0) && !s.min && is_gaussian(s.law)) {
+    std::ostringstream e;
+    if (s.law == SizeLaw::normal) {
       e << "small enough that the default truncation at mean - " << kDefaultTruncationSigmas << " sd (" << r.min
         << " m) stays above 0, or give min > 0";
       return SizeProblem{"sd", e.str()};
     }
-    return SizeProblem{"min", "a positive diameter (m)"};
+    e << "small enough that the default truncation at d50 exp(-" << kDefaultTruncationSigmas
+      << " sigma) is a diameter above 0, or give min > 0";
+    return SizeProblem{"sigma", e.str()};
   }
+  if (!(r.min > 0.0)) return SizeProblem{"min", "a positive diameter (m)"};
   if (!(r.min < r.max)) {
     std::ostringstream e;
     e << "a truncation with max above min; they give " << format_range(r);
