@@ -31,6 +31,9 @@ struct Frame {
   std::vector<double> radius;
   std::vector<FrameContact> contacts;  // empty where the source has none
   std::string source;                  // file name, for messages
+  // The d the source states (a run file's parameters/diameter: its scene's d, d50 with a size
+  // distribution); empty where it states none (dumps, older run files).
+  std::optional<double> stated_diameter;
 
   std::size_t size() const { return id.size(); }
 };

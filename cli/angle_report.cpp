@@ -144,7 +144,7 @@ Json angle_report(const Frame& frame, const PlateGeometry& plate, const AngleOpt
   alpha_result["probe_radius_m"] = options.alpha_probe * d;
   Json j{{"input", input}, {"time", frame.time}, {"step", frame.step},
          {"plate", {{"x_min_m", plate.x_min}, {"x_max_m", plate.x_max}, {"top_m", plate.top}}},
-         {"diameter_m", d}, {"bin_width_m", profile.bin_width},
+         {"diameter_m", d}, {"diameter_from", typical_diameter_source(frame)}, {"bin_width_m", profile.bin_width},
          {"heap_particles", profile.heap_particles}, {"heap_height_m", profile.heap_height},
          {"surface", "highest sphere top per bin"},
          {"heap", heap},

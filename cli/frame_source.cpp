@@ -313,6 +313,7 @@ PlateGeometry FrameSource::plate_geometry() const {
 }
 
 double typical_diameter(const Frame& frame, const PlateGeometry& plate) {
+  if (frame.stated_diameter && *frame.stated_diameter > 0.0) return *frame.stated_diameter;
   std::vector<double> radii;
   for (std::size_t i = 0; i < frame.size(); ++i) {
     if (on_plate(plate, frame.position[i])) radii.push_back(frame.radius[i]);
@@ -321,6 +322,13 @@ double typical_diameter(const Frame& frame, const PlateGeometry& plate) {
   if (radii.empty()) return 0.0;
   std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
   return 2.0 * radii[radii.size() / 2];
+}
+
+std::string typical_diameter_source(const Frame& frame) {
+  if (frame.stated_diameter && *frame.stated_diameter > 0.0) {
+    return "the scene's d, stated in the run file (parameters/diameter; d50 of a size distribution)";
+  }
+  return "twice the median radius of the spheres on the plate";
 }
 
 double mean_diameter(const Frame& frame) {

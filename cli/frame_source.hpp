@@ -70,9 +70,12 @@ struct SourcedFrame {
 // Whether a path names a run file (our HDF5) rather than a dump: by its extension, .h5 or .hdf5.
 bool is_run_file_name(const std::string& path);
 
-// Twice the median radius of the spheres on the plate (all spheres if none are): the d that
-// bin widths and windows are given in.
+// The d that bin widths and windows are given in: the d a run file states (its scene's; d50 of a
+// size distribution), else twice the median radius of the spheres on the plate (all spheres if
+// none are).
 double typical_diameter(const Frame& frame, const PlateGeometry& plate);
+// Which of the two typical_diameter() took, in words, for the reports.
+std::string typical_diameter_source(const Frame& frame);
 // The mean diameter of all the frame's spheres: the coarse-graining kernel's default width.
 double mean_diameter(const Frame& frame);
 

@@ -4,6 +4,7 @@
 
 #include <signal.h>  // sigaction
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -222,6 +223,10 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
 
   RunSummary summary;
   summary.scene_path = scene.source_path;
+  if (scene.fill) {
+    summary.diameter = scene.fill->diameter;
+    if (scene.fill->size_distribution) summary.size_distribution = describe(*scene.fill->size_distribution);
+  }
   summary.effects = sim.effects().describe();
   summary.time_step_choice = loop.time_step_choice;
   summary.threads = options.threads;
@@ -264,8 +269,18 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
 void print_header(const Scene& scene, const Simulation& sim, const RunLoopState& loop, int threads,
                   std::ostream& log) {
   log << "scene: " << scene.source_path << "\n"
-      << "particles: " << sim.particles().size() << ", threads: " << threads << "\n"
-      << "effects: " << sim.effects().describe() << "\n"
+      << "particles: " << sim.particles().size() << ", threads: " << threads << "\n";
+  if (scene.fill && scene.fill->size_distribution) {
+    double smallest = 0.0, largest = 0.0;
+    const auto& radius = sim.particles().radius;
+    if (!radius.empty()) {
+      smallest = 2.0 * *std::min_element(radius.begin(), radius.end());
+      largest = 2.0 * *std::max_element(radius.begin(), radius.end());
+    }
+    log << "sizes: " << describe(*scene.fill->size_distribution) << "; drawn " << smallest << " to " << largest
+        << " m; the scene's d is d50 = " << scene.fill->diameter << " m\n";
+  }
+  log << "effects: " << sim.effects().describe() << "\n"
       << "damping: " << describe_damping(scene) << "\n"
       << "time step: " << sim.time_step() << " s (" << loop.time_step_choice << ")\n"
       << "guard: " << RunGuard(scene, loop.impact_speed).describe() << "\n";

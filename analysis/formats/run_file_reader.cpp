@@ -1,6 +1,7 @@
 #include "analysis/formats/run_file_reader.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -115,6 +116,20 @@ class RunFile {
     value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
     return value;
   }
+  // A scalar double attribute; empty where the object or the attribute is missing.
+  std::optional<double> double_attribute(const std::string& object, const std::string& name) const {
+    if (!has(object) || !check_tri(H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT),
+                                   "looking up attribute " + name + " of /" + object)) {
+      return std::nullopt;
+    }
+    const Attribute attribute(H5Aopen_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                              "opening attribute " + name + " of /" + object);
+    const Space space(H5Aget_space(attribute), "reading the shape of attribute " + name);
+    if (H5Sget_simple_extent_npoints(space) != 1) fail(path_, "attribute " + name + " of /" + object + " is not one number");
+    double value = 0.0;
+    check(H5Aread(attribute, H5T_NATIVE_DOUBLE, &value), "reading attribute " + name + " of /" + object);
+    return value;
+  }
 
  private:
   Dataset open(const std::string& dataset) const {
@@ -163,6 +178,7 @@ Frame read_frame(const RunFile& file, hsize_t f, bool with_contacts) {
   const hsize_t rows = file.dims("particles/all/position/value")[1];
   Frame out;
   out.source = file.path().string();
+  out.stated_diameter = file.double_attribute("parameters", "diameter");
   out.step = file.rows<std::int64_t>("particles/all/position/step", H5T_NATIVE_INT64, f, 1)[0];
   out.time = file.rows<double>("particles/all/position/time", H5T_NATIVE_DOUBLE, f, 1)[0];
   const auto x = file.rows<double>("particles/all/position/value", H5T_NATIVE_DOUBLE, f, 1);

@@ -10,6 +10,9 @@ namespace sandpile {
 void write_summary_json(const RunSummary& s, const std::filesystem::path& path) {
   nlohmann::ordered_json j;
   j["scene"] = s.scene_path;
+  j["diameter_m"] = s.diameter ? nlohmann::ordered_json(*s.diameter) : nlohmann::ordered_json(nullptr);
+  j["size_distribution"] =
+      s.size_distribution.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s.size_distribution);
   j["effects"] = s.effects;
   j["threads"] = s.threads;
   j["time_step"] = s.time_step;

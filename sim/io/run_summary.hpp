@@ -20,6 +20,8 @@ struct TimelineEntry {
 
 struct RunSummary {
   std::string scene_path;
+  std::optional<double> diameter;  // the scene's d (d50 with a size distribution); none without a fill
+  std::string size_distribution;   // sim/scene/size_distribution.hpp describe(); empty for one size
   std::string effects;
   std::string time_step_choice;
   int threads = 1;

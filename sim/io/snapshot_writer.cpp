@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/observables.hpp"
+#include "sim/scene/size_distribution.hpp"
 #include "sim/simulation.hpp"
 
 namespace sandpile {
@@ -189,6 +190,13 @@ struct SnapshotWriter::Impl {
       string_attribute(parameters, "effects", sim.effects().describe());
       string_attribute(parameters, "time_step_choice", time_step_explanation);
       numeric_attribute<double>(parameters, "time_step", H5T_NATIVE_DOUBLE, {sim.time_step()});
+      if (const auto& fill = sim.scene().fill) {
+        // The scene's d, that analysis gives bins and windows in: d50 with a size distribution.
+        numeric_attribute<double>(parameters, "diameter", H5T_NATIVE_DOUBLE, {fill->diameter});
+        if (fill->size_distribution) {
+          string_attribute(parameters, "size_distribution", describe(*fill->size_distribution));
+        }
+      }
     }
     add_h5md_units(file);  // before SWMR: attributes cannot be added after it starts
     check(H5Fstart_swmr_write(file), "starting SWMR write");
