@@ -7,8 +7,10 @@
 
 namespace sandpile {
 
-// The scene's listed particles followed by its random fill. Throws SceneError when the fill
-// does not fit (the message says how many were placed and what the region holds).
+// The scene's listed particles followed by its random fill: with a size distribution every
+// diameter is drawn first and the spheres are placed largest first, their ids in the drawn order.
+// Throws SceneError when the fill does not fit (the message says how many were placed and what
+// the region holds).
 std::vector<ParticleSpec> initial_particles(const Scene& scene);
 
 }  // namespace sandpile
