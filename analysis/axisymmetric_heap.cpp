@@ -113,17 +113,18 @@ SurfaceProfile silhouette_profile(const Frame& frame, const HeapAxis& axis, doub
 }
 
 AxisymmetricAngle measure_axisymmetric_heap(const Frame& frame, const HeapAxis& axis, double diameter, int azimuths,
-                                            AngleMethod method) {
+                                            AngleMethod method, double bin_width) {
   if (azimuths < 1) throw std::invalid_argument("the silhouette needs at least 1 azimuth");
+  const double bin = bin_width > 0.0 ? bin_width : diameter;
   AxisymmetricAngle out;
-  out.edge_radius = heap_edge_radius(frame, axis, diameter);
-  out.radial_profile = radial_profile(frame, axis, diameter);
+  out.edge_radius = heap_edge_radius(frame, axis, bin);
+  out.radial_profile = radial_profile(frame, axis, bin);
   out.radial = measure_with_sensitivity(out.radial_profile, method, diameter);
   std::vector<double> sides;
   for (int k = 0; k < azimuths; ++k) {
     const double degrees = 180.0 * k / azimuths;
     out.azimuths_degrees.push_back(degrees);
-    const SurfaceProfile seen = silhouette_profile(frame, axis, degrees * std::numbers::pi / 180.0, diameter);
+    const SurfaceProfile seen = silhouette_profile(frame, axis, degrees * std::numbers::pi / 180.0, bin);
     out.silhouettes.push_back(measure_with_sensitivity(seen, method, diameter));
     for (const SideFit* side : {&out.silhouettes.back().result.left, &out.silhouettes.back().result.right}) {
       if (side->ok) sides.push_back(side->angle_degrees);

@@ -53,8 +53,10 @@ struct AxisymmetricAngle {
 };
 
 // Both measures, the silhouettes at azimuths k 180 / N degrees (k = 0 .. N-1: each outline shows
-// two opposite sides, so N views see 2N directions round the heap).
+// two opposite sides, so N views see 2N directions round the heap). Profiles in bins of
+// bin_width (0: one diameter); the criteria's lengths are in units of `diameter`.
 AxisymmetricAngle measure_axisymmetric_heap(const Frame& frame, const HeapAxis& axis, double diameter,
-                                            int azimuths = 4, AngleMethod method = kDefaultAngleMethod);
+                                            int azimuths = 4, AngleMethod method = kDefaultAngleMethod,
+                                            double bin_width = 0.0);
 
 }  // namespace sandpile

@@ -22,4 +22,10 @@ std::optional<PlateGeometry> plate_of_scene(const Scene& scene) {
   return plate;
 }
 
+std::optional<HeapAxis> heap_axis_of_scene(const Scene& scene) {
+  if (!scene.heap_base) return std::nullopt;
+  const HeapBase& b = *scene.heap_base;
+  return HeapAxis{b.x, b.y, b.top, b.radius};
+}
+
 }  // namespace sandpile

@@ -7,6 +7,7 @@
 
 #include "analysis/tail_criteria.hpp"
 #include "cli/angle_report.hpp"
+#include "cli/axisymmetric_angle_report.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 
@@ -53,10 +54,18 @@ void add_angle_commands(CLI::App& app) {
                     "tail criterion of the fit (height_fraction, apex_distance, foot_layer, slope_run; "
                     "docs/ANALYSIS.md); --window-* choose a fixed window instead")
       ->capture_default_str();
-  angle->callback([args] {
+  auto azimuths = std::make_shared<int>(4);
+  angle->add_option("--azimuths", *azimuths,
+                    "a heap round an axis: the silhouettes' views, at k 180/N degrees (docs/ANALYSIS.md)")
+      ->capture_default_str();
+  angle->callback([args, azimuths] {
     run_reporting_errors([&] {
       const Frame frame = args->source.load(false);
-      const nlohmann::ordered_json j = angle_report(frame, args->source.plate_geometry(), args->options, args->source.input());
+      const std::optional<HeapAxis> axis = args->source.heap_axis();
+      const nlohmann::ordered_json j =
+          axis ? axisymmetric_angle_report(frame, *axis, typical_diameter(frame, *axis), args->options, *azimuths,
+                                           args->source.input())
+               : angle_report(frame, args->source.plate_geometry(), args->options, args->source.input());
       write_output(args->out, j.dump(2) + "\n");
     });
   });

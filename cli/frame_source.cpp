@@ -66,6 +66,10 @@ void FrameSource::add_options(CLI::App& command) {
   command.add_option("--scene", scene, "scene file whose container gives the plate (for dumps)");
   command.add_option("--plate", plate, "plate as x_min x_max top [y_front y_rear] in metres (for dumps)")
       ->expected(3, 5);
+  command.add_option("--axis", axis,
+                     "a heap round a vertical axis: x y base [edge_radius] in metres, the axis, the base's top and "
+                     "its radius (default: no edge) (for dumps)")
+      ->expected(3, 4);
   command.add_option("--contacts", contact_files,
                      "the contacts: dump local files of particle-particle contacts, MercuryDPM .fstat files (default: "
                      "the one beside each .data file), or contact CSV tables");
@@ -310,6 +314,41 @@ PlateGeometry FrameSource::plate_geometry() const {
   }
   throw std::runtime_error(input() + ": a dump carries no walls; give the plate with --plate x_min x_max top "
                            "or --scene SCENE.toml");
+}
+
+std::optional<HeapAxis> FrameSource::heap_axis() const {
+  if (!axis.empty()) {
+    for (double v : axis) {
+      if (std::isnan(v) || (std::isinf(v) && &v != &axis.back())) {
+        throw std::runtime_error("--axis: expected finite numbers x y base [edge_radius] in metres, got " + std::to_string(v));
+      }
+    }
+    HeapAxis a{axis[0], axis[1], axis[2]};
+    if (axis.size() == 4) {
+      if (!(axis[3] > 0.0)) throw std::runtime_error("--axis: the edge radius must be positive");
+      a.edge_radius = axis[3];
+    }
+    return a;
+  }
+  if (!plate.empty()) return std::nullopt;
+  std::optional<Scene> stored;
+  if (!scene.empty()) stored = load_scene(scene);
+  else if (is_run_file()) stored = read_run_scene(input());
+  if (!stored) return std::nullopt;
+  return heap_axis_of_scene(*stored);
+}
+
+double typical_diameter(const Frame& frame, const HeapAxis& axis) {
+  if (frame.stated_diameter && *frame.stated_diameter > 0.0) return *frame.stated_diameter;
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    const Vec3& x = frame.position[i];
+    if (x.z() > axis.base && std::hypot(x.x() - axis.x, x.y() - axis.y) <= axis.edge_radius) radii.push_back(frame.radius[i]);
+  }
+  if (radii.empty()) radii = frame.radius;
+  if (radii.empty()) return 0.0;
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  return 2.0 * radii[radii.size() / 2];
 }
 
 double typical_diameter(const Frame& frame, const PlateGeometry& plate) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/formats/contact_dump_reader.hpp"
+#include "analysis/axisymmetric_heap.hpp"
 #include "analysis/frame.hpp"
 #include "sim/scene/scene.hpp"
 
@@ -23,6 +24,7 @@ struct FrameSource {
   std::optional<double> time;        // run.h5 only: the frame closest to this time
   std::string scene;                 // a scene file giving the plate (for dumps)
   std::vector<double> plate;         // x_min x_max top [y_min y_max], metres
+  std::vector<double> axis;          // x y base [edge_radius], metres: a heap round a vertical axis
   std::vector<std::string> contact_files, wall_contact_files;  // dump local files
   std::vector<std::string> contact_columns, wall_contact_columns;
   std::vector<std::string> liggghts_contacts, liggghts_wall_contacts;  // compute keywords
@@ -48,6 +50,9 @@ struct FrameSource {
   std::optional<Scene> known_scene() const;
   // From --plate, else --scene, else the scene stored in run.h5; throws saying what to give.
   PlateGeometry plate_geometry() const;
+  // A heap round a vertical axis (the lifted cylinder, the poured cone): from --axis, else the
+  // scene's (--scene or the run file's) heap base; none where the heap stands on a slot's plate.
+  std::optional<HeapAxis> heap_axis() const;
 
   // --contacts (or --wall-contacts); for MercuryDPM .data inputs without --contacts, the .fstat
   // files beside them where they exist.
@@ -74,6 +79,8 @@ bool is_run_file_name(const std::string& path);
 // size distribution), else twice the median radius of the spheres on the plate (all spheres if
 // none are).
 double typical_diameter(const Frame& frame, const PlateGeometry& plate);
+// The same for a heap round an axis: the stated d, else twice the median radius of the spheres on its base.
+double typical_diameter(const Frame& frame, const HeapAxis& axis);
 // Which of the two typical_diameter() took, in words, for the reports.
 std::string typical_diameter_source(const Frame& frame);
 // The mean diameter of all the frame's spheres: the coarse-graining kernel's default width.

@@ -26,6 +26,7 @@ add_library(sandpile_sim
   physics/time_step.cpp
   physics/wall.cpp
   scene/discharge_box.cpp
+  scene/lifted_cylinder.cpp
   scene/random_fill.cpp
   scene/scene.cpp
   scene/scene_overrides.cpp

@@ -94,7 +94,12 @@ std::vector<ParticleSpec> initial_particles(const Scene& scene) {
   const std::vector<double> diameters = fill_diameters(fill, engine);
   // The centres' region plus one radius of the scene's d around it is the volume the spheres
   // occupy; what they fill of it is the sum of the drawn spheres' volumes.
-  const double volume = (extent.array() + fill.diameter).prod();
+  double volume = (extent.array() + fill.diameter).prod();
+  if (fill.within_cylinder) {
+    // The box bounds the tube: the volume is the tube's, pi (R + d/2)^2 times its length.
+    const double around = fill.within_cylinder->radius + 0.5 * fill.diameter;
+    volume = std::numbers::pi * around * around * (std::abs(extent.dot(fill.within_cylinder->axis)) + fill.diameter);
+  }
   double filled = 0.0, largest = 0.0;
   for (double d : diameters) filled += sphere_volume(d), largest = std::max(largest, d);
   const double fraction = filled / volume;
@@ -132,6 +137,7 @@ std::vector<ParticleSpec> initial_particles(const Scene& scene) {
     for (std::uint64_t tries = 0; tries < kTriesPerSphere && !done; ++tries) {
       const Vec3 x(lo.x() + unit_uniform(engine) * span.x(), lo.y() + unit_uniform(engine) * span.y(),
                    lo.z() + unit_uniform(engine) * span.z());
+      if (fill.within_cylinder && !fill.within_cylinder->holds(x, narrower)) continue;
       if (grid.overlaps(x, r)) continue;
       grid.add(x, r);
       centres[k] = x;

@@ -1,6 +1,7 @@
 #pragma once
 // A validated scene in SI units: what scene_parser produces and Simulation consumes.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,19 @@ struct ParticleSpec {
 };
 
 // Spheres placed at random, without overlap, inside an axis-aligned box (their whole body inside).
+// A fill region's round side: centres of spheres of the scene's d stay within `radius` of the
+// axis through `point` (the inside of a tube). The fill's box bounds it.
+struct FillCylinder {
+  Vec3 point = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();  // unit
+  double radius = 0.0;        // m, for the centres of spheres of the scene's d
+  // `narrower`: how much closer to the axis a sphere's centre must stay than a d sphere's.
+  bool holds(const Vec3& x, double narrower) const {
+    const Vec3 offset = x - point;
+    return (offset - offset.dot(axis) * axis).norm() <= radius - narrower;
+  }
+};
+
 struct RandomFill {
   std::size_t count = 0;
   // The scene's d: the one diameter, or with a size distribution its d50 (stated_diameter()).
@@ -28,6 +42,7 @@ struct RandomFill {
   // clearance from every side: its centre's box is narrower by the difference of the radii.
   Vec3 region_min = Vec3::Zero(), region_max = Vec3::Zero();
   std::optional<SizeDistributionSpec> size_distribution;  // empty: every sphere has `diameter`
+  std::optional<FillCylinder> within_cylinder;            // empty: the whole box
 };
 
 // The middle plate of the discharge container: "above the plate" means z above its top face
@@ -36,6 +51,14 @@ struct HeapRegion {
   double plate_top = 0.0;
   double x_min = 0.0, x_max = 0.0;
   bool contains(const Vec3& x) const { return x.z() > plate_top && x.x() >= x_min && x.x() <= x_max; }
+};
+
+// Where a heap round a vertical axis stands (the lifted cylinder, the poured cone): the axis
+// crosses the base at (x, y); the base's top is at z = top; a disc base has a radius, a floor
+// without edge an infinite one.
+struct HeapBase {
+  double x = 0.0, y = 0.0, top = 0.0;
+  double radius = std::numeric_limits<double>::infinity();
 };
 
 // `[particles] from = "file"`: the initial state comes from a LIGGGHTS/LAMMPS dump frame or a
@@ -80,6 +103,7 @@ struct Scene {
   std::optional<RandomFill> fill;       // generated at start
   std::optional<ParticleImport> particles_from;  // read into `particles` before the run
   std::optional<HeapRegion> heap_region;
+  std::optional<HeapBase> heap_base;
   std::optional<double> sink_below_height;  // particles whose centre falls below are removed
 
   // Stop when every particle above the plate (every particle, without a plate) has been slower

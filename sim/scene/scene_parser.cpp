@@ -11,6 +11,7 @@
 
 #include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/discharge_box.hpp"
+#include "sim/scene/lifted_cylinder.hpp"
 #include "sim/scene/scene_limits.hpp"
 #include "sim/scene/size_distribution.hpp"
 #include "sim/scene/toml_table_reader.hpp"
@@ -281,9 +282,38 @@ void read_particles(TableReader t, Scene& scene, bool has_container) {
   t.finish();
 }
 
+// The scene's d, that [container] sizes are given in: with a size distribution, its d50.
+double container_diameter(const TableReader& t, const Scene& scene) {
+  if (!scene.fill) {
+    throw SceneError(t.file() + ": [particles] count and diameter (or size_distribution) are needed with a [container]");
+  }
+  return scene.fill->diameter;
+}
+
+void read_lifted_cylinder(TableReader& t, Scene& scene) {
+  LiftedCylinder test;
+  test.diameter = t.positive("diameter", "units of d, the tube's inner diameter");
+  test.height = t.positive("height", "units of d, the tube's length");
+  test.lift_at = t.non_negative("lift_at", "s, when the settled fill is lifted");
+  test.lift_speed = t.positive("lift_speed", "m/s");
+  test.lift_height = t.positive("lift_height", "units of d the tube rises before it is taken away");
+  if (t.has("lift_ramp")) test.lift_ramp = t.non_negative("lift_ramp", "s from rest to the lift speed");
+  if (t.has("fill_clearance")) test.fill_clearance = t.non_negative("fill_clearance", "units of d");
+  if (t.has("base_diameter")) {
+    test.base_diameter = t.positive("base_diameter", "units of d; leave it out for a floor without edge");
+    if (*test.base_diameter < test.diameter) t.fail("base_diameter", "at least the tube's diameter (the tube stands on it)");
+  }
+  if (test.diameter < 2.0) t.fail("diameter", "at least 2 (units of d: a sphere must fit beside another)");
+  if (test.fill_clearance + 1.0 >= test.height) t.fail("height", "more than fill_clearance + 1 (room for a fill)");
+  t.finish();
+  build_lifted_cylinder(test, container_diameter(t, scene), scene);
+}
+
 void read_container(TableReader t, Scene& scene) {
-  const std::string kind = t.string("kind", "\"discharge_box\"");
-  if (kind != "discharge_box") t.fail("kind", "\"discharge_box\" (the only container so far)");
+  const std::string expected = "\"discharge_box\" (the paper's slot) or \"lifted_cylinder\" (the lab's test)";
+  const std::string kind = t.string("kind", expected);
+  if (kind == "lifted_cylinder") return read_lifted_cylinder(t, scene);
+  if (kind != "discharge_box") t.fail("kind", expected);
   DischargeBox box;
   box.width = t.positive("width", "units of d");
   box.thickness = t.positive("thickness", "units of d");
@@ -300,11 +330,7 @@ void read_container(TableReader t, Scene& scene) {
   std::optional<double> sink;
   if (t.has("sink_below")) sink = t.non_negative("sink_below", "units of d");
   t.finish();
-  if (!scene.fill) {
-    throw SceneError(t.file() + ": [particles] count and diameter (or size_distribution) are needed with a [container]");
-  }
-  // Sized in units of the scene's d: with a size distribution, its d50.
-  const double d = scene.fill->diameter;
+  const double d = container_diameter(t, scene);
   build_discharge_box(box, d, scene);
   if (sink) scene.sink_below_height = *sink * d;
 }
@@ -312,7 +338,8 @@ void read_container(TableReader t, Scene& scene) {
 void read_stop(TableReader t, Scene& scene) {
   scene.at_rest_speed = t.non_negative("at_rest_speed", "m/s; 0 turns the check off");
   if (t.has("at_rest_duration")) scene.at_rest_duration = t.non_negative("at_rest_duration", "s");
-  if (t.has("check_from")) scene.rest_check_from = t.non_negative("check_from", "s");
+  // A container may need the check later still (the lifted cylinder's fill rests before the lift).
+  if (t.has("check_from")) scene.rest_check_from = std::max(scene.rest_check_from, t.non_negative("check_from", "s"));
   t.finish();
 }
 
