@@ -5,6 +5,7 @@
 
 #include "analysis/tail_criteria.hpp"
 #include "cli/angle_report.hpp"
+#include "cli/axisymmetric_angle_report.hpp"
 #include "cli/arches_report.hpp"
 #include "cli/base_pressure_report.hpp"
 #include "cli/chains_report.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 py::object angle(const PyFrame& f, const std::optional<std::string>& method, double bin,
                  const std::optional<std::vector<double>>& window_fraction,
-                 const std::optional<std::vector<double>>& window_distance, double alpha_probe) {
+                 const std::optional<std::vector<double>>& window_distance, double alpha_probe, int azimuths) {
   cli::AngleOptions o;
   o.method = method.value_or(method_name(kDefaultAngleMethod));
   o.bin = bin;
@@ -31,10 +32,14 @@ py::object angle(const PyFrame& f, const std::optional<std::string>& method, dou
   }
   o.window_fraction = window_fraction.value_or(std::vector<double>{});
   o.window_distance = window_distance.value_or(std::vector<double>{});
+  // A heap round an axis (the lifted cylinder) is measured as `sandpile angle` measures it.
+  const std::optional<HeapAxis> axis = f.source.heap_axis();
   std::string text;
   {
     py::gil_scoped_release unlocked;
-    text = cli::angle_report(*f.frame, f.require_plate(), o, f.input).dump();
+    text = axis ? cli::axisymmetric_angle_report(*f.frame, *axis, cli::typical_diameter(*f.frame, *axis), o, azimuths,
+                                                 f.input).dump()
+                : cli::angle_report(*f.frame, f.require_plate(), o, f.input).dump();
   }
   return to_python(text);
 }
@@ -246,11 +251,12 @@ py::object to_python(const std::string& json_text) { return py::module_::import(
 void bind_analysis(py::module_& m) {
   m.def("angle", &angle, py::arg("frame"), py::arg("method") = py::none(), py::kw_only(), py::arg("bin") = 1.0,
         py::arg("window_fraction") = py::none(), py::arg("window_distance") = py::none(),
-        py::arg("alpha_probe") = 1.0,
+        py::arg("alpha_probe") = 1.0, py::arg("azimuths") = 4,
         "The repose angle of the heap on the frame's plate: the dict `sandpile angle` prints as JSON (every tail "
         "criterion on both surfaces, the chosen one as 'result', window sensitivity). method: foot_layer (default), "
         "slope_run, height_fraction or apex_distance; bin and alpha_probe in diameters; window_fraction or "
-        "window_distance (lower, upper) for a fixed window.");
+        "window_distance (lower, upper) for a fixed window. A heap round an axis (the lifted cylinder) gives the "
+        "radial profile's angle as 'result' and the silhouettes from `azimuths` views.");
   m.def("profile", &profile, py::arg("frame"), py::arg("method") = "bins", py::kw_only(), py::arg("bin") = 1.0,
         py::arg("alpha_probe") = 1.0,
         "The heap's surface points as `sandpile profile` lists them: {'left': {...}, 'right': {...}} with arrays "

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import sandpile
-from conftest import LIGGGHTS, PLATE, cli, cli_json
+from conftest import LIGGGHTS, PLATE, SOURCE, cli, cli_json
 from test_frame import read_liggghts
 
 
@@ -308,3 +308,18 @@ def test_network_stats_pools_only_seeds_of_one_scene(short_run):
         sandpile.network_stats([frame, read_liggghts()])
     with pytest.raises(Exception, match="no frames to pool"):
         sandpile.network_stats([])
+
+
+def test_angle_of_a_lifted_cylinder_is_the_command_lines(tmp_path):
+    """A small lifted cylinder (300 spheres, a quick lift): the heap round the axis is measured as
+    `sandpile angle` measures it, with the silhouettes' views asked for."""
+    scene = SOURCE / "data" / "scenes" / "lifted_cylinder.toml"
+    cli("run", scene, "--out", tmp_path, "--threads", 1, "--progress", 0, "--force",
+        "--set", "particles.count=300", "--set", "container.height=16", "--set", "container.lift_at=0.4",
+        "--set", "container.lift_speed=0.2", "--set", "container.lift_height=8", "--set", "run.end_time=1.2")
+    path = str(tmp_path / "run.h5")
+    got = sandpile.angle(sandpile.read(path), azimuths=3)
+    assert got == cli_json("angle", path, "--azimuths", 3)
+    assert got["geometry"] == "axisymmetric"
+    assert got["silhouette"]["azimuths"] == 3
+    assert got["heap_particles"] == 300
