@@ -58,7 +58,10 @@ TableCounts write_results_table(const Sweep& sweep, const std::filesystem::path&
       {"final_Ft", "tangential_force_Ft"}, {"final_M_per_s2", "rolling_torque_M_per_s2"},
       {"final_M_normalised", "rolling_torque_normalised"}, {"wall_seconds", "wall_seconds"},
       {"steps", "steps"}, {"time_step_s", "time_step_s"}, {"particle_steps_per_second", "particle_steps_per_second"},
-      {"threads", "threads"}, {"problem", "angle_problem"}, {"error", "error"}};
+      {"threads", "threads"}, {"problem", "angle_problem"}, {"error", "error"},
+      // Heaps round an axis (the lifted cylinder): the silhouettes beside the radial angle.
+      {"silhouette_mean_degrees", "silhouette_mean_degrees"}, {"silhouette_sd_degrees", "silhouette_sd_degrees"},
+      {"silhouette_sides", "silhouette_sides"}, {"heap_height_m", "heap_height_m"}, {"edge_radius_m", "edge_radius_m"}};
   for (AngleMethod m : all_angle_methods()) {
     columns.push_back({"angle_" + method_name(m) + "_degrees", "methods/" + method_name(m) + "/angle_degrees"});
     columns.push_back({"sensitivity_" + method_name(m) + "_degrees",

@@ -189,7 +189,7 @@ void validate_sweep(const Sweep& sweep) {
   for (const SweepPoint& p : sweep.points) {
     try {
       const Scene s = load_scene_with_overrides(sweep.scene, p.overrides);
-      if (!s.fill || !s.heap_region) {
+      if (!s.fill || (!s.heap_region && !s.heap_base)) {
         throw SceneError(sweep.scene.string() + ": a sweep needs a scene with a [container] and a random fill");
       }
       // The fill too (milliseconds): a count the container cannot hold is refused now, not mid-sweep.

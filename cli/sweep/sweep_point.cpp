@@ -9,6 +9,7 @@
 
 #include "analysis/heap_forces.hpp"
 #include "analysis/formats/run_file_reader.hpp"
+#include "analysis/axisymmetric_heap.hpp"
 #include "analysis/scene_plate.hpp"
 #include "analysis/surface_profile.hpp"
 #include "analysis/heap_verdict.hpp"
@@ -26,8 +27,48 @@ json side_json(const SideFit& s) {
           {"points", s.points}};
 }
 
+// A heap round an axis (the lifted cylinder): the radial profile's angle with the same keys as a
+// slot's, its one side as `left`, and the silhouettes' mean and spread beside it.
+json analyse_round(const Scene& scene, const Frame& frame) {
+  const HeapAxis axis = *heap_axis_of_scene(scene);
+  const double d = scene.fill->diameter;
+  const AxisymmetricAngle a = measure_axisymmetric_heap(frame, axis, d);
+  const SideFit& side = a.radial.result.left;
+  const HeapVerdict verdict = heap_verdict(a.radial_profile, a.radial.result, d);
+  json j;
+  j["geometry"] = "axisymmetric";
+  j["method"] = method_name(kDefaultAngleMethod);
+  j["heap_particles"] = a.radial_profile.heap_particles;
+  j["heap_height_m"] = a.radial_profile.heap_height;
+  j["heap_formed"] = verdict.formed;
+  j["angle_ok"] = side.ok && verdict.formed;
+  if (side.ok && verdict.formed) {
+    j["angle_degrees"] = side.angle_degrees;
+    j["angle_error_degrees"] = side.angle_error_degrees;
+  } else if (side.ok) {
+    j["fitted_angle_degrees"] = side.angle_degrees;
+  }
+  if (!verdict.formed) j["angle_problem"] = "no heap: " + verdict.reason;
+  j["left"] = verdict.formed ? side_json(side) : json{{"ok", false}, {"problem", "no heap"}};
+  j["right"] = {{"ok", false}, {"problem", "a heap round an axis has one side, all the way round"}};
+  j["sensitivity_range_degrees"] = a.radial.sensitivity_range_left;
+  j["edge_radius_m"] = a.edge_radius;
+  j["silhouette_sides"] = a.silhouette_sides;
+  j["silhouette_mean_degrees"] = verdict.formed && a.silhouette_sides > 0 ? json(a.silhouette_mean_degrees) : json();
+  j["silhouette_sd_degrees"] = verdict.formed && a.silhouette_sides > 1 ? json(a.silhouette_sd_degrees) : json();
+  json methods = json::object();
+  for (AngleMethod m : all_angle_methods()) {
+    const MeasuredAngle c = measure_with_sensitivity(a.radial_profile, m, d);
+    methods[method_name(m)] = {{"angle_degrees", c.result.left.ok && verdict.formed ? json(c.result.left.angle_degrees) : json()},
+                               {"sensitivity_range_degrees", c.sensitivity_range_left}};
+  }
+  j["methods"] = methods;
+  return j;
+}
+
 json analyse(const Scene& scene, const std::filesystem::path& run_file) {
   const Frame frame = read_run_frame(run_file, -1, true);
+  if (scene.heap_base) return analyse_round(scene, frame);
   const PlateGeometry plate = *plate_of_scene(scene);
   const double d = scene.fill->diameter;
   const SurfaceProfile profile = surface_profile(frame, plate, d);
