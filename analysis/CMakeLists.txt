@@ -13,6 +13,7 @@ add_library(sandpile_analysis
   scene_plate.cpp
   surface_profile.cpp
   axisymmetric_heap.cpp
+  drum_surface.cpp
   tail_criteria.cpp
   thickness_fit.cpp
   wall_arches.cpp

@@ -28,4 +28,9 @@ std::optional<HeapAxis> heap_axis_of_scene(const Scene& scene) {
   return HeapAxis{b.x, b.y, b.top, b.radius};
 }
 
+std::optional<SceneDrum> drum_of_scene(const Scene& scene) {
+  if (!scene.drum) return std::nullopt;
+  return SceneDrum{DrumAxis{scene.drum->radius, scene.drum->spin}, scene.drum->steady_from};
+}
+
 }  // namespace sandpile

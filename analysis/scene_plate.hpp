@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "analysis/axisymmetric_heap.hpp"
+#include "analysis/drum_surface.hpp"
 #include "analysis/frame.hpp"
 #include "sim/scene/scene.hpp"
 
@@ -13,5 +14,11 @@ std::optional<PlateGeometry> plate_of_scene(const Scene& scene);
 // The axis and base of a heap that stands round a vertical axis (the lifted cylinder), if the
 // scene's container makes one.
 std::optional<HeapAxis> heap_axis_of_scene(const Scene& scene);
+// The rotating drum of a scene whose container is one, and when its spin became steady (s).
+struct SceneDrum {
+  DrumAxis axis;
+  double steady_from = 0.0;
+};
+std::optional<SceneDrum> drum_of_scene(const Scene& scene);
 
 }  // namespace sandpile

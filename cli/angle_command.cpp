@@ -1,13 +1,17 @@
 // `sandpile angle` (JSON) and `sandpile profile` (CSV): the heap's repose angle and surface.
 #include <fstream>
 #include <iostream>
+#include <cmath>
+#include <limits>
 #include <memory>
+#include <numbers>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/tail_criteria.hpp"
 #include "cli/angle_report.hpp"
 #include "cli/axisymmetric_angle_report.hpp"
+#include "cli/drum_angle_report.hpp"
 #include "cli/commands.hpp"
 #include "cli/frame_source.hpp"
 
@@ -58,8 +62,22 @@ void add_angle_commands(CLI::App& app) {
   angle->add_option("--azimuths", *azimuths,
                     "a heap round an axis: the silhouettes' views, at k 180/N degrees (docs/ANALYSIS.md)")
       ->capture_default_str();
-  angle->callback([args, azimuths] {
+  auto drum_from = std::make_shared<std::optional<double>>();
+  angle->add_option("--from", *drum_from,
+                    "a rotating drum: average the frames from this time (s; default one revolution after the spin is steady)");
+  angle->callback([args, azimuths, drum_from] {
+    const std::optional<double>& drum_from_time = *drum_from;
     run_reporting_errors([&] {
+      if (const std::optional<SceneDrum> drum = args->source.drum()) {
+        // The dynamic angle: every frame from a revolution after the spin became steady (or --from).
+        const double from = drum_from_time ? *drum_from_time : drum->steady_from + 2.0 * std::numbers::pi / std::abs(drum->axis.spin);
+        const std::vector<Frame> frames = args->source.load_series(false);
+        // d: the one the run states, else from every sphere (a base below them all, without edge).
+        const HeapAxis every_sphere{0.0, 0.0, -std::numeric_limits<double>::infinity()};
+        const double d = frames.empty() ? 0.0 : typical_diameter(frames.back(), every_sphere);
+        write_output(args->out, drum_angle_report(frames, drum->axis, d, args->options.bin, from, args->source.input()).dump(2) + "\n");
+        return;
+      }
       const Frame frame = args->source.load(false);
       const std::optional<HeapAxis> axis = args->source.heap_axis();
       const nlohmann::ordered_json j =

@@ -338,6 +338,14 @@ std::optional<HeapAxis> FrameSource::heap_axis() const {
   return heap_axis_of_scene(*stored);
 }
 
+std::optional<SceneDrum> FrameSource::drum() const {
+  std::optional<Scene> stored;
+  if (!scene.empty()) stored = load_scene(scene);
+  else if (is_run_file()) stored = read_run_scene(input());
+  if (!stored) return std::nullopt;
+  return drum_of_scene(*stored);
+}
+
 double typical_diameter(const Frame& frame, const HeapAxis& axis) {
   if (frame.stated_diameter && *frame.stated_diameter > 0.0) return *frame.stated_diameter;
   std::vector<double> radii;

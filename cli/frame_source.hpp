@@ -8,6 +8,7 @@
 #include "analysis/formats/contact_dump_reader.hpp"
 #include "analysis/axisymmetric_heap.hpp"
 #include "analysis/frame.hpp"
+#include "analysis/scene_plate.hpp"
 #include "sim/scene/scene.hpp"
 
 // Declared, not included: CLI11 is header-only and costs seconds of every file that includes it,
@@ -53,6 +54,8 @@ struct FrameSource {
   // A heap round a vertical axis (the lifted cylinder, the poured cone): from --axis, else the
   // scene's (--scene or the run file's) heap base; none where the heap stands on a slot's plate.
   std::optional<HeapAxis> heap_axis() const;
+  // The rotating drum of the scene (--scene or the run file's), if its container is one.
+  std::optional<SceneDrum> drum() const;
 
   // --contacts (or --wall-contacts); for MercuryDPM .data inputs without --contacts, the .fstat
   // files beside them where they exist.

@@ -27,6 +27,7 @@ add_library(sandpile_sim
   physics/wall.cpp
   scene/discharge_box.cpp
   scene/lifted_cylinder.cpp
+  scene/rotating_drum.cpp
   scene/random_fill.cpp
   scene/scene.cpp
   scene/scene_overrides.cpp

@@ -46,6 +46,8 @@ sandpile_test(test_run_cadence)
 sandpile_test(test_snapshot)
 sandpile_test(test_repose_angle)
 sandpile_test(test_axisymmetric_heap)
+sandpile_test(test_drum_surface)
+target_link_libraries(test_drum_surface PRIVATE sandpile_analysis)
 target_link_libraries(test_axisymmetric_heap PRIVATE sandpile_analysis)
 sandpile_test(test_tail_criteria)
 sandpile_test(test_angle_measurement)
@@ -191,6 +193,9 @@ set_tests_properties(yade_agrees_on_coordination_and_fabric PROPERTIES LABELS in
 add_test(NAME network_doc_is_generated_from_its_data
          COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/make-network-figures --doc-check)
 set_tests_properties(network_doc_is_generated_from_its_data PROPERTIES LABELS unit)
+add_test(NAME labtests_doc_is_generated_from_its_data
+         COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/make-labtests-doc --check)
+set_tests_properties(labtests_doc_is_generated_from_its_data PROPERTIES LABELS unit)
 add_test(NAME yade_comparison_doc_is_generated_from_its_data
          COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/compare-yade --doc-check)
 set_tests_properties(yade_comparison_doc_is_generated_from_its_data PROPERTIES LABELS unit)

@@ -61,6 +61,14 @@ struct HeapBase {
   double radius = std::numeric_limits<double>::infinity();
 };
 
+// The rotating drum: axis along +y from the origin, turning right-handed about it at `spin`
+// (rad/s) at full speed from steady_from on.
+struct DrumGeometry {
+  double radius = 0.0, length = 0.0;  // m
+  double spin = 0.0;                  // rad/s
+  double steady_from = 0.0;           // s, when it reaches full speed
+};
+
 // `[particles] from = "file"`: the initial state comes from a LIGGGHTS/LAMMPS dump frame or a
 // LAMMPS data file. The scene only names it; the file is read outside sim/ (see
 // analysis/formats/particle_import.hpp) so one reader per format serves both import and analysis.
@@ -104,6 +112,7 @@ struct Scene {
   std::optional<ParticleImport> particles_from;  // read into `particles` before the run
   std::optional<HeapRegion> heap_region;
   std::optional<HeapBase> heap_base;
+  std::optional<DrumGeometry> drum;
   std::optional<double> sink_below_height;  // particles whose centre falls below are removed
 
   // Stop when every particle above the plate (every particle, without a plate) has been slower

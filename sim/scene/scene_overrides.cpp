@@ -235,6 +235,7 @@ const std::vector<std::string>& known_scene_keys() {
       "container.plate_width", "container.plate_height", "container.gates_open_at",
       "container.fill_clearance", "container.sink_below", "container.diameter", "container.lift_at",
       "container.lift_speed", "container.lift_height", "container.lift_ramp", "container.base_diameter",
+      "container.length", "container.rpm", "container.spin_from", "container.spin_ramp",
       "walls.*.type", "walls.*.name", "walls.*.point", "walls.*.normal", "walls.*.corner",
       "walls.*.edge_a", "walls.*.edge_b", "walls.*.remove_at", "walls.*.centre", "walls.*.radius",
       "walls.*.base_centre", "walls.*.axis", "walls.*.length", "walls.*.side", "walls.*.bottom", "walls.*.top",

@@ -12,6 +12,7 @@
 #include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/discharge_box.hpp"
 #include "sim/scene/lifted_cylinder.hpp"
+#include "sim/scene/rotating_drum.hpp"
 #include "sim/scene/scene_limits.hpp"
 #include "sim/scene/size_distribution.hpp"
 #include "sim/scene/toml_table_reader.hpp"
@@ -309,10 +310,25 @@ void read_lifted_cylinder(TableReader& t, Scene& scene) {
   build_lifted_cylinder(test, container_diameter(t, scene), scene);
 }
 
+void read_rotating_drum(TableReader& t, Scene& scene) {
+  RotatingDrum drum;
+  drum.diameter = t.positive("diameter", "units of d, the drum's inside");
+  drum.length = t.positive("length", "units of d, along its axis (y)");
+  drum.rpm = t.positive("rpm", "turns per minute");
+  if (t.has("spin_from")) drum.spin_from = t.non_negative("spin_from", "s, when the settled fill starts turning");
+  if (t.has("spin_ramp")) drum.spin_ramp = t.non_negative("spin_ramp", "s from rest to full speed");
+  if (drum.diameter < 3.0) t.fail("diameter", "at least 3 (units of d)");
+  if (drum.length < 1.0) t.fail("length", "at least 1 (one sphere must fit)");
+  t.finish();
+  build_rotating_drum(drum, container_diameter(t, scene), scene);
+}
+
 void read_container(TableReader t, Scene& scene) {
-  const std::string expected = "\"discharge_box\" (the paper's slot) or \"lifted_cylinder\" (the lab's test)";
+  const std::string expected =
+      "\"discharge_box\" (the paper's slot), \"lifted_cylinder\" or \"rotating_drum\" (the lab's tests)";
   const std::string kind = t.string("kind", expected);
   if (kind == "lifted_cylinder") return read_lifted_cylinder(t, scene);
+  if (kind == "rotating_drum") return read_rotating_drum(t, scene);
   if (kind != "discharge_box") t.fail("kind", expected);
   DischargeBox box;
   box.width = t.positive("width", "units of d");

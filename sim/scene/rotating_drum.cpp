@@ -1,0 +1,35 @@
+#include "sim/scene/rotating_drum.hpp"
+
+#include <numbers>
+
+namespace sandpile {
+
+void build_rotating_drum(const RotatingDrum& drum, double d, Scene& scene) {
+  const double radius = 0.5 * drum.diameter * d, length = drum.length * d;
+  Wall shell = Wall::cylinder("drum", Vec3::Zero(), Vec3::UnitY(), radius, length, CylinderSide::inner);
+  shell.motion.spin = drum.rpm * 2.0 * std::numbers::pi / 60.0;
+  shell.motion.start = drum.spin_from;
+  shell.motion.ramp = drum.spin_ramp;
+  shell.closed_base = shell.closed_top = true;
+  scene.walls.push_back(shell);
+  // The end walls turn with the drum: discs spinning about +y through their centres.
+  // Discs are two-sided, so both ends take the axis +y as their normal and spin the same way.
+  for (const auto& [name, y] : {std::pair{"drum front", 0.0}, std::pair{"drum rear", length}}) {
+    Wall end = Wall::disc(name, Vec3(0.0, y, 0.0), Vec3::UnitY(), radius);
+    end.motion = shell.motion;
+    scene.walls.push_back(end);
+  }
+  RandomFill& fill = *scene.fill;
+  const double r = 0.5 * d;
+  fill.region_min = Vec3(-radius + r, r, -radius + r);
+  fill.region_max = Vec3(radius - r, length - r, radius - r);
+  fill.within_cylinder = FillCylinder{Vec3::Zero(), Vec3::UnitY(), radius - r};
+  DrumGeometry geometry;
+  geometry.radius = radius;
+  geometry.length = length;
+  geometry.spin = shell.motion.spin;
+  geometry.steady_from = drum.spin_from + drum.spin_ramp;
+  scene.drum = geometry;
+}
+
+}  // namespace sandpile
