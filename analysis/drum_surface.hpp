@@ -2,8 +2,8 @@
 // The free surface of the material in a rotating drum, seen along the drum's axis: in bins across
 // the drum, the highest sphere top; a line fitted to the middle half of the surface's chord (where
 // the surface is flat in the rolling regime, away from the material carried up the wall and the
-// toe) gives the dynamic angle of repose, counted positive where the surface rises the way the
-// drum's bottom moves from. docs/ANALYSIS.md.
+// toe) gives the dynamic angle of repose, counted positive where the surface rises towards the
+// side the material rides up (the way the drum's bottom moves). docs/ANALYSIS.md.
 #include <vector>
 
 #include "analysis/frame.hpp"

@@ -65,10 +65,17 @@ void add_angle_commands(CLI::App& app) {
   auto drum_from = std::make_shared<std::optional<double>>();
   angle->add_option("--from", *drum_from,
                     "a rotating drum: average the frames from this time (s; default one revolution after the spin is steady)");
-  angle->callback([args, azimuths, drum_from] {
+  angle->callback([angle, args, azimuths, drum_from] {
     const std::optional<double>& drum_from_time = *drum_from;
     run_reporting_errors([&] {
+      const auto given = [&](const char* option) { return angle->count(option) > 0; };
       if (const std::optional<SceneDrum> drum = args->source.drum()) {
+        for (const char* option : {"--frame", "--time", "--plate", "--axis", "--azimuths"}) {
+          if (given(option)) {
+            throw std::runtime_error(std::string(option) + ": a rotating drum's angle is averaged over its frames from "
+                                     "--from on; there is no frame, plate or axis to choose");
+          }
+        }
         // The dynamic angle: every frame from a revolution after the spin became steady (or --from).
         const double from = drum_from_time ? *drum_from_time : drum->steady_from + 2.0 * std::numbers::pi / std::abs(drum->axis.spin);
         const std::vector<Frame> frames = args->source.load_series(false);
@@ -78,8 +85,10 @@ void add_angle_commands(CLI::App& app) {
         write_output(args->out, drum_angle_report(frames, drum->axis, d, args->options.bin, from, args->source.input()).dump(2) + "\n");
         return;
       }
+      if (drum_from_time) throw std::runtime_error("--from: for a rotating drum's run only");
       const Frame frame = args->source.load(false);
       const std::optional<HeapAxis> axis = args->source.heap_axis();
+      if (!axis && given("--azimuths")) throw std::runtime_error("--azimuths: for a heap round an axis only (the slot's heap has two sides)");
       const nlohmann::ordered_json j =
           axis ? axisymmetric_angle_report(frame, *axis, typical_diameter(frame, *axis), args->options, *azimuths,
                                            args->source.input())

@@ -318,9 +318,11 @@ PlateGeometry FrameSource::plate_geometry() const {
 
 std::optional<HeapAxis> FrameSource::heap_axis() const {
   if (!axis.empty()) {
-    for (double v : axis) {
-      if (std::isnan(v) || (std::isinf(v) && &v != &axis.back())) {
-        throw std::runtime_error("--axis: expected finite numbers x y base [edge_radius] in metres, got " + std::to_string(v));
+    for (std::size_t k = 0; k < axis.size(); ++k) {
+      // The edge radius alone may be inf: a floor without edge, as when it is left out.
+      if (std::isnan(axis[k]) || (std::isinf(axis[k]) && k != 3)) {
+        throw std::runtime_error("--axis: expected finite numbers x y base [edge_radius] in metres, got " +
+                                 std::to_string(axis[k]));
       }
     }
     HeapAxis a{axis[0], axis[1], axis[2]};

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "analysis/drum_surface.hpp"
+#include "sim/scene/scene_error.hpp"
 #include "sim/scene/scene_parser.hpp"
 
 using namespace sandpile;
@@ -67,8 +68,20 @@ TEST(DrumSurface, ContainerBuildsADrumTurningAtItsRpm) {
   EXPECT_DOUBLE_EQ(drum.radius, 15 * kD);
   EXPECT_NEAR(drum.motion.spin, 10.0 * 2.0 * std::numbers::pi / 60.0, 1e-12);
   for (int k : {1, 2}) {
-    EXPECT_EQ(s.walls[k].shape, WallShape::disc);
-    EXPECT_DOUBLE_EQ(s.walls[k].motion.spin, drum.motion.spin);
+    const Wall& end = s.walls[k];
+    EXPECT_EQ(end.shape, WallShape::disc);
+    EXPECT_TRUE(end.one_sided && end.face_only);
+    // Each end faces into the drum and turns with it: the same spin vector about +y.
+    EXPECT_TRUE((end.motion.spin * end.normal).isApprox(drum.motion.spin * Vec3::UnitY()));
+    EXPECT_GT((Vec3(0, 0.5 * drum.length, 0) - end.point).dot(end.normal), 0.0);
+  }
+  // The drum never rests: an at-rest stop is refused, naming the table.
+  const std::string with_stop = text.str() + "\n[stop]\nat_rest_speed = 0.01\n";
+  try {
+    parse_scene(with_stop, "drum_stop.toml");
+    ADD_FAILURE() << "a drum with [stop] was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("stop: no [stop] with a rotating_drum"), std::string::npos) << e.what();
   }
   ASSERT_TRUE(s.drum);
   EXPECT_DOUBLE_EQ(s.drum->steady_from, 1.5);

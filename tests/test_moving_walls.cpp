@@ -69,6 +69,7 @@ TEST(WallShapes, CylinderClosestPointsFollowTheGeometry) {
   t = closest_point(inner, Vec3(0.03, 0.0, -0.01));
   EXPECT_NEAR(t->distance, std::hypot(0.02, 0.01), 1e-15);
   EXPECT_TRUE(t->point.isApprox(Vec3(0.05, 0.0, 0.0)));
+  EXPECT_TRUE(t->normal.isApprox(Vec3(0.02, 0.0, 0.01).normalized()));  // from the centre to the rim
   // Above the far end.
   t = closest_point(inner, Vec3(0.0, -0.08, 0.14));
   EXPECT_NEAR(t->distance, std::hypot(0.03, 0.04), 1e-15);
@@ -79,6 +80,7 @@ TEST(WallShapes, CylinderClosestPointsFollowTheGeometry) {
   EXPECT_TRUE(t->normal.isApprox(-Vec3::UnitX()));
   t = closest_point(outer, Vec3(0.04, 0.0, 0.05));
   EXPECT_NEAR(t->distance, -0.01, 1e-15);
+  EXPECT_TRUE(t->normal.isApprox(-Vec3::UnitX()));  // so the contact pushes the leaked sphere back out
 
   // A thin shell: touched from either side, the normal towards the shell.
   const Wall shell = Wall::cylinder("shell", Vec3::Zero(), Vec3::UnitZ(), 0.05, 0.1, CylinderSide::both);
@@ -97,11 +99,47 @@ TEST(WallShapes, CylinderClosestPointsFollowTheGeometry) {
   EXPECT_NEAR(t->distance, 0.04, 1e-12);
   EXPECT_TRUE(t->normal.isApprox(radial, 1e-12));
 
-  // A closed base hands what lies below it to its disc.
-  Wall closed = inner;
-  closed.closed_base = true;
+  // A closed end hands what lies beyond it within the radius to its disc's face; the rim stays
+  // the cylinder's and the disc leaves it alone, so each point near the end is one contact.
+  Wall closed = shell;
+  closed.closed_base = closed.closed_top = true;
+  const std::vector<Wall> ends = cylinder_end_discs(closed);
+  ASSERT_EQ(ends.size(), 2u);
+  const auto contacts = [&](const Vec3& x, double r) {
+    int n = 0;
+    for (const Wall* w : std::initializer_list<const Wall*>{&closed, &ends[0], &ends[1]}) {
+      const auto touch = closest_point(*w, x);
+      n += touch && touch->distance < r;
+    }
+    return n;
+  };
   EXPECT_FALSE(closest_point(closed, Vec3(0.03, 0.0, -0.01)));
+  EXPECT_FALSE(closest_point(closed, Vec3(0.03, 0.0, 0.11)));
   EXPECT_TRUE(closest_point(closed, Vec3(0.03, 0.0, 0.01)));
+  EXPECT_EQ(contacts(Vec3(0.03, 0.0, -0.004), 0.005), 1);    // under the bottom's face
+  EXPECT_EQ(contacts(Vec3(0.0545, 0.0, 0.001), 0.005), 1);   // beside the side, near the bottom: the side
+  EXPECT_EQ(contacts(Vec3(0.053, 0.0, -0.002), 0.005), 1);   // off the bottom's edge: the rim
+  EXPECT_EQ(contacts(Vec3(0.047, 0.0, 0.003), 0.005), 2);    // inside the closed corner: side and bottom
+  EXPECT_EQ(contacts(Vec3(0.053, 0.0, 0.102), 0.005), 1);    // off the top's edge: the rim
+}
+
+TEST(WallShapes, ClosedEndsOfALeakProofCylinderFaceInAndHoldWhatGotThrough) {
+  Wall drum = Wall::cylinder("drum", Vec3::Zero(), Vec3::UnitY(), 0.1, 0.05, CylinderSide::inner);
+  drum.closed_base = drum.closed_top = true;
+  drum.motion.spin = 2.0;
+  const std::vector<Wall> ends = cylinder_end_discs(drum);
+  ASSERT_EQ(ends.size(), 2u);
+  for (const Wall& end : ends) {
+    EXPECT_TRUE(end.one_sided);
+    EXPECT_TRUE((end.motion.spin * end.normal).isApprox(2.0 * Vec3::UnitY()));  // the drum's turn
+  }
+  // A centre 1 mm past the front end (y < 0) is pushed back in: a negative distance.
+  const auto t = closest_point(ends[0], Vec3(0.02, -0.001, 0.0));
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(t->distance, -0.001, 1e-15);
+  EXPECT_TRUE(t->normal.isApprox(-Vec3::UnitY()));
+  const auto rear = closest_point(ends[1], Vec3(0.02, 0.052, 0.0));
+  EXPECT_NEAR(rear->distance, -0.002, 1e-15);
 }
 
 TEST(WallShapes, DiscClosestPointsAreItsFaceOrItsRim) {
@@ -160,9 +198,11 @@ TEST(MovingWalls, SphereOnAPlateThatStartsMovingRollsAtTwoSeventhsOfItsSpeed) {
 // A sphere moving with a plate that moves at the same velocity feels no friction: the wall's
 // velocity enters the relative velocity and the tangential history stays empty.
 TEST(MovingWalls, SphereCarriedByAPlateAtItsSpeedFeelsNoFriction) {
+ for (const bool linear : {false, true}) {  // the batched law and the linear spring's one-contact path
   Scene s = bare_scene();
   s.gravity = Vec3(0, 0, -kGravity);
   s.particle_wall = ContactCoefficients{0.5, 0.0, 0.4};
+  s.particle_wall.linear_tangential = linear;
   const Vec3 v(0.3, -0.1, 0.0);
   Wall belt = Wall::plane("belt", Vec3::Zero(), Vec3::UnitZ());
   belt.motion.velocity = v;
@@ -173,7 +213,8 @@ TEST(MovingWalls, SphereCarriedByAPlateAtItsSpeedFeelsNoFriction) {
   run_until(sim, 5000, [](const Simulation&) { return false; });
   EXPECT_LT((sim.particles().velocity[0] - v).norm(), 1e-6);
   ASSERT_EQ(sim.wall_contacts().size(), 1u);
-  EXPECT_LT(sim.wall_contacts().tangential_force[0].norm(), 1e-9 * m * kGravity);
+  EXPECT_LT(sim.wall_contacts().tangential_force[0].norm(), 1e-9 * m * kGravity) << "linear " << linear;
+ }
 }
 
 // The drum: a sphere rolling in place in a drum spinning about a horizontal axis rests where its
@@ -233,4 +274,23 @@ TEST(MovingWalls, PistonFromBeyondTheSkinStrikesTheSphereItReaches) {
   EXPECT_FALSE(behind);
   EXPECT_NEAR(sim.particles().velocity[0].z(), -2.0 * speed, 1e-3 * speed);
   EXPECT_GT(sim.rebuilds(), 10u);
+}
+
+// EPSD rolling and twisting resist the spin relative to the wall: a sphere at the centre of a
+// turntable, turning with it, feels no twisting torque and keeps the turntable's spin.
+TEST(MovingWalls, EpsdRollingTakesTheSpinRelativeToASpinningWall) {
+  Scene s = bare_scene();
+  s.gravity = Vec3(0, 0, -kGravity);
+  s.particle_wall = ContactCoefficients{0.5, 1e-3, 0.4};
+  s.particle_wall.epsd_rolling = s.particle_wall.rolling_torsion = true;
+  s.particle_wall.rolling_damping_ratio = 0.3;
+  const double spin = 3.0;
+  Wall table = Wall::disc("turntable", Vec3::Zero(), Vec3::UnitZ(), 0.1);
+  table.motion.spin = spin;
+  s.walls.push_back(table);
+  const double m = sphere_mass(s, kDiameter);
+  const double rest = kRadius - hertz_static_overlap(m * kGravity, s.material.effective_modulus(), kRadius);
+  Simulation sim(s, {sphere(Vec3(0, 0, rest), kDiameter, Vec3::Zero(), Vec3(0, 0, spin))}, 2e-5);
+  run_until(sim, 10000, [](const Simulation&) { return false; });
+  EXPECT_NEAR(sim.particles().angular_velocity[0].z(), spin, 1e-6 * spin);
 }

@@ -40,6 +40,8 @@ double largest_speed(const Scene& scene, const std::vector<ParticleSpec>& partic
     extend(p.position);
   }
   for (const Wall& w : scene.walls) {
+    // A moving wall strikes at its own surface speed too (a disc's or cylinder's rim spins fastest).
+    fastest = std::max(fastest, w.motion.velocity.norm() + std::abs(w.motion.spin) * w.radius);
     extend(w.point);
     if (w.shape == WallShape::rectangle) extend(w.point + w.edge_a + w.edge_b);
     if (w.shape == WallShape::cylinder) extend(w.point + w.length * w.normal);

@@ -68,26 +68,32 @@ WallTouch touch_at(const Vec3& centre, const Vec3& point, const Vec3& fallback_n
   return WallTouch{distance, distance > 0.0 ? Vec3(to_wall / distance) : fallback_normal, point};
 }
 
-WallTouch closest_on_disc(const Wall& wall, const Vec3& centre) {
+std::optional<WallTouch> closest_on_disc(const Wall& wall, const Vec3& centre, bool respect_edge_cover) {
   const Vec3 offset = centre - wall.point;
   const double height = offset.dot(wall.normal);
   const Vec3 in_plane = offset - height * wall.normal;
   const double from_axis = in_plane.norm();
   if (from_axis <= wall.radius) {
-    // Over the face: two-sided, as a plate is; a centre on it is pushed out along -normal.
+    // One-sided: signed, so a centre behind the face is pushed back to the normal's side.
+    if (wall.one_sided) return WallTouch{height, -wall.normal, wall.point + in_plane};
+    // Two-sided, as a plate is; a centre on it is pushed out along -normal.
     return WallTouch{std::abs(height), height > 0.0 ? Vec3(-wall.normal) : Vec3(wall.normal),
                      wall.point + in_plane};
   }
+  if (wall.face_only && respect_edge_cover) return std::nullopt;  // the closed cylinder's rim
   return touch_at(centre, wall.point + (wall.radius / from_axis) * in_plane, -wall.normal);
 }
 
-WallTouch closest_on_cylinder(const Wall& wall, const Vec3& centre) {
+std::optional<WallTouch> closest_on_cylinder(const Wall& wall, const Vec3& centre, bool respect_edge_cover) {
   const Vec3 offset = centre - wall.point;
   const double along = offset.dot(wall.normal);
   const Vec3 radial = offset - along * wall.normal;
   const double from_axis = radial.norm();
   const Vec3 outward = from_axis > 0.0 ? Vec3(radial / from_axis) : any_perpendicular(wall.normal);
   if (along < 0.0 || along > wall.length) {
+    // Beyond a closed end and within the radius, the end's disc face is the closest part.
+    const bool closed = along < 0.0 ? wall.closed_base : wall.closed_top;
+    if (closed && respect_edge_cover && from_axis <= wall.radius) return std::nullopt;
     // Beyond an end: the rim circle is the closest part, as a plate's edge is.
     const double end = along < 0.0 ? 0.0 : wall.length;
     return touch_at(centre, wall.point + end * wall.normal + wall.radius * outward, outward);
@@ -105,12 +111,8 @@ WallTouch closest_on_cylinder(const Wall& wall, const Vec3& centre) {
 
 std::optional<WallTouch> closest_point(const Wall& wall, const Vec3& centre,
                                        bool respect_edge_cover) {
-  if (wall.shape == WallShape::cylinder) {
-    const double along = (centre - wall.point).dot(wall.normal);
-    if ((along < 0.0 && wall.closed_base) || (along > wall.length && wall.closed_top)) return std::nullopt;
-    return closest_on_cylinder(wall, centre);
-  }
-  if (wall.shape == WallShape::disc) return closest_on_disc(wall, centre);
+  if (wall.shape == WallShape::cylinder) return closest_on_cylinder(wall, centre, respect_edge_cover);
+  if (wall.shape == WallShape::disc) return closest_on_disc(wall, centre, respect_edge_cover);
   if (wall.shape == WallShape::plane) {
     const double distance = (centre - wall.point).dot(wall.normal);
     return WallTouch{distance, -wall.normal, centre - distance * wall.normal};
@@ -182,6 +184,25 @@ void update_edge_cover(std::vector<Wall>& walls, double time) {
       w.edge_covered[e] = n >= 0 && is_active(walls[n], time);
     }
   }
+}
+
+std::vector<Wall> cylinder_end_discs(const Wall& cylinder) {
+  std::vector<Wall> ends;
+  const auto add = [&](const std::string& end, const Vec3& centre, double inward) {
+    // inward: +1 where the cylinder's axis points into it from this end (its base), -1 at its top.
+    const double facing = cylinder.side == CylinderSide::outer ? -inward : inward;
+    Wall disc = Wall::disc(cylinder.name + " " + end, centre, facing * cylinder.normal, cylinder.radius);
+    disc.face_only = true;
+    disc.one_sided = cylinder.side != CylinderSide::both;
+    disc.removed_at = cylinder.removed_at;
+    disc.motion = cylinder.motion;
+    disc.motion.spin = facing * cylinder.motion.spin;  // the same turn about the cylinder's axis
+    disc.rest_point = disc.point = centre;
+    ends.push_back(disc);
+  };
+  if (cylinder.closed_base) add("bottom", cylinder.rest_point, 1.0);
+  if (cylinder.closed_top) add("top", cylinder.rest_point + cylinder.length * cylinder.normal, -1.0);
+  return ends;
 }
 
 void place_walls(std::vector<Wall>& walls, double time) {

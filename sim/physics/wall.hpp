@@ -46,9 +46,13 @@ struct Wall {
   double radius = 0.0;         // disc and cylinder
   double length = 0.0;         // cylinder
   CylinderSide side = CylinderSide::both;
-  // A cylinder whose end is closed by a disc (the scene's bottom/top keys): that disc's rim is the
-  // end's rim, so the cylinder does not touch a sphere beyond that end a second time.
+  // A cylinder whose end is closed by a disc (the scene's bottom/top keys, cylinder_end_discs()):
+  // beyond that end and within the radius the disc's face carries the contact; the rim stays the
+  // cylinder's, and the disc is face_only, so every point near the closed end is one contact.
   bool closed_base = false, closed_top = false;
+  // Discs: face_only leaves the rim to the cylinder it closes; one_sided keeps spheres on the
+  // normal's side, leak-proof as a plane (the distance is signed), as a drum's ends must.
+  bool face_only = false, one_sided = false;
   double removed_at = std::numeric_limits<double>::infinity();
   // Derived from edge_a and edge_b once, so the contact loop does not take square roots of them.
   Vec3 axis_a = Vec3::Zero(), axis_b = Vec3::Zero();
@@ -96,6 +100,10 @@ void link_coplanar_rectangles(std::vector<Wall>& walls);
 // Marks an edge covered while its neighbour has not been removed at `time`.
 void update_edge_cover(std::vector<Wall>& walls, double time);
 inline bool is_active(const Wall& wall, double time) { return time < wall.removed_at; }
+
+// The discs that close a cylinder's closed ends: face_only, moving, spinning and going with it,
+// facing the side its `side` keeps (one-sided for inner and outer, two-sided for both).
+std::vector<Wall> cylinder_end_discs(const Wall& cylinder);
 
 // Puts every moving wall where its motion has it at `time`, with its velocity then. Still walls
 // are left as they are.

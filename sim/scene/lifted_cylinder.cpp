@@ -37,7 +37,7 @@ void build_lifted_cylinder(const LiftedCylinder& test, double d, Scene& scene) {
   base.radius = test.base_diameter ? 0.5 * *test.base_diameter * d : std::numeric_limits<double>::infinity();
   scene.heap_base = base;
   // The fill settles at rest inside the tube: the run must not stop before the heap has formed.
-  scene.rest_check_from = std::max(scene.rest_check_from, tube.removed_at);
+  scene.rest_check_not_before = tube.removed_at;
 }
 
 }  // namespace sandpile

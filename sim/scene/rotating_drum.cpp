@@ -13,12 +13,8 @@ void build_rotating_drum(const RotatingDrum& drum, double d, Scene& scene) {
   shell.closed_base = shell.closed_top = true;
   scene.walls.push_back(shell);
   // The end walls turn with the drum: discs spinning about +y through their centres.
-  // Discs are two-sided, so both ends take the axis +y as their normal and spin the same way.
-  for (const auto& [name, y] : {std::pair{"drum front", 0.0}, std::pair{"drum rear", length}}) {
-    Wall end = Wall::disc(name, Vec3(0.0, y, 0.0), Vec3::UnitY(), radius);
-    end.motion = shell.motion;
-    scene.walls.push_back(end);
-  }
+  // The end walls turn with the drum, facing in: leak-proof, as the drum is.
+  for (const Wall& end : cylinder_end_discs(shell)) scene.walls.push_back(end);
   RandomFill& fill = *scene.fill;
   const double r = 0.5 * d;
   fill.region_min = Vec3(-radius + r, r, -radius + r);

@@ -120,6 +120,7 @@ struct Scene {
   double at_rest_speed = 0.0;
   double at_rest_duration = 0.05;
   double rest_check_from = 0.0;
+  double rest_check_not_before = 0.0;  // a container's floor under it (the lifted cylinder's removal)
 
   double output_interval = 0.0;         // seconds between snapshots
   double observables_interval = 0.0;    // seconds between observable samples

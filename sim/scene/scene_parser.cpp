@@ -306,8 +306,14 @@ void read_lifted_cylinder(TableReader& t, Scene& scene) {
   }
   if (test.diameter < 2.0) t.fail("diameter", "at least 2 (units of d: a sphere must fit beside another)");
   if (test.fill_clearance + 1.0 >= test.height) t.fail("height", "more than fill_clearance + 1 (room for a fill)");
+  const double d = container_diameter(t, scene);
+  // A lift shorter than its ramps never reaches its speed and would rise more than lift_height.
+  if (test.lift_ramp > test.lift_height * d / test.lift_speed) {
+    t.fail("lift_ramp", "at most lift_height d / lift_speed = " + std::to_string(test.lift_height * d / test.lift_speed) +
+                            " s (the lift must reach its speed)");
+  }
   t.finish();
-  build_lifted_cylinder(test, container_diameter(t, scene), scene);
+  build_lifted_cylinder(test, d, scene);
 }
 
 void read_rotating_drum(TableReader& t, Scene& scene) {
@@ -354,8 +360,7 @@ void read_container(TableReader t, Scene& scene) {
 void read_stop(TableReader t, Scene& scene) {
   scene.at_rest_speed = t.non_negative("at_rest_speed", "m/s; 0 turns the check off");
   if (t.has("at_rest_duration")) scene.at_rest_duration = t.non_negative("at_rest_duration", "s");
-  // A container may need the check later still (the lifted cylinder's fill rests before the lift).
-  if (t.has("check_from")) scene.rest_check_from = std::max(scene.rest_check_from, t.non_negative("check_from", "s"));
+  if (t.has("check_from")) scene.rest_check_from = t.non_negative("check_from", "s");
   t.finish();
 }
 
@@ -459,7 +464,15 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
                 k, scene);
     }
   }
-  if (root.has("stop")) read_stop(required_table(root, "stop"), scene);
+  if (root.has("stop")) {
+    if (scene.drum) {
+      root.fail("stop", "no [stop] with a rotating_drum container: the drum keeps its material moving, "
+                        "so a run at rest would be one that never turned (end it with [run] end_time)");
+    }
+    read_stop(required_table(root, "stop"), scene);
+  }
+  // A container may need the check later still (the lifted cylinder's fill rests before the lift).
+  scene.rest_check_from = std::max(scene.rest_check_from, scene.rest_check_not_before);
   if (root.has("sink")) {
     TableReader sink = required_table(root, "sink");
     scene.sink_below_height = sink.number("below_height", "a height in m");

@@ -37,10 +37,11 @@ WallMotion read_motion(TableReader& t, const Wall& wall) {
   m.velocity = t.vector_or("velocity", "m/s", Vec3::Zero());
   if (t.has("spin")) {
     m.spin = t.number("spin", "an angular velocity in rad/s about the wall's own axis");
-    // A rectangle turned about its normal would sweep its corners through the spheres: its surface
-    // does not stay in place, and the neighbour lists assume it does.
-    if (wall.shape == WallShape::rectangle && m.spin != 0.0) {
-      t.fail("spin", "no spin on a rectangle (only planes, discs and cylinders spin, about their own axis)");
+    // A rectangle turned about its normal would sweep its corners through the spheres (its surface
+    // does not stay in place, and the neighbour lists assume it does); a plane's surface speed
+    // would grow without bound away from its point.
+    if ((wall.shape == WallShape::rectangle || wall.shape == WallShape::plane) && m.spin != 0.0) {
+      t.fail("spin", "no spin on a plane or rectangle (discs and cylinders spin, about their own axis)");
     }
   }
   const bool moves = m.moves();
@@ -89,14 +90,7 @@ void read_wall(TableReader t, std::size_t index, Scene& scene) {
   t.finish();
   scene.walls.push_back(wall);
   // A cylinder's closed ends: discs that move and go with it.
-  const auto add_end = [&](const std::string& end, const Vec3& centre) {
-    Wall disc = Wall::disc(name + " " + end, centre, wall.normal, wall.radius);
-    disc.removed_at = wall.removed_at;
-    disc.motion = wall.motion;
-    scene.walls.push_back(disc);
-  };
-  if (wall.closed_base) add_end("bottom", wall.point);
-  if (wall.closed_top) add_end("top", wall.point + wall.length * wall.normal);
+  for (const Wall& end : cylinder_end_discs(wall)) scene.walls.push_back(end);
 }
 
 }  // namespace sandpile
