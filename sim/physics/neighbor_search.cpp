@@ -209,7 +209,9 @@ void find_wall_candidates(const ParticleArrays& particles, const std::vector<Wal
           // far from it, without the closest point's square root. The margin keeps every sphere
           // the full search would take (one a rounding away from the reach could never touch
           // before the next rebuild anyway).
-          if (std::abs(to_plane) > reach * (1.0 + 1e-9)) return false;
+          // A one-sided disc holds what got behind it, as a plane does: only its front side is far.
+          const double beyond = wall.one_sided ? to_plane : std::abs(to_plane);
+          if (beyond > reach * (1.0 + 1e-9)) return false;
         }
         // Edge cover is ignored here: it can change before the next rebuild.
         const auto touch = closest_point(wall, centre, false);
