@@ -190,7 +190,8 @@ void validate_sweep(const Sweep& sweep) {
     try {
       const Scene s = load_scene_with_overrides(sweep.scene, p.overrides);
       if (!s.fill || (!s.heap_region && !s.heap_base)) {
-        throw SceneError(sweep.scene.string() + ": a sweep needs a scene with a [container] and a random fill");
+        throw SceneError(sweep.scene.string() + ": a sweep needs a random fill in a container whose heap it can measure "
+                         "(the discharge box or the lifted cylinder; the rotating drum is not swept yet)");
       }
       // The fill too (milliseconds): a count the container cannot hold is refused now, not mid-sweep.
       initial_particles(s);
