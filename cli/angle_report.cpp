@@ -14,20 +14,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json side_json(const SideFit& s) {
-  if (!s.ok) return Json{{"ok", s.ok}, {"problem", s.problem}, {"points", s.points}};
-  return Json{{"ok", s.ok},
-              {"angle_degrees", s.angle_degrees},
-              {"angle_error_degrees", s.angle_error_degrees},
-              {"slope", s.slope},
-              {"slope_error", s.slope_error},
-              {"intercept_m", s.intercept},
-              {"r_squared", s.r_squared},
-              {"fitted_from_m", s.from},
-              {"fitted_to_m", s.to},
-              {"points", s.points}};
-}
-
 Json angle_json(const AngleResult& r, const std::string& window) {
   Json j{{"ok", r.ok}, {"sides_used", r.sides_used}};
   if (r.ok) {
@@ -90,6 +76,20 @@ void mark_no_heap(Json& r, const std::string& reason) {
 }
 
 }  // namespace
+
+Json side_json(const SideFit& s) {
+  if (!s.ok) return Json{{"ok", s.ok}, {"problem", s.problem}, {"points", s.points}};
+  return Json{{"ok", s.ok},
+              {"angle_degrees", s.angle_degrees},
+              {"angle_error_degrees", s.angle_error_degrees},
+              {"slope", s.slope},
+              {"slope_error", s.slope_error},
+              {"intercept_m", s.intercept},
+              {"r_squared", s.r_squared},
+              {"fitted_from_m", s.from},
+              {"fitted_to_m", s.to},
+              {"points", s.points}};
+}
 
 Json angle_report(const Frame& frame, const PlateGeometry& plate, const AngleOptions& options, const std::string& input) {
   const AngleMethod method = options.method.empty() ? kDefaultAngleMethod : method_from_name(options.method);

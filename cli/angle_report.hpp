@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/frame.hpp"
+#include "analysis/repose_angle.hpp"
 #include "analysis/surface_profile.hpp"
 
 namespace sandpile::cli {
@@ -19,6 +20,10 @@ struct AngleOptions {
   double alpha_probe = 1.0;             // units of d
   std::string method;                   // a tail criterion; empty: the default
 };
+
+// One side's fit as the reports give it: angle, error, slope, intercept, r^2, range and points, or
+// the problem.
+nlohmann::ordered_json side_json(const SideFit& side);
 
 // Every criterion on both surfaces, the chosen one as "result", and its window sensitivity.
 // `input` names the file in the report. Throws std::invalid_argument or std::runtime_error for

@@ -10,20 +10,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json side_json(const SideFit& s) {
-  if (!s.ok) return Json{{"ok", false}, {"problem", s.problem}, {"points", s.points}};
-  return Json{{"ok", true},
-              {"angle_degrees", s.angle_degrees},
-              {"angle_error_degrees", s.angle_error_degrees},
-              {"slope", s.slope},
-              {"slope_error", s.slope_error},
-              {"intercept_m", s.intercept},
-              {"r_squared", s.r_squared},
-              {"fitted_from_m", s.from},
-              {"fitted_to_m", s.to},
-              {"points", s.points}};
-}
-
 // The radial profile has one side, all the way round: its fit is the result.
 Json radial_json(const MeasuredAngle& m) {
   const SideFit& side = m.result.left;
