@@ -189,9 +189,9 @@ void validate_sweep(const Sweep& sweep) {
   for (const SweepPoint& p : sweep.points) {
     try {
       const Scene s = load_scene_with_overrides(sweep.scene, p.overrides);
-      if (!s.fill || (!s.heap_region && !s.heap_base)) {
-        throw SceneError(sweep.scene.string() + ": a sweep needs a random fill in a container whose heap it can measure "
-                         "(the discharge box or the lifted cylinder; the rotating drum is not swept yet)");
+      if (!s.fill || (!s.heap_region && !s.heap_base && !s.drum)) {
+        throw SceneError(sweep.scene.string() + ": a sweep needs a random fill in a container whose angle it can "
+                         "measure (the discharge box, the lifted cylinder or the rotating drum)");
       }
       // The fill too (milliseconds): a count the container cannot hold is refused now, not mid-sweep.
       initial_particles(s);

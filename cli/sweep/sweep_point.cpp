@@ -1,6 +1,7 @@
 #include "cli/sweep/sweep_point.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -10,6 +11,7 @@
 #include "analysis/heap_forces.hpp"
 #include "analysis/formats/run_file_reader.hpp"
 #include "analysis/axisymmetric_heap.hpp"
+#include "analysis/drum_surface.hpp"
 #include "analysis/scene_plate.hpp"
 #include "analysis/surface_profile.hpp"
 #include "analysis/heap_verdict.hpp"
@@ -66,7 +68,44 @@ json analyse_round(const Scene& scene, const Frame& frame) {
   return j;
 }
 
+// A rotating drum: the dynamic angle, the mean over the frames from one revolution after the
+// drum reached full speed (as `sandpile angle` takes it), in the slot's angle columns.
+json analyse_drum(const Scene& scene, const std::filesystem::path& run_file) {
+  const SceneDrum drum = *drum_of_scene(scene);
+  const double from = drum.steady_from + 2.0 * std::numbers::pi / std::abs(drum.axis.spin);
+  std::vector<double> angles;
+  const std::size_t frames = count_run_frames(run_file);
+  for (std::size_t k = 0; k < frames; ++k) {
+    const Frame f = read_run_frame(run_file, long(k), false);
+    if (f.time < from) continue;
+    const DrumSurface s = drum_surface(f, drum.axis, scene.fill->diameter);
+    if (s.ok) angles.push_back(s.angle_degrees);
+  }
+  json j;
+  j["geometry"] = "rotating drum";
+  j["method"] = "drum_surface";
+  j["heap_formed"] = !angles.empty();  // a flowing surface, not a heap: "formed" where one was fitted
+  j["angle_ok"] = !angles.empty();
+  j["left"] = {{"ok", false}, {"problem", "a drum's surface is one line"}};
+  j["right"] = j["left"];
+  j["frames_fitted"] = angles.size();
+  if (angles.empty()) {
+    j["angle_problem"] = "no frame from t = " + std::to_string(from) + " s on had a surface to fit";
+    return j;
+  }
+  double mean = 0.0;
+  for (double a : angles) mean += a / double(angles.size());
+  double squares = 0.0;
+  for (double a : angles) squares += (a - mean) * (a - mean);
+  j["angle_degrees"] = mean;
+  // The frames' spread over the square root of their number: a lower bound (they are correlated).
+  j["angle_error_degrees"] = angles.size() > 1 ? std::sqrt(squares / double(angles.size() - 1) / double(angles.size())) : 0.0;
+  j["sensitivity_range_degrees"] = json();
+  return j;
+}
+
 json analyse(const Scene& scene, const std::filesystem::path& run_file) {
+  if (scene.drum) return analyse_drum(scene, run_file);
   const Frame frame = read_run_frame(run_file, -1, true);
   if (scene.heap_base) return analyse_round(scene, frame);
   const PlateGeometry plate = *plate_of_scene(scene);
