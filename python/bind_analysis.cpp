@@ -1,11 +1,16 @@
 // The analysis of a Frame, as `sandpile angle` and `sandpile profile` compute it: the same
 // functions (cli/angle_report.hpp), so the dict is the command's JSON, key for key.
+#include <cmath>
+#include <limits>
+#include <numbers>
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "analysis/tail_criteria.hpp"
 #include "cli/angle_report.hpp"
 #include "cli/axisymmetric_angle_report.hpp"
+#include "cli/drum_angle_report.hpp"
 #include "cli/arches_report.hpp"
 #include "cli/base_pressure_report.hpp"
 #include "cli/chains_report.hpp"
@@ -32,7 +37,20 @@ py::object angle(const PyFrame& f, const std::optional<std::string>& method, dou
   }
   o.window_fraction = window_fraction.value_or(std::vector<double>{});
   o.window_distance = window_distance.value_or(std::vector<double>{});
-  // A heap round an axis (the lifted cylinder) is measured as `sandpile angle` measures it.
+  // A rotating drum and a heap round an axis (the lifted cylinder) are measured as `sandpile
+  // angle` measures them: the drum over its run's frames from one revolution after full speed.
+  if (const std::optional<SceneDrum> drum = f.source.drum()) {
+    std::string text;
+    {
+      py::gil_scoped_release unlocked;
+      const std::vector<Frame> frames = f.source.load_series(false);
+      const double from = drum->steady_from + 2.0 * std::numbers::pi / std::abs(drum->axis.spin);
+      const HeapAxis every_sphere{0.0, 0.0, -std::numeric_limits<double>::infinity()};
+      const double d = frames.empty() ? 0.0 : cli::typical_diameter(frames.back(), every_sphere);
+      text = cli::drum_angle_report(frames, drum->axis, d, bin, from, f.input).dump();
+    }
+    return to_python(text);
+  }
   const std::optional<HeapAxis> axis = f.source.heap_axis();
   std::string text;
   {
@@ -256,7 +274,8 @@ void bind_analysis(py::module_& m) {
         "criterion on both surfaces, the chosen one as 'result', window sensitivity). method: foot_layer (default), "
         "slope_run, height_fraction or apex_distance; bin and alpha_probe in diameters; window_fraction or "
         "window_distance (lower, upper) for a fixed window. A heap round an axis (the lifted cylinder) gives the "
-        "radial profile's angle as 'result' and the silhouettes from `azimuths` views.");
+        "radial profile's angle as 'result' and the silhouettes from `azimuths` views; a rotating drum's run its "
+        "dynamic angle over the frames from one revolution after full speed.");
   m.def("profile", &profile, py::arg("frame"), py::arg("method") = "bins", py::kw_only(), py::arg("bin") = 1.0,
         py::arg("alpha_probe") = 1.0,
         "The heap's surface points as `sandpile profile` lists them: {'left': {...}, 'right': {...}} with arrays "

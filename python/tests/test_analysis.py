@@ -323,3 +323,19 @@ def test_angle_of_a_lifted_cylinder_is_the_command_lines(tmp_path):
     assert got["geometry"] == "axisymmetric"
     assert got["silhouette"]["azimuths"] == 3
     assert got["heap_particles"] == 300
+
+
+def test_angle_of_a_rotating_drum_is_the_command_lines(tmp_path):
+    """A small drum turned for one revolution and a little: its dynamic angle over the frames from
+    one revolution after full speed, as `sandpile angle` gives it."""
+    scene = SOURCE / "data" / "scenes" / "rotating_drum.toml"
+    cli("run", scene, "--out", tmp_path, "--threads", 1, "--progress", 0, "--force",
+        "--set", "particles.count=150", "--set", "container.diameter=12", "--set", "container.length=3",
+        "--set", "container.rpm=30", "--set", "container.spin_from=0.3", "--set", "container.spin_ramp=0.1",
+        "--set", "run.end_time=3.0")
+    path = str(tmp_path / "run.h5")
+    got = sandpile.angle(sandpile.read(path))
+    assert got == cli_json("angle", path)
+    assert got["geometry"] == "rotating drum"
+    assert got["from_s"] == pytest.approx(0.4 + 2.0)  # full speed at 0.4 s, one turn at 30 rpm is 2 s
+    assert got["result"]["frames"] > 0
