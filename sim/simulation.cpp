@@ -44,6 +44,7 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
   link_coplanar_rectangles(walls_);
   update_edge_cover(walls_, time_);
   place_walls(walls_, time_);
+  walls_move_ = std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.motion.moves(); });
   walls_translate_ = std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.motion.translates(); });
   active_walls_ = active_wall_count(time_);
   compute_forces(false);  // Verlet's first kick needs the forces at t = 0 (a first rebuild is requested)
@@ -57,7 +58,7 @@ void Simulation::advance(bool keep_contact_results) {
   // test, then (every thread having the test's answer) the forces and the second kick. A step
   // that rebuilds (a sphere moved half the skin, a wall goes, or a rebuild was asked for) leaves
   // the team after the test: the rebuild runs its own teams.
-  place_walls(walls_, time_ + time_step_);  // the forces below are those at the step's end
+  if (walls_move_) place_walls(walls_, time_ + time_step_);  // the forces below are those at the step's end
   if (walls_travelled_half_skin()) rebuild_requested_ = true;
   const bool lists_go = rebuild_requested_ || !forces_.fits_in_team() ||
                         active_wall_count(time_ + time_step_) != active_walls_;

@@ -95,6 +95,7 @@ class Simulation {
   ContactList pairs_, wall_contacts_;
   RowVector<Vec3> positions_at_rebuild_;
   double last_rebuild_time_ = 0.0;
+  bool walls_move_ = false;       // some wall moves: placed every step (still walls never are)
   bool walls_translate_ = false;  // some wall moves along: its travel can call for a rebuild
   TeamSizeTuner team_tuner_;  // the whole team or one thread, by measured step time
   ResidentTeamSlot resident_team_;  // the threads of its steps on a team, awake between steps

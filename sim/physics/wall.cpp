@@ -29,24 +29,28 @@ Wall Wall::rectangle(std::string name, const Vec3& corner, const Vec3& edge_a, c
   return w;
 }
 
-Wall Wall::disc(std::string name, const Vec3& centre, const Vec3& normal, double radius) {
+namespace {
+
+// A disc or a cylinder: round about `axis` through `centre`.
+Wall round_wall(std::string name, WallShape shape, const Vec3& centre, const Vec3& axis, double radius) {
   Wall w;
   w.name = std::move(name);
-  w.shape = WallShape::disc;
+  w.shape = shape;
   w.point = w.rest_point = centre;
-  w.normal = normal.normalized();
+  w.normal = axis.normalized();
   w.radius = radius;
   return w;
 }
 
+}  // namespace
+
+Wall Wall::disc(std::string name, const Vec3& centre, const Vec3& normal, double radius) {
+  return round_wall(std::move(name), WallShape::disc, centre, normal, radius);
+}
+
 Wall Wall::cylinder(std::string name, const Vec3& base_centre, const Vec3& axis, double radius,
                     double length, CylinderSide side) {
-  Wall w;
-  w.name = std::move(name);
-  w.shape = WallShape::cylinder;
-  w.point = w.rest_point = base_centre;
-  w.normal = axis.normalized();
-  w.radius = radius;
+  Wall w = round_wall(std::move(name), WallShape::cylinder, base_centre, axis, radius);
   w.length = length;
   w.side = side;
   return w;
@@ -197,7 +201,6 @@ std::vector<Wall> cylinder_end_discs(const Wall& cylinder) {
     disc.removed_at = cylinder.removed_at;
     disc.motion = cylinder.motion;
     disc.motion.spin = facing * cylinder.motion.spin;  // the same turn about the cylinder's axis
-    disc.rest_point = disc.point = centre;
     ends.push_back(disc);
   };
   if (cylinder.closed_base) add("bottom", cylinder.rest_point, 1.0);

@@ -11,12 +11,14 @@
 namespace sandpile {
 
 struct LiftedCylinder {
-  double diameter = 12;         // d, the tube's inner diameter
-  double height = 32;           // d, the tube's length (the fill region reaches its top)
-  double lift_at = 1.0;         // s, when the lift starts (the fill has settled)
-  double lift_speed = 0.05;     // m/s
+  // Required by the scene (no default): the tube and its lift.
+  double diameter = 0.0;        // d, the tube's inner diameter
+  double height = 0.0;          // d, the tube's length (the fill region reaches its top)
+  double lift_at = 0.0;         // s, when the lift starts (the fill has settled)
+  double lift_speed = 0.0;      // m/s
+  double lift_height = 0.0;     // d the tube rises before it is taken away
+  // Optional.
   double lift_ramp = 0.02;      // s from rest to the lift speed
-  double lift_height = 20;      // d the tube rises before it is taken away
   double fill_clearance = 0.5;  // d above the base where the fill starts
   std::optional<double> base_diameter;  // d; empty: a floor without edge
 };

@@ -8,9 +8,11 @@
 namespace sandpile {
 
 struct RotatingDrum {
-  double diameter = 30;      // d, inside
-  double length = 6;         // d, along y
-  double rpm = 6.0;          // turns per minute at full speed, right-handed about +y
+  // Required by the scene (no default).
+  double diameter = 0.0;     // d, inside
+  double length = 0.0;       // d, along y
+  double rpm = 0.0;          // turns per minute at full speed, right-handed about +y
+  // Optional.
   double spin_from = 1.0;    // s, once the fill has settled
   double spin_ramp = 0.5;    // s from rest to full speed
 };
