@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+
+#include <gsl/gsl_statistics_double.h>
 
 namespace sandpile {
 namespace {
@@ -17,18 +18,6 @@ double from_axis(const HeapAxis& axis, const Vec3& x) { return std::hypot(x.x() 
 
 bool on_base(const HeapAxis& axis, const Vec3& x) {
   return x.z() > axis.base && from_axis(axis, x) <= axis.edge_radius;
-}
-
-// Refuses a bin count no memory holds (a bin width far below any sphere), as the slot's profile does.
-std::size_t bin_count(double extent, double bin_width) {
-  const double count = std::floor(extent / bin_width + 1e-9);
-  if (!(count <= 1e7)) {
-    std::ostringstream why;
-    why << "profile bin width " << bin_width << " m gives " << count
-        << " bins from the heap's axis to its edge; expected at most 1e7 (the bin is given in diameters: about 1)";
-    throw std::invalid_argument(why.str());
-  }
-  return std::size_t(count);
 }
 
 }  // namespace
@@ -51,7 +40,7 @@ SurfaceProfile radial_profile(const Frame& frame, const HeapAxis& axis, double b
   SurfaceProfile profile;
   profile.bin_width = bin_width;
   const double edge = heap_edge_radius(frame, axis, bin_width);
-  const std::size_t rings = bin_count(edge, bin_width);
+  const std::size_t rings = profile_bin_count(edge, bin_width, "from the heap's axis to its edge");
   // Ring k is cut into cells about bin_width long round it (at least one, at the axis).
   std::vector<std::size_t> first_cell(rings + 1, 0);
   for (std::size_t k = 0; k < rings; ++k) {
@@ -132,13 +121,9 @@ AxisymmetricAngle measure_axisymmetric_heap(const Frame& frame, const HeapAxis& 
   }
   out.silhouette_sides = int(sides.size());
   if (!sides.empty()) {
-    double sum = 0.0;
-    for (double a : sides) sum += a;
-    out.silhouette_mean_degrees = sum / double(sides.size());
+    out.silhouette_mean_degrees = gsl_stats_mean(sides.data(), 1, sides.size());
     if (sides.size() > 1) {
-      double squares = 0.0;
-      for (double a : sides) squares += (a - out.silhouette_mean_degrees) * (a - out.silhouette_mean_degrees);
-      out.silhouette_sd_degrees = std::sqrt(squares / double(sides.size() - 1));
+      out.silhouette_sd_degrees = gsl_stats_sd_m(sides.data(), 1, sides.size(), out.silhouette_mean_degrees);
       out.silhouette_se_degrees = out.silhouette_sd_degrees / std::sqrt(double(sides.size()));
     }
   }

@@ -6,13 +6,15 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <gsl/gsl_statistics_double.h>
+
 namespace sandpile {
 
 DrumSurface drum_surface(const Frame& frame, const DrumAxis& drum, double bin_width) {
   if (!(bin_width > 0.0)) throw std::invalid_argument("profile bin width must be positive");
   if (!(drum.radius > 0.0)) throw std::invalid_argument("the drum's radius must be positive");
   DrumSurface out;
-  const auto bins = std::size_t(std::floor(2.0 * drum.radius / bin_width + 1e-9));
+  const std::size_t bins = profile_bin_count(2.0 * drum.radius, bin_width, "across the drum");
   if (bins < 3) {
     out.problem = "fewer than 3 bins across the drum";
     return out;
@@ -52,6 +54,25 @@ DrumSurface drum_surface(const Frame& frame, const DrumAxis& drum, double bin_wi
   const double rising = drum.spin >= 0.0 ? -out.fit.slope : out.fit.slope;
   out.angle_degrees = std::atan(rising) * 180.0 / std::numbers::pi;
   out.ok = true;
+  return out;
+}
+
+DrumDynamicAngle drum_dynamic_angle(const std::vector<Frame>& frames, const DrumAxis& drum, double bin_width,
+                                    double from) {
+  DrumDynamicAngle out;
+  std::vector<double> angles;
+  for (const Frame& f : frames) {
+    if (f.time < from) continue;
+    out.frames.push_back({f.time, f.step, drum_surface(f, drum, bin_width)});
+    if (out.frames.back().surface.ok) angles.push_back(out.frames.back().surface.angle_degrees);
+  }
+  out.fitted = angles.size();
+  if (angles.empty()) return out;
+  out.mean_degrees = gsl_stats_mean(angles.data(), 1, angles.size());
+  if (angles.size() > 1) {
+    out.sd_degrees = gsl_stats_sd_m(angles.data(), 1, angles.size(), out.mean_degrees);
+    out.se_degrees = out.sd_degrees / std::sqrt(double(angles.size()));
+  }
   return out;
 }
 

@@ -30,4 +30,20 @@ struct DrumSurface {
 // Throws std::invalid_argument for a bin width that is not positive.
 DrumSurface drum_surface(const Frame& frame, const DrumAxis& drum, double bin_width);
 
+// The dynamic angle of a run: the surface of every frame from `from` (s) on, and the mean, sd and
+// se of the angles fitted (sd and se need two; frames of one run are correlated, so se is a lower
+// bound of the mean's error).
+struct DrumFrameAngle {
+  double time = 0.0;
+  std::int64_t step = 0;
+  DrumSurface surface;
+};
+struct DrumDynamicAngle {
+  std::vector<DrumFrameAngle> frames;  // those at or after `from`
+  std::size_t fitted = 0;
+  double mean_degrees = 0.0, sd_degrees = 0.0, se_degrees = 0.0;
+};
+DrumDynamicAngle drum_dynamic_angle(const std::vector<Frame>& frames, const DrumAxis& drum, double bin_width,
+                                    double from);
+
 }  // namespace sandpile

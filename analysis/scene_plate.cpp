@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace sandpile {
 
@@ -27,6 +28,8 @@ std::optional<HeapAxis> heap_axis_of_scene(const Scene& scene) {
   const HeapBase& b = *scene.heap_base;
   return HeapAxis{b.x, b.y, b.top, b.radius};
 }
+
+double SceneDrum::averaged_from() const { return steady_from + 2.0 * std::numbers::pi / std::abs(axis.spin); }
 
 std::optional<SceneDrum> drum_of_scene(const Scene& scene) {
   if (!scene.drum) return std::nullopt;

@@ -18,6 +18,8 @@ std::optional<HeapAxis> heap_axis_of_scene(const Scene& scene);
 struct SceneDrum {
   DrumAxis axis;
   double steady_from = 0.0;
+  // Where its dynamic angle is averaged from by default: one revolution after full speed.
+  double averaged_from() const;
 };
 std::optional<SceneDrum> drum_of_scene(const Scene& scene);
 

@@ -11,21 +11,25 @@ bool on_plate(const PlateGeometry& plate, const Vec3& x) {
   return x.z() > plate.top && x.x() >= plate.x_min && x.x() <= plate.x_max;
 }
 
+std::size_t profile_bin_count(double extent, double bin_width, const std::string& across) {
+  const double count = std::floor(extent / bin_width + 1e-9);
+  if (!(count <= 1e7)) {
+    std::ostringstream why;
+    why << "profile bin width " << bin_width << " m gives " << count << " bins " << across
+        << "; expected at most 1e7 (the bin is given in diameters: about 1)";
+    throw std::invalid_argument(why.str());
+  }
+  return std::size_t(count);
+}
+
 SurfaceProfile surface_profile(const Frame& frame, const PlateGeometry& plate, double bin_width) {
   if (!(bin_width > 0.0)) throw std::invalid_argument("profile bin width must be positive");
   SurfaceProfile profile;
   profile.bin_width = bin_width;
   const double half = 0.5 * (plate.x_max - plate.x_min);
-  // Bins start at each edge; a partial last bin next to the centre is dropped.
-  const double count = std::floor(half / bin_width + 1e-9);
-  // A bin width far below any sphere asks for more bins than memory holds: say so, not run out.
-  if (!(count <= 1e7)) {
-    std::ostringstream why;
-    why << "profile bin width " << bin_width << " m gives " << count
-        << " bins on half the plate; expected at most 1e7 (the bin is given in diameters: about 1)";
-    throw std::invalid_argument(why.str());
-  }
-  const std::size_t bins = std::size_t(count);
+  // Bins start at each edge; a partial last bin next to the centre is dropped. A bin width far
+  // below any sphere asks for more bins than memory holds: say so, not run out.
+  const std::size_t bins = profile_bin_count(half, bin_width, "on half the plate");
   std::vector<double> left(bins, -1.0), right(bins, -1.0);
   for (std::size_t i = 0; i < frame.size(); ++i) {
     const Vec3& x = frame.position[i];

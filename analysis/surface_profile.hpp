@@ -2,6 +2,7 @@
 // The heap's surface on each side of the plate: in bins of fixed width, the height above the
 // plate of the highest sphere top. Positions are measured from each side's plate edge towards
 // the centre, so both sides rise with distance.
+#include <string>
 #include <vector>
 
 #include "analysis/frame.hpp"
@@ -22,6 +23,10 @@ struct SurfaceProfile {
 };
 
 bool on_plate(const PlateGeometry& plate, const Vec3& x);
+// The whole bins of bin_width in `extent` (m); a count no memory holds (a bin width far below any
+// sphere) is refused with std::invalid_argument, saying where the bins run (`across`: "on half the
+// plate").
+std::size_t profile_bin_count(double extent, double bin_width, const std::string& across);
 // Throws std::invalid_argument for a bin width that is not positive.
 SurfaceProfile surface_profile(const Frame& frame, const PlateGeometry& plate, double bin_width);
 

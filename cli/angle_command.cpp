@@ -1,10 +1,7 @@
 // `sandpile angle` (JSON) and `sandpile profile` (CSV): the heap's repose angle and surface.
 #include <fstream>
 #include <iostream>
-#include <cmath>
-#include <limits>
 #include <memory>
-#include <numbers>
 
 #include <nlohmann/json.hpp>
 
@@ -77,11 +74,9 @@ void add_angle_commands(CLI::App& app) {
           }
         }
         // The dynamic angle: every frame from a revolution after the spin became steady (or --from).
-        const double from = drum_from_time ? *drum_from_time : drum->steady_from + 2.0 * std::numbers::pi / std::abs(drum->axis.spin);
+        const double from = drum_from_time ? *drum_from_time : drum->averaged_from();
         const std::vector<Frame> frames = args->source.load_series(false);
-        // d: the one the run states, else from every sphere (a base below them all, without edge).
-        const HeapAxis every_sphere{0.0, 0.0, -std::numeric_limits<double>::infinity()};
-        const double d = frames.empty() ? 0.0 : typical_diameter(frames.back(), every_sphere);
+        const double d = frames.empty() ? 0.0 : typical_diameter(frames.back());
         write_output(args->out, drum_angle_report(frames, drum->axis, d, args->options.bin, from, args->source.input()).dump(2) + "\n");
         return;
       }

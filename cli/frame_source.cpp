@@ -333,44 +333,45 @@ std::optional<HeapAxis> FrameSource::heap_axis() const {
     return a;
   }
   if (!plate.empty()) return std::nullopt;
-  std::optional<Scene> stored;
-  if (!scene.empty()) stored = load_scene(scene);
-  else if (is_run_file()) stored = read_run_scene(input());
-  if (!stored) return std::nullopt;
-  return heap_axis_of_scene(*stored);
+  const std::optional<Scene> stored = known_scene();
+  return stored ? heap_axis_of_scene(*stored) : std::nullopt;
 }
 
 std::optional<SceneDrum> FrameSource::drum() const {
-  std::optional<Scene> stored;
-  if (!scene.empty()) stored = load_scene(scene);
-  else if (is_run_file()) stored = read_run_scene(input());
-  if (!stored) return std::nullopt;
-  return drum_of_scene(*stored);
+  const std::optional<Scene> stored = known_scene();
+  return stored ? drum_of_scene(*stored) : std::nullopt;
+}
+
+namespace {
+
+// The stated d, else twice the median radius of the spheres `counts` keeps (all, if it keeps none).
+template <class Counts>
+double stated_or_median_diameter(const Frame& frame, Counts counts) {
+  if (frame.stated_diameter && *frame.stated_diameter > 0.0) return *frame.stated_diameter;
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    if (counts(frame.position[i])) radii.push_back(frame.radius[i]);
+  }
+  if (radii.empty()) radii = frame.radius;
+  if (radii.empty()) return 0.0;
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  return 2.0 * radii[radii.size() / 2];
+}
+
+}  // namespace
+
+double typical_diameter(const Frame& frame, const PlateGeometry& plate) {
+  return stated_or_median_diameter(frame, [&](const Vec3& x) { return on_plate(plate, x); });
 }
 
 double typical_diameter(const Frame& frame, const HeapAxis& axis) {
-  if (frame.stated_diameter && *frame.stated_diameter > 0.0) return *frame.stated_diameter;
-  std::vector<double> radii;
-  for (std::size_t i = 0; i < frame.size(); ++i) {
-    const Vec3& x = frame.position[i];
-    if (x.z() > axis.base && std::hypot(x.x() - axis.x, x.y() - axis.y) <= axis.edge_radius) radii.push_back(frame.radius[i]);
-  }
-  if (radii.empty()) radii = frame.radius;
-  if (radii.empty()) return 0.0;
-  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-  return 2.0 * radii[radii.size() / 2];
+  return stated_or_median_diameter(frame, [&](const Vec3& x) {
+    return x.z() > axis.base && std::hypot(x.x() - axis.x, x.y() - axis.y) <= axis.edge_radius;
+  });
 }
 
-double typical_diameter(const Frame& frame, const PlateGeometry& plate) {
-  if (frame.stated_diameter && *frame.stated_diameter > 0.0) return *frame.stated_diameter;
-  std::vector<double> radii;
-  for (std::size_t i = 0; i < frame.size(); ++i) {
-    if (on_plate(plate, frame.position[i])) radii.push_back(frame.radius[i]);
-  }
-  if (radii.empty()) radii = frame.radius;
-  if (radii.empty()) return 0.0;
-  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-  return 2.0 * radii[radii.size() / 2];
+double typical_diameter(const Frame& frame) {
+  return stated_or_median_diameter(frame, [](const Vec3&) { return true; });
 }
 
 std::string typical_diameter_source(const Frame& frame) {

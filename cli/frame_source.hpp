@@ -84,6 +84,8 @@ bool is_run_file_name(const std::string& path);
 double typical_diameter(const Frame& frame, const PlateGeometry& plate);
 // The same for a heap round an axis: the stated d, else twice the median radius of the spheres on its base.
 double typical_diameter(const Frame& frame, const HeapAxis& axis);
+// The same over every sphere (a drum's frame).
+double typical_diameter(const Frame& frame);
 // Which of the two typical_diameter() took, in words, for the reports.
 std::string typical_diameter_source(const Frame& frame);
 // The mean diameter of all the frame's spheres: the coarse-graining kernel's default width.

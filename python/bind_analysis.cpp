@@ -1,9 +1,5 @@
 // The analysis of a Frame, as `sandpile angle` and `sandpile profile` compute it: the same
 // functions (cli/angle_report.hpp), so the dict is the command's JSON, key for key.
-#include <cmath>
-#include <limits>
-#include <numbers>
-
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -44,10 +40,8 @@ py::object angle(const PyFrame& f, const std::optional<std::string>& method, dou
     {
       py::gil_scoped_release unlocked;
       const std::vector<Frame> frames = f.source.load_series(false);
-      const double from = drum->steady_from + 2.0 * std::numbers::pi / std::abs(drum->axis.spin);
-      const HeapAxis every_sphere{0.0, 0.0, -std::numeric_limits<double>::infinity()};
-      const double d = frames.empty() ? 0.0 : cli::typical_diameter(frames.back(), every_sphere);
-      text = cli::drum_angle_report(frames, drum->axis, d, bin, from, f.input).dump();
+      const double d = frames.empty() ? 0.0 : cli::typical_diameter(frames.back());
+      text = cli::drum_angle_report(frames, drum->axis, d, bin, drum->averaged_from(), f.input).dump();
     }
     return to_python(text);
   }

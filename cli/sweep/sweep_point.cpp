@@ -1,7 +1,6 @@
 #include "cli/sweep/sweep_point.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -72,34 +71,23 @@ json analyse_round(const Scene& scene, const Frame& frame) {
 // drum reached full speed (as `sandpile angle` takes it), in the slot's angle columns.
 json analyse_drum(const Scene& scene, const std::filesystem::path& run_file) {
   const SceneDrum drum = *drum_of_scene(scene);
-  const double from = drum.steady_from + 2.0 * std::numbers::pi / std::abs(drum.axis.spin);
-  std::vector<double> angles;
-  const std::size_t frames = count_run_frames(run_file);
-  for (std::size_t k = 0; k < frames; ++k) {
-    const Frame f = read_run_frame(run_file, long(k), false);
-    if (f.time < from) continue;
-    const DrumSurface s = drum_surface(f, drum.axis, scene.fill->diameter);
-    if (s.ok) angles.push_back(s.angle_degrees);
-  }
+  std::vector<Frame> frames;
+  for (std::size_t k = 0, n = count_run_frames(run_file); k < n; ++k) frames.push_back(read_run_frame(run_file, long(k), false));
+  const DrumDynamicAngle a = drum_dynamic_angle(frames, drum.axis, scene.fill->diameter, drum.averaged_from());
   json j;
   j["geometry"] = "rotating drum";
   j["method"] = "drum_surface";
-  j["heap_formed"] = !angles.empty();  // a flowing surface, not a heap: "formed" where one was fitted
-  j["angle_ok"] = !angles.empty();
+  j["heap_formed"] = a.fitted > 0;  // a flowing surface, not a heap: "formed" where one was fitted
+  j["angle_ok"] = a.fitted > 0;
   j["left"] = {{"ok", false}, {"problem", "a drum's surface is one line"}};
   j["right"] = j["left"];
-  j["frames_fitted"] = angles.size();
-  if (angles.empty()) {
-    j["angle_problem"] = "no frame from t = " + std::to_string(from) + " s on had a surface to fit";
+  j["frames_fitted"] = a.fitted;
+  if (a.fitted == 0) {
+    j["angle_problem"] = "no frame from t = " + std::to_string(drum.averaged_from()) + " s on had a surface to fit";
     return j;
   }
-  double mean = 0.0;
-  for (double a : angles) mean += a / double(angles.size());
-  double squares = 0.0;
-  for (double a : angles) squares += (a - mean) * (a - mean);
-  j["angle_degrees"] = mean;
-  // The frames' spread over the square root of their number: a lower bound (they are correlated).
-  j["angle_error_degrees"] = angles.size() > 1 ? std::sqrt(squares / double(angles.size() - 1) / double(angles.size())) : 0.0;
+  j["angle_degrees"] = a.mean_degrees;
+  j["angle_error_degrees"] = a.se_degrees;  // the frames' se: a lower bound (they are correlated)
   j["sensitivity_range_degrees"] = json();
   return j;
 }
