@@ -4,6 +4,7 @@ add_library(sandpile_sim
   observables.cpp
   run_cadence.cpp
   run_driver.cpp
+  insertion.cpp
   run_guard.cpp
   simulation.cpp
   simulation_state.cpp
@@ -26,7 +27,10 @@ add_library(sandpile_sim
   physics/time_step.cpp
   physics/wall.cpp
   scene/discharge_box.cpp
+  scene/insertion.cpp
+  scene/insertion_reader.cpp
   scene/lifted_cylinder.cpp
+  scene/poured_cone.cpp
   scene/rotating_drum.cpp
   scene/random_fill.cpp
   scene/scene.cpp

@@ -240,6 +240,10 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
   summary.particle_steps_per_second = double(loop.particle_steps) / std::max(summary.wall_seconds, 1e-9);
   summary.initial_particles = sim.initial_count();
   summary.final_particles = sim.particles().size();
+  if (const Inserter* stream = sim.inserter()) {
+    summary.insertion = RunSummary::Insertion{stream->planned(), stream->inserted(), scene.insertion->plan.total_mass,
+                                              stream->inserted_mass()};
+  }
   summary.timeline = std::move(timeline);
   if (session_first_step > 0) summary.resumed_from_step = session_first_step;
   if (stopped) {
@@ -252,6 +256,15 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
 
   guard.enforce(sim);
   log << guard.overlap_report() << "\n";
+  if (const Inserter* stream = sim.inserter()) {
+    log << "insertion: " << stream->inserted() << " of " << stream->planned() << " spheres poured ("
+        << stream->inserted_mass() << " of " << scene.insertion->plan.total_mass << " kg)";
+    if (stream->inserted() < stream->planned()) {
+      log << "; warning: the run ended before the stream did (the region was still occupied, or end_time "
+             "came first)";
+    }
+    log << "\n";
+  }
   writer.write_frame(sim);
   const Observables final_state = observe(sim);
   writer.write_observables(sim, final_state);

@@ -41,6 +41,9 @@ Simulation::Simulation(const Scene& scene, const std::vector<ParticleSpec>& part
                    scene.material.density);
   }
   initial_count_ = particles_.size();
+  if (scene.insertion) {
+    inserter_.emplace(*scene.insertion, std::uint32_t(initial_count_), scene.seed, scene.material.density);
+  }
   link_coplanar_rectangles(walls_);
   update_edge_cover(walls_, time_);
   place_walls(walls_, time_);
@@ -60,6 +63,9 @@ void Simulation::advance(bool keep_contact_results) {
   // the team after the test: the rebuild runs its own teams.
   if (walls_move_) place_walls(walls_, time_ + time_step_);  // the forces below are those at the step's end
   if (walls_travelled_half_skin()) rebuild_requested_ = true;
+  // New spheres join at the step's end, before its forces: the lists are rebuilt for them.
+  const bool inserting = inserter_ && inserter_->due(time_ + time_step_);
+  if (inserting) rebuild_requested_ = true;
   const bool lists_go = rebuild_requested_ || !forces_.fits_in_team() ||
                         active_wall_count(time_ + time_step_) != active_walls_;
   bool moved = false;
@@ -81,11 +87,19 @@ void Simulation::advance(bool keep_contact_results) {
   time_ += time_step_;
   ++step_;
   const bool rebuilt = moved || lists_go;
+  if (inserting) insert_due_spheres();
   if (rebuilt) {
     remove_expired_walls();
     compute_forces(moved, &second_half, keep_contact_results);
   }
   team_tuner_.record(omp_get_wtime() - started, rebuilt);
+}
+
+void Simulation::insert_due_spheres() {
+  // The step's closing half kick adds g dt/2 to a sphere no contact touches (a new one touches
+  // nothing): given the stream's velocity less that, it has the stream's velocity at its start.
+  const Vec3 velocity = scene_.insertion->spec.velocity - 0.5 * time_step_ * scene_.gravity;
+  inserter_->insert(time_, particles_, walls_, velocity);
 }
 
 bool Simulation::walls_travelled_half_skin() const {

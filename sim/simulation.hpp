@@ -2,8 +2,10 @@
 // One DEM run's state and its time loop step. Owns the particles, the walls, the Verlet lists
 // with their contact history, and the force computation instantiated for the scene's effects.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "sim/insertion.hpp"
 #include "sim/physics/contact/contact_parameters.hpp"
 #include "sim/physics/contact_list.hpp"
 #include "sim/physics/effects.hpp"
@@ -30,6 +32,7 @@ struct SimulationState {
   RowVector<Vec3> positions_at_rebuild;
   double last_rebuild_time = 0.0;  // where the moving walls were at the last rebuild follows from it
   std::vector<std::uint8_t> wall_removed;  // per scene wall: 1 once it is gone (gates opened)
+  InsertionProgress insertion;  // how far the scene's stream has got (nothing without one)
 };
 
 class Simulation {
@@ -54,6 +57,11 @@ class Simulation {
   // Steps that ran on one thread though the team had more (TeamSizeTuner found one faster).
   std::uint64_t steps_on_one_thread() const { return team_tuner_.steps_on_one_thread(); }
   std::size_t initial_count() const { return initial_count_; }
+  // Every id the run can give: the start's spheres and the stream's, inserted or still to come
+  // (run.h5 holds a row for each from the first frame).
+  std::size_t id_count() const { return initial_count_ + (inserter_ ? inserter_->planned() : 0); }
+  // The scene's stream (nothing without an [insertion]): how many it has placed, of how many.
+  const Inserter* inserter() const { return inserter_ ? &*inserter_ : nullptr; }
   const Effects& effects() const { return effects_; }
   const Scene& scene() const { return scene_; }
   const ParticleArrays& particles() const { return particles_; }
@@ -85,6 +93,7 @@ class Simulation {
   void remove_expired_walls();
   std::size_t active_wall_count(double time) const;
   bool walls_travelled_half_skin() const;  // since the last rebuild, by the end of this step
+  void insert_due_spheres();  // at the step's end (time_), before its forces
 
   Scene scene_;  // a copy: the run outlives whoever parsed it
   Effects effects_;
@@ -100,6 +109,7 @@ class Simulation {
   TeamSizeTuner team_tuner_;  // the whole team or one thread, by measured step time
   ResidentTeamSlot resident_team_;  // the threads of its steps on a team, awake between steps
   KickScales kick_scales_;  // of the rows as the last rebuild (or restore) left them
+  std::optional<Inserter> inserter_;  // the scene's [insertion]; empty (and never visited) without one
   double time_step_, time_ = 0.0, skin_;
   std::uint64_t step_ = 0, rebuilds_ = 0;
   std::size_t initial_count_ = 0, active_walls_ = 0;

@@ -24,6 +24,7 @@ SimulationState Simulation::export_state() const {
   s.positions_at_rebuild = positions_at_rebuild_;
   s.last_rebuild_time = last_rebuild_time_;
   for (const Wall& w : walls_) s.wall_removed.push_back(is_active(w, time_) ? 0 : 1);
+  if (inserter_) s.insertion = inserter_->progress();
   return s;
 }
 
@@ -35,7 +36,15 @@ void Simulation::import_state(const SimulationState& s) {
   if (s.time_step != time_step_) refuse("its time step differs");
   if (s.wall_removed.size() != walls_.size()) refuse("it has a different number of walls");
   if (s.positions_at_rebuild.size() != n) refuse("positions at the last rebuild do not match the particles");
-  if (n > s.initial_count) refuse("more particles than it started with");
+  // The stream's ids run on from the start's count.
+  if (inserter_ && s.initial_count != initial_count_) refuse("it started with a different number of particles");
+  if (!inserter_ && (s.insertion.inserted != 0 || s.insertion.last_event != -1)) {
+    refuse("it has inserted spheres, and this scene has no [insertion]");
+  }
+  if (n > s.initial_count + s.insertion.inserted) refuse("more particles than it started with and inserted");
+  for (std::uint32_t id : s.particles.id) {
+    if (id >= s.initial_count + s.insertion.inserted) refuse("a particle id beyond those started with and inserted");
+  }
   for (const ContactList* list : {&s.pairs, &s.wall_contacts}) {
     for (std::size_t c = 0; c < list->size(); ++c) {
       if (list->particle[c] >= n) refuse("a contact names a particle row that does not exist");
@@ -67,6 +76,7 @@ void Simulation::import_state(const SimulationState& s) {
              " in the saved state but not at its time in this scene");
     }
   }
+  if (inserter_) inserter_->restore(s.insertion);
   time_ = s.time;
   step_ = s.step;
   rebuilds_ = s.rebuilds;

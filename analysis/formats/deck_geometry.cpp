@@ -105,7 +105,12 @@ std::string damping_key(const Scene& scene, const NamedPairing& pairing) {
   return scene.source_path + ": " + pairing.table + " " + given + deck_number(c.damping);
 }
 
-void refuse_walls_decks_cannot_hold(const Scene& scene, const std::string& code) {
+void refuse_what_decks_cannot_hold(const Scene& scene, const std::string& code) {
+  // LIGGGHTS's fix insert/stream and LAMMPS's fix pour could; the decks do not write them yet.
+  if (scene.insertion) {
+    throw std::runtime_error(scene.source_path + ": an [insertion] (or a poured_cone's stream): spheres poured in "
+                             "during the run cannot be written as a " + code + " deck so far");
+  }
   for (const Wall& w : scene.walls) {
     if (!stands_at_start(w)) continue;
     // LIGGGHTS's mesh walls and LAMMPS's wall/gran/region could hold these; the decks do not write them yet.

@@ -57,9 +57,10 @@ std::array<NamedPairing, 2> named_pairings(const Scene& scene);
 // gave e: the key a pairing's damping came from.
 std::string damping_key(const Scene& scene, const NamedPairing& pairing);
 
-// Throws std::runtime_error, naming the scene file and the wall, for a wall standing at the start
-// that the decks cannot write: a plane or rectangle that is not axis-aligned. `code` names the deck.
-void refuse_walls_decks_cannot_hold(const Scene& scene, const std::string& code);
+// Throws std::runtime_error, naming the scene file (and the wall), for what the decks cannot write:
+// an [insertion]; a wall standing at the start that is a disc or cylinder, moves, or is a plane or
+// rectangle that is not axis-aligned. `code` names the deck.
+void refuse_what_decks_cannot_hold(const Scene& scene, const std::string& code);
 
 // Two coplanar plates that share a whole edge are one plate while both exist (the seam is not an
 // edge, as in sandpile: sim/physics/wall.hpp); merged() joins every such pair.

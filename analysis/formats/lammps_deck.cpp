@@ -82,7 +82,7 @@ void check_lammps_deck(const Scene& scene) {
                                deck_number(lammps_tsuji_alpha(0.0) / kAlphaPerDamping) + ")");
     }
   }
-  refuse_walls_decks_cannot_hold(scene, "LAMMPS");
+  refuse_what_decks_cannot_hold(scene, "LAMMPS");
 }
 
 LammpsDeck write_lammps_deck(const Scene& scene, const std::filesystem::path& dir) {

@@ -95,7 +95,7 @@ void check_liggghts_deck(const Scene& scene) {
     throw std::runtime_error(file + ": [material] poisson_ratio = " + deck_number(nu) +
                              ": LIGGGHTS takes a poissonsRatio in [0, 0.5] only");
   }
-  refuse_walls_decks_cannot_hold(scene, "LIGGGHTS");
+  refuse_what_decks_cannot_hold(scene, "LIGGGHTS");
 }
 
 double liggghts_restitution_for(double damping) {

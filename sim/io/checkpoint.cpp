@@ -17,7 +17,7 @@ namespace {
 
 using namespace hdf5;
 
-constexpr int kFormatVersion = 3;  // 2: EPSD rolling springs, twists and torques; 3: the last rebuild's time
+constexpr int kFormatVersion = 4;  // 2: EPSD rolling springs, twists and torques; 3: the last rebuild's time; 4: the insertion's progress
 
 template <class T> hid_t native_type();
 template <> hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
@@ -25,6 +25,7 @@ template <> hid_t native_type<std::uint32_t>() { return H5T_NATIVE_UINT32; }
 template <> hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 template <> hid_t native_type<std::uint64_t>() { return H5T_NATIVE_UINT64; }
 template <> hid_t native_type<std::int32_t>() { return H5T_NATIVE_INT32; }
+template <> hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
 
 template <class T, class Allocator>
 void write_array(hid_t group, const std::string& name, const std::vector<T, Allocator>& values) {
@@ -77,6 +78,8 @@ void write_file(const std::filesystem::path& path, const Checkpoint& k) {
   scalar<std::uint64_t>(file, "initial_count", s.initial_count);
   scalar<std::uint8_t>(file, "rebuild_requested", s.rebuild_requested ? 1 : 0);
   scalar(file, "last_rebuild_time", s.last_rebuild_time);
+  scalar<std::uint64_t>(file, "inserted", s.insertion.inserted);
+  scalar<std::int64_t>(file, "last_insertion_event", s.insertion.last_event);
   scalar(file, "rest_since", loop.rest_since.value_or(std::numeric_limits<double>::quiet_NaN()));
   scalar<std::uint64_t>(file, "particle_steps", loop.particle_steps);
   scalar(file, "wall_seconds", loop.wall_seconds);
@@ -248,6 +251,8 @@ Checkpoint read_file(const Reader& r) {
   s.initial_count = r.scalar<std::uint64_t>("initial_count");
   s.rebuild_requested = r.scalar<std::uint8_t>("rebuild_requested") != 0;
   s.last_rebuild_time = r.scalar<double>("last_rebuild_time");
+  s.insertion.inserted = r.scalar<std::uint64_t>("inserted");
+  s.insertion.last_event = r.scalar<std::int64_t>("last_insertion_event");
   RunLoopState& loop = k.loop;
   const double rest = r.scalar<double>("rest_since");
   if (!std::isnan(rest)) loop.rest_since = rest;
@@ -281,7 +286,9 @@ Checkpoint read_file(const Reader& r) {
     if (size != n) r.fail("/particles: its arrays disagree in length");
   }
   for (std::uint32_t id : p.id) {
-    if (id >= s.initial_count) r.fail("/particles/id: an id beyond the initial count");
+    if (id >= s.initial_count + s.insertion.inserted) {
+      r.fail("/particles/id: an id beyond the initial count and the spheres inserted");
+    }
   }
   s.pairs = read_contacts(r, "pair_contacts");
   s.wall_contacts = read_contacts(r, "wall_contacts");

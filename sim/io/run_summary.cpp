@@ -26,6 +26,10 @@ void write_summary_json(const RunSummary& s, const std::filesystem::path& path) 
   j["particle_steps_per_second"] = s.particle_steps_per_second;
   j["initial_particles"] = s.initial_particles;
   j["final_particles"] = s.final_particles;
+  if (s.insertion) {
+    j["insertion"] = {{"planned", s.insertion->planned}, {"inserted", s.insertion->inserted},
+                      {"planned_mass_kg", s.insertion->planned_mass_kg}, {"inserted_mass_kg", s.insertion->inserted_mass_kg}};
+  }
   j["particles_on_plate"] = s.particles_on_plate;
   j["frames"] = s.frames;
   j["final_kinetic_energy"] = s.final_kinetic_energy;

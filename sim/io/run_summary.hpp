@@ -35,6 +35,12 @@ struct RunSummary {
   double particle_steps_per_second = 0.0;
   std::size_t initial_particles = 0;
   std::size_t final_particles = 0;
+  // An [insertion]'s stream: how many spheres it was to pour, how many it poured, and their mass.
+  struct Insertion {
+    std::size_t planned = 0, inserted = 0;
+    double planned_mass_kg = 0.0, inserted_mass_kg = 0.0;
+  };
+  std::optional<Insertion> insertion;
   std::size_t particles_on_plate = 0;
   std::size_t frames = 0;
   bool at_rest = false;

@@ -310,7 +310,7 @@ SnapshotWriter::SnapshotWriter(const std::filesystem::path& path, const Simulati
   silence_error_printing();
   Impl& m = *impl_;
   m.path = path;
-  m.rows = sim.initial_count();
+  m.rows = sim.id_count();  // the stream's spheres to come have their rows already
   m.contacts = write_contacts;
   try {
     m.create(sim, time_step_explanation);

@@ -26,7 +26,7 @@ double hertz_contact_duration(double reduced_mass, double reduced_radius, double
 namespace {
 
 // The largest speed a sphere can reach: its initial speed plus a free fall over the scene's
-// whole extent along gravity (particles, walls and fill region).
+// whole extent along gravity (particles, walls, fill region and insertion region).
 double largest_speed(const Scene& scene, const std::vector<ParticleSpec>& particles) {
   double fastest = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
   const double g = scene.gravity.norm();
@@ -46,6 +46,14 @@ double largest_speed(const Scene& scene, const std::vector<ParticleSpec>& partic
     if (w.shape == WallShape::rectangle) extend(w.point + w.edge_a + w.edge_b);
     if (w.shape == WallShape::cylinder) extend(w.point + w.length * w.normal);
   }
+  if (scene.insertion) {
+    // Spheres poured in arrive at the stream's speed, anywhere in its region.
+    fastest = std::max(fastest, scene.insertion->spec.velocity.norm());
+    const Vec3 lo = scene.insertion->spec.region.lower_corner(), hi = scene.insertion->spec.region.upper_corner();
+    for (int corner = 0; corner < 8; ++corner) {
+      extend(Vec3(corner & 1 ? hi.x() : lo.x(), corner & 2 ? hi.y() : lo.y(), corner & 4 ? hi.z() : lo.z()));
+    }
+  }
   const double drop = hi > lo ? hi - lo : 0.0;
   return std::sqrt(fastest * fastest + 2.0 * g * drop);
 }
@@ -56,6 +64,10 @@ TimeStepChoice choose_time_step(const Scene& scene, const std::vector<ParticleSp
   TimeStepChoice choice;
   double smallest = std::numeric_limits<double>::infinity();
   for (const ParticleSpec& p : particles) smallest = std::min(smallest, p.diameter);
+  // The stream's spheres are drawn before the run (its plan): the smallest of them counts too.
+  if (scene.insertion) {
+    for (double d : scene.insertion->plan.diameters) smallest = std::min(smallest, d);
+  }
   if (!std::isfinite(smallest)) smallest = scene.largest_diameter();
   const double radius = 0.5 * smallest;
   const double mass = scene.material.density * std::numbers::pi * smallest * smallest * smallest / 6.0;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/scene/insertion.hpp"
 #include "sim/scene/material.hpp"
 #include "sim/scene/size_distribution.hpp"
 #include "sim/physics/vector.hpp"
@@ -110,6 +111,7 @@ struct Scene {
   std::vector<ParticleSpec> particles;  // listed explicitly
   std::optional<RandomFill> fill;       // generated at start
   std::optional<ParticleImport> particles_from;  // read into `particles` before the run
+  std::optional<Insertion> insertion;   // spheres poured in during the run, after those above
   std::optional<HeapRegion> heap_region;
   std::optional<HeapBase> heap_base;
   std::optional<DrumGeometry> drum;
@@ -132,8 +134,8 @@ struct Scene {
 
   std::vector<std::string> warnings;    // accepted but worth telling (e.g. nu >= 0.5)
 
-  // The largest sphere the scene can hold: listed ones and the fill's, whose largest is the
-  // size distribution's upper truncation (known before any size is drawn).
+  // The largest sphere the scene can hold: listed ones, the fill's and the insertion's, whose
+  // largest is the size distribution's upper truncation (known before any size is drawn).
   double largest_diameter() const;
 };
 

@@ -45,7 +45,8 @@ void check_scene_limits(const Scene& scene) {
               SceneLimits::max_density, "kg/m^3");
   check_range(scene, "[material] youngs_modulus", scene.material.youngs_modulus,
               SceneLimits::min_youngs_modulus, SceneLimits::max_youngs_modulus, "Pa");
-  if (scene.fill && scene.fill->count > 0) {
+  // The fill's sizes are the stream's too.
+  if (scene.fill && (scene.fill->count > 0 || scene.insertion)) {
     if (const auto& sizes = scene.fill->size_distribution) {
       // Every drawn diameter lies within the truncation; the stated d sizes the container.
       const SizeRange range = truncation(*sizes);
@@ -59,8 +60,16 @@ void check_scene_limits(const Scene& scene) {
       check_range(scene, "[particles] diameter", scene.fill->diameter, SceneLimits::min_diameter,
                   SceneLimits::max_diameter, "m");
     }
+  }
+  if (scene.fill && scene.fill->count > 0) {
     check_position(scene, "[particles] region_min", scene.fill->region_min);
     check_position(scene, "[particles] region_max", scene.fill->region_max);
+  }
+  if (scene.insertion) {
+    const InsertionSpec& spec = scene.insertion->spec;
+    check_position(scene, "[insertion] region (lower corner)", spec.region.lower_corner());
+    check_position(scene, "[insertion] region (upper corner)", spec.region.upper_corner());
+    check_range(scene, "[insertion] velocity (speed)", spec.velocity.stableNorm(), 0.0, SceneLimits::max_speed, "m/s");
   }
   for (std::size_t k = 0; k < scene.particles.size(); ++k) {
     const ParticleSpec& p = scene.particles[k];

@@ -11,7 +11,9 @@
 
 #include "sim/physics/contact/restitution.hpp"
 #include "sim/scene/discharge_box.hpp"
+#include "sim/scene/insertion_reader.hpp"
 #include "sim/scene/lifted_cylinder.hpp"
+#include "sim/scene/poured_cone.hpp"
 #include "sim/scene/rotating_drum.hpp"
 #include "sim/scene/scene_limits.hpp"
 #include "sim/scene/size_distribution.hpp"
@@ -329,11 +331,40 @@ void read_rotating_drum(TableReader& t, Scene& scene) {
   build_rotating_drum(drum, container_diameter(t, scene), scene);
 }
 
+// The container pours [particles] count spheres: none are filled in at the start.
+void read_poured_cone(TableReader& t, Scene& scene) {
+  PouredCone test;
+  test.base_diameter = t.positive("base_diameter", "units of d, the disc the cone stands on");
+  test.drop_height = t.positive("drop_height", "units of d, from the base up to the funnel's outlet");
+  test.outlet_diameter = t.positive("outlet_diameter", "units of d, the stream's diameter at the outlet");
+  test.outlet_speed = t.positive("outlet_speed", "m/s, the stream's speed leaving the outlet (downwards)");
+  if (t.has("pour_rate") == t.has("mass_rate")) {
+    t.fail("pour_rate", "one of pour_rate (spheres per second) or mass_rate (kg/s)");
+  }
+  const std::string rate_key = t.has("pour_rate") ? "pour_rate" : "mass_rate";
+  if (t.has("pour_rate")) test.pour_rate = t.positive("pour_rate", "spheres per second");
+  else test.mass_rate = t.positive("mass_rate", "kg/s");
+  if (t.has("pour_from")) test.pour_from = t.non_negative("pour_from", "s, when the first sphere leaves the outlet");
+  if (test.outlet_diameter < 1.0) t.fail("outlet_diameter", "at least 1 (units of d: a sphere must pass)");
+  if (test.drop_height < kOutletRegionLength) {
+    t.fail("drop_height", "at least " + std::to_string(kOutletRegionLength) + " (the outlet's stream must clear the base)");
+  }
+  t.finish();
+  const double d = container_diameter(t, scene);
+  const std::uint64_t count = scene.fill->count;
+  if (count == 0) t.fail("kind", "a [particles] count above 0: the number of spheres poured");
+  scene.fill->count = 0;  // poured, not filled
+  build_poured_cone(test, d, scene);
+  scene.insertion = planned_insertion(t, poured_cone_stream(test, d, count, scene), scene, rate_key);
+  scene.rest_check_not_before = std::max(scene.rest_check_not_before, scene.insertion->last_due());
+}
+
 void read_container(TableReader t, Scene& scene) {
-  const std::string expected =
-      "\"discharge_box\" (the paper's slot), \"lifted_cylinder\" or \"rotating_drum\" (the lab's tests)";
+  const std::string expected = "\"discharge_box\" (the paper's slot), \"lifted_cylinder\", \"poured_cone\" or "
+                               "\"rotating_drum\" (the lab's tests)";
   const std::string kind = t.string("kind", expected);
   if (kind == "lifted_cylinder") return read_lifted_cylinder(t, scene);
+  if (kind == "poured_cone") return read_poured_cone(t, scene);
   if (kind == "rotating_drum") return read_rotating_drum(t, scene);
   if (kind != "discharge_box") t.fail("kind", expected);
   DischargeBox box;
@@ -464,6 +495,10 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
                 k, scene);
     }
   }
+  if (root.has("insertion")) {
+    if (scene.insertion) root.fail("insertion", "no [insertion] with a poured_cone container (the container pours)");
+    read_insertion(required_table(root, "insertion"), scene);
+  }
   if (root.has("stop")) {
     if (scene.drum) {
       root.fail("stop", "no [stop] with a rotating_drum container: the drum keeps its material moving, "
@@ -483,8 +518,8 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
   if (root.has("guard")) read_guard(required_table(root, "guard"), scene);
   root.finish();
 
-  if (scene.particles.empty() && (!scene.fill || scene.fill->count == 0) && !scene.particles_from) {
-    root.fail("", "no particles: give [particles] count (random fill) or [[particles.list]] entries");
+  if (scene.particles.empty() && (!scene.fill || scene.fill->count == 0) && !scene.particles_from && !scene.insertion) {
+    root.fail("", "no particles: give [particles] count (random fill), [[particles.list]] entries or an [insertion]");
   }
   // Imported spheres are not known yet: their reader sets the skin again once they are.
   scene.neighbor_skin = scene.neighbor_skin_diameters * scene.largest_diameter();

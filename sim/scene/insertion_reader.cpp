@@ -1,0 +1,106 @@
+#include "sim/scene/insertion_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sandpile {
+namespace {
+
+// Random sequential addition jams near a solid fraction of 0.38: a batch is refused above the
+// random fill's own limit, 0.30 of the region's volume.
+constexpr double kMaxBatchFraction = 0.30;
+
+InsertionRegion read_region(TableReader t) {
+  InsertionRegion region;
+  const std::string expected = "\"box\" (keys min, max) or \"cylinder\" (keys base_centre, radius, height, optional axis)";
+  const std::string type = t.string("type", expected);
+  if (type == "box") {
+    region.shape = InsertionRegion::Shape::box;
+    region.min = t.vector("min", "m, the lower corner");
+    region.max = t.vector("max", "m, the upper corner");
+    if (!((region.max - region.min).array() > 0.0).all()) t.fail("max", "above min in x, y and z");
+  } else if (type == "cylinder") {
+    region.shape = InsertionRegion::Shape::cylinder;
+    region.base_centre = t.vector("base_centre", "m, the centre of its lower end face");
+    if (t.has("axis")) region.axis = t.unit_vector("axis");
+    region.radius = t.positive("radius", "m");
+    region.height = t.positive("height", "m, its length along the axis");
+  } else {
+    t.fail("type", expected);
+  }
+  t.finish();
+  return region;
+}
+
+}  // namespace
+
+Insertion planned_insertion(TableReader& t, const InsertionSpec& spec, const Scene& scene, const std::string& rate_key) {
+  const double largest = spec.size_distribution ? truncation(*spec.size_distribution).max : spec.diameter;
+  if (!spec.region.holds_sphere(0.5 * largest)) {
+    std::ostringstream e;
+    e << "a region that holds the largest sphere, " << largest << " m across";
+    t.fail("region", e.str());
+  }
+  if (!(most_spheres(spec, scene.material.density) < double(kMaxInsertedSpheres))) {
+    t.fail(spec.count ? "count" : "until", "a stream of fewer than " + std::to_string(kMaxInsertedSpheres) +
+                                                " spheres in all (rate times the time from start to until)");
+  }
+  Insertion insertion{spec, plan_insertion(spec, scene.material.density, scene.seed)};
+  const BatchLoad load = largest_batch(spec, insertion.plan);
+  // One sphere at a time always fits a region that holds it (checked above).
+  if (load.largest_batch > 1 && load.solid_fraction > kMaxBatchFraction) {
+    std::ostringstream e;
+    e << "a stream whose batches fit its region: every " << spec.every << " s up to " << load.largest_batch
+      << " spheres fall due, " << load.solid_fraction << " of the region's volume, and random placement without "
+      << "overlap is limited to " << kMaxBatchFraction << "; lower the rate, insert more often (every), or enlarge the region";
+    t.fail(rate_key, e.str());
+  }
+  return insertion;
+}
+
+void read_insertion(TableReader t, Scene& scene) {
+  if (!scene.fill) {
+    t.fail("", "[particles] diameter (or size_distribution) too: the stream's spheres have [particles]'s sizes "
+               "(give count = 0 for none at the start)");
+  }
+  InsertionSpec spec;
+  spec.diameter = scene.fill->diameter;
+  spec.size_distribution = scene.fill->size_distribution;
+  const toml::table* region = t.subtable("region");
+  if (!region) t.fail("region", "an inline table: { type = \"box\", min = [...], max = [...] } or { type = \"cylinder\", ... }");
+  spec.region = read_region(TableReader(*region, t.name() + ".region", t.file()));
+  spec.velocity = t.vector_or("velocity", "m/s, the spheres' velocity as they appear", Vec3::Zero());
+  if (t.has("start")) spec.start = t.non_negative("start", "s, when the first sphere is due");
+
+  if (t.has("rate") == t.has("mass_rate")) t.fail("rate", "one of rate (spheres per second) or mass_rate (kg/s)");
+  const std::string rate_key = t.has("rate") ? "rate" : "mass_rate";
+  if (t.has("rate")) spec.number_rate = t.positive("rate", "spheres per second");
+  else spec.mass_rate = t.positive("mass_rate", "kg/s");
+
+  if (t.has("count") == t.has("until")) t.fail("count", "one of count (spheres in all) or until (s, the last due time)");
+  if (t.has("count")) {
+    const std::int64_t count = t.integer("count", "a positive integer");
+    if (count < 1 || std::uint64_t(count) >= kMaxInsertedSpheres) {
+      t.fail("count", "a positive integer below " + std::to_string(kMaxInsertedSpheres));
+    }
+    spec.count = std::uint64_t(count);
+  } else {
+    spec.until = t.positive("until", "s, after which no sphere is due");
+    if (!(*spec.until > spec.start)) t.fail("until", "after start");
+  }
+
+  if (t.has("every")) {
+    spec.every = t.positive("every", "s between insertion events");
+  } else {
+    // LIGGGHTS's insert/stream rule: the next batch when the last has crossed the region.
+    const double speed = spec.velocity.norm();
+    if (!(speed > 0.0)) t.fail("every", "given (s between insertion events) when the stream's velocity is zero");
+    spec.every = spec.region.extent_along(spec.velocity / speed) / speed;
+  }
+  t.finish();
+  scene.insertion = planned_insertion(t, spec, scene, rate_key);
+  // Nothing comes to rest before the last sphere has arrived.
+  scene.rest_check_not_before = std::max(scene.rest_check_not_before, scene.insertion->last_due());
+}
+
+}  // namespace sandpile

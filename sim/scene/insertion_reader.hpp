@@ -1,0 +1,16 @@
+#pragma once
+// Reads a scene's `[insertion]` table (keys in docs/SCENE.md) into Scene::insertion, with its plan
+// drawn and checked. Only the scene readers include it: it needs toml++ through TableReader.
+#include "sim/scene/scene.hpp"
+#include "sim/scene/toml_table_reader.hpp"
+
+namespace sandpile {
+
+void read_insertion(TableReader t, Scene& scene);
+
+// The plan of `spec` for `scene` (its density and seed), refused through `t` where a batch could
+// not be placed: shared by [insertion] and the poured_cone container, which builds its own spec.
+Insertion planned_insertion(TableReader& t, const InsertionSpec& spec, const Scene& scene,
+                            const std::string& rate_key);
+
+}  // namespace sandpile
