@@ -40,7 +40,9 @@ void report(const RunSummary& s, const std::string& out) {
   }
   std::cout << "done: " << s.steps << " steps, " << s.simulated_time << " s simulated in " << s.wall_seconds
             << " s wall (" << s.particle_steps_per_second << " particle-steps/s)\n"
-            << "particles on the plate: " << s.particles_on_plate << " of " << s.initial_particles << "; "
+            << "particles on the plate: " << s.particles_on_plate << " of "
+            << s.initial_particles + (s.insertion ? s.insertion->inserted : 0)
+            << (s.insertion ? " (poured ones included)" : "") << "; "
             << (s.at_rest ? "at rest since t = " + std::to_string(*s.rest_time) + " s"
                           : std::string("not at rest at the end time"))
             << "\nwrote " << out << "/run.h5 (" << s.frames << " frames) and " << out << "/summary.json\n";

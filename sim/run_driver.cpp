@@ -282,7 +282,11 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
 void print_header(const Scene& scene, const Simulation& sim, const RunLoopState& loop, int threads,
                   std::ostream& log) {
   log << "scene: " << scene.source_path << "\n"
-      << "particles: " << sim.particles().size() << ", threads: " << threads << "\n";
+      << "particles: " << sim.particles().size();
+  if (const Inserter* stream = sim.inserter()) {
+    log << " (and " << stream->planned() - stream->inserted() << " still to pour from the [insertion] stream)";
+  }
+  log << ", threads: " << threads << "\n";
   if (scene.fill && scene.fill->size_distribution) {
     double smallest = 0.0, largest = 0.0;
     const auto& radius = sim.particles().radius;
