@@ -1,5 +1,6 @@
 #include "cli/base_pressure_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 #include <stdexcept>
@@ -45,6 +46,7 @@ Json base_pressure_report(const std::vector<SourcedFrame>& frames, const BasePre
   Json field_kernel;
   double diameter = 0.0;
   PlateGeometry first_plate;
+  std::optional<HeapAxis> first_axis;
   for (const SourcedFrame& m : frames) {
     const std::string& input = m.source->input();
     if (m.frame->contacts.empty()) {
@@ -52,34 +54,66 @@ Json base_pressure_report(const std::vector<SourcedFrame>& frames, const BasePre
                                " has no contacts; the pressure under the heap needs the plate's contact forces "
                                "(for dumps, give --wall-contacts with the contact point's columns)");
     }
-    const PlateGeometry plate = m.source->plate_geometry();
     const std::optional<Scene> scene = m.source->known_scene();
     BasePressureOptions o;
-    if (measured.empty()) {
-      diameter = typical_diameter(*m.frame, plate);
-      first_plate = plate;
-    } else if (!(plate == first_plate)) {
-      throw std::runtime_error(input + ": its plate or container depth differs from the first input's; pool frames "
-                               "of one scene");
-    }
-    if (request.centre && !(*request.centre >= plate.x_min && *request.centre <= plate.x_max)) {
-      throw std::runtime_error("--centre: " + std::to_string(*request.centre) + " m lies off the plate (x " +
-                               std::to_string(plate.x_min) + " to " + std::to_string(plate.x_max) + " m)");
-    }
-    if (!(request.bin * diameter * 1e6 >= plate.x_max - plate.x_min)) {
-      throw std::runtime_error("--bin: " + std::to_string(request.bin) + " diameters gives more than 1e6 bins across "
-                               "the plate; expected a width of about 1");
-    }
-    o.bin_width = request.bin * diameter;
-    o.centre_x = request.centre.value_or(plate.centre());
     if (request.density) o.density = *request.density;
     else if (scene) o.density = scene->material.density;
     else throw std::runtime_error(input + ": no stored scene: give --density (or --scene)");
     o.gravity = request.gravity.value_or(scene ? scene->gravity.norm() : 9.81);
-    try {
-      measured.push_back(base_pressure(*m.frame, plate, o));
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(input + ": " + e.what());
+    // A heap round an axis (the lifted cylinder, the poured cone, or --axis) is measured in rings.
+    if (const std::optional<HeapAxis> axis = m.source->heap_axis()) {
+      if (request.centre) throw std::runtime_error("--centre: a heap round an axis is centred on its axis (--axis x y base)");
+      if (request.field) {
+        throw std::runtime_error("--field: the coarse-grained pressure at the base is measured for the slot's plate "
+                                 "only so far, not for a heap round an axis");
+      }
+      if (measured.empty()) {
+        diameter = typical_diameter(*m.frame, *axis);
+        first_axis = axis;
+      } else if (!(first_axis && *axis == *first_axis)) {
+        throw std::runtime_error(input + ": its heap's axis or base differs from the first input's; pool frames of one scene");
+      }
+      o.bin_width = request.bin * diameter;
+      if (!(o.bin_width * 1e6 >= (std::isfinite(axis->edge_radius) ? axis->edge_radius : 0.0))) {
+        throw std::runtime_error("--bin: " + std::to_string(request.bin) + " diameters gives more than 1e6 rings on "
+                                 "the base; expected a width of about 1");
+      }
+      try {
+        measured.push_back(base_pressure_round(*m.frame, *axis, o));
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(input + ": " + e.what());
+      }
+    } else {
+      if (first_axis) throw std::runtime_error(input + ": a slot's run, and the first input's heap stands round an axis");
+      const PlateGeometry plate = m.source->plate_geometry();
+      if (measured.empty()) {
+        diameter = typical_diameter(*m.frame, plate);
+        first_plate = plate;
+      } else if (!(plate == first_plate)) {
+        throw std::runtime_error(input + ": its plate or container depth differs from the first input's; pool frames "
+                                 "of one scene");
+      }
+      if (request.centre && !(*request.centre >= plate.x_min && *request.centre <= plate.x_max)) {
+        throw std::runtime_error("--centre: " + std::to_string(*request.centre) + " m lies off the plate (x " +
+                                 std::to_string(plate.x_min) + " to " + std::to_string(plate.x_max) + " m)");
+      }
+      if (!(request.bin * diameter * 1e6 >= plate.x_max - plate.x_min)) {
+        throw std::runtime_error("--bin: " + std::to_string(request.bin) + " diameters gives more than 1e6 bins across "
+                                 "the plate; expected a width of about 1");
+      }
+      o.bin_width = request.bin * diameter;
+      o.centre_x = request.centre.value_or(plate.centre());
+      try {
+        measured.push_back(base_pressure(*m.frame, plate, o));
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(input + ": " + e.what());
+      }
+      if (request.field) {
+        // sandpile stress's default kernel: Lucy, one mean diameter wide.
+        const CoarseGrainingKernel kernel(KernelShape::lucy, mean_diameter(*m.frame));
+        from_field.push_back(base_pressure(*m.frame, plate, o, &kernel));
+        field_kernel = {{"shape", kernel.name()}, {"width_m", kernel.width()}, {"cutoff_m", kernel.cutoff()}};
+      }
     }
     const BasePressure& b = measured.back();
     if (b.plate_contacts == 0) {
@@ -90,12 +124,20 @@ Json base_pressure_report(const std::vector<SourcedFrame>& frames, const BasePre
     inputs.push_back({{"input", input}, {"step", m.frame->step}, {"time", m.frame->time},
                       {"heap_weight_N", b.heap_weight}, {"plate_normal_force_N", b.plate_normal_force},
                       {"centre_to_peak_ratio", b.centre_to_peak_ratio}});
-    if (request.field) {
-      // sandpile stress's default kernel: Lucy, one mean diameter wide.
-      const CoarseGrainingKernel kernel(KernelShape::lucy, mean_diameter(*m.frame));
-      from_field.push_back(base_pressure(*m.frame, plate, o, &kernel));
-      field_kernel = {{"shape", kernel.name()}, {"width_m", kernel.width()}, {"cutoff_m", kernel.cutoff()}};
-      inputs.back()["field_centre_to_peak_ratio"] = from_field.back().centre_to_peak_ratio;
+    if (request.field) inputs.back()["field_centre_to_peak_ratio"] = from_field.back().centre_to_peak_ratio;
+  }
+  if (first_axis && !std::isfinite(first_axis->edge_radius)) {
+    // On a floor without edge each seed's rings reach its own farthest contact: beyond it a seed's
+    // rings are empty (no force, no pressure), so the seeds are pooled over the longest profile.
+    std::size_t rings = 0;
+    for (const BasePressure& b : measured) rings = std::max(rings, b.profile.size());
+    for (BasePressure& b : measured) {
+      while (b.profile.size() < rings) {
+        PressureBin empty;  // ring k from k w to (k + 1) w, as base_pressure_round() makes them
+        empty.from = double(b.profile.size()) * (request.bin * diameter);
+        empty.to = double(b.profile.size() + 1) * (request.bin * diameter);
+        b.profile.push_back(empty);
+      }
     }
   }
   const PooledBasePressure pooled = pool_base_pressure(measured);
@@ -104,7 +146,7 @@ Json base_pressure_report(const std::vector<SourcedFrame>& frames, const BasePre
   Json report{{"frames", pooled.frames},
               {"diameter_m", diameter},
               {"bin_width_m", request.bin * diameter},
-              {"centre_x_m", request.centre.value_or(first_plate.centre())},
+              {"geometry", first_axis ? "axisymmetric" : "slot"},
               {"heap_weight_N", mean.heap_weight},
               {"heap_weight_error_N", pooled.heap_weight_error},
               {"plate_normal_force_N", mean.plate_normal_force},
@@ -117,6 +159,13 @@ Json base_pressure_report(const std::vector<SourcedFrame>& frames, const BasePre
               {"profile", profile},
               {"inputs", inputs},
               {"definitions", "docs/NETWORK.md"}};
+  if (first_axis) {
+    report["axis"] = {{"x_m", first_axis->x}, {"y_m", first_axis->y}, {"base_m", first_axis->base},
+                      {"edge_radius_m", std::isfinite(first_axis->edge_radius) ? Json(first_axis->edge_radius) : Json(nullptr)}};
+    report["profile_is"] = "rings round the axis: a ring's pressure is its base contacts' upward force over pi (to^2 - from^2)";
+  } else {
+    report["centre_x_m"] = request.centre.value_or(first_plate.centre());
+  }
   if (request.field) {
     const PooledBasePressure field = pool_base_pressure(from_field);
     report["field"] = {{"kernel", field_kernel},

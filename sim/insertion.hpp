@@ -36,12 +36,11 @@ class Inserter {
   std::size_t inserted() const { return std::size_t(progress_.inserted); }
   double inserted_mass() const;
   const InsertionProgress& progress() const { return progress_; }
-  // A checkpoint's progress; refuses (std::runtime_error) one this stream cannot have reached.
-  void restore(const InsertionProgress& progress);
+  // A checkpoint's progress at `time`; refuses (std::runtime_error) one this stream cannot have reached.
+  void restore(const InsertionProgress& progress, double time);
 
  private:
   std::int64_t event_at(double time) const;  // the latest event at or before `time` (-1 before start)
-  double event_time(std::int64_t event) const { return insertion_.spec.start + double(event) * insertion_.spec.every; }
 
   Insertion insertion_;
   std::uint32_t first_id_;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <csignal>
 #include <iomanip>
+#include <limits>
 #include <mutex>
 #include <ostream>
 #include <sstream>
@@ -194,7 +195,12 @@ RunSummary run_loop(const Scene& scene, Simulation& sim, SnapshotWriter& writer,
       timeline.push_back({sim.time(), s, loop.wall_seconds + seconds_since(start), sim.particles().size(),
                           sim.steps_on_one_thread(), sim.rebuilds()});
     }
-    if (s % rest_every == 0) at_rest = rest.update(sim.time(), max_watched_speed(sim));
+    if (s % rest_every == 0) {
+      // Nothing is at rest while spheres are still to pour (a stream held up by an occupied region too).
+      const Inserter* stream = sim.inserter();
+      const bool pouring = stream && stream->inserted() < stream->planned();
+      at_rest = rest.update(sim.time(), pouring ? std::numeric_limits<double>::infinity() : max_watched_speed(sim));
+    }
     if (s % observe_every == 0) timed([&] { writer.write_observables(sim, observe(sim)); });
     // A periodic frame this close to the end would nearly repeat the final one.
     if (s % frame_every == 0 && s + frame_every / 2 < last_step && !at_rest) timed([&] { writer.write_frame(sim); });

@@ -36,8 +36,6 @@ void Simulation::import_state(const SimulationState& s) {
   if (s.time_step != time_step_) refuse("its time step differs");
   if (s.wall_removed.size() != walls_.size()) refuse("it has a different number of walls");
   if (s.positions_at_rebuild.size() != n) refuse("positions at the last rebuild do not match the particles");
-  // The stream's ids run on from the start's count.
-  if (inserter_ && s.initial_count != initial_count_) refuse("it started with a different number of particles");
   if (!inserter_ && (s.insertion.inserted != 0 || s.insertion.last_event != -1)) {
     refuse("it has inserted spheres, and this scene has no [insertion]");
   }
@@ -76,7 +74,12 @@ void Simulation::import_state(const SimulationState& s) {
              " in the saved state but not at its time in this scene");
     }
   }
-  if (inserter_) inserter_->restore(s.insertion);
+  if (inserter_) {
+    // The stream's ids run on from the count the run started with, which the state keeps (the
+    // spheres this Simulation was built from are the checkpoint's, poured ones included).
+    inserter_.emplace(*scene_.insertion, std::uint32_t(s.initial_count), scene_.seed, scene_.material.density);
+    inserter_->restore(s.insertion, s.time);
+  }
   time_ = s.time;
   step_ = s.step;
   rebuilds_ = s.rebuilds;

@@ -134,6 +134,12 @@ add_test(NAME kill_and_resume_is_bit_identical
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_check.sh $<TARGET_FILE:sandpile> $<TARGET_FILE:h5_identical>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_short.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
 set_tests_properties(kill_and_resume_is_bit_identical PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+# The same through an [insertion] stream: killed mid-pour, the resumed runs must pour the same
+# spheres at the same places (ids after the start's, the progress in the checkpoint).
+add_test(NAME kill_and_resume_while_pouring_is_bit_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_check.sh $<TARGET_FILE:sandpile> $<TARGET_FILE:h5_identical>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/resume_poured.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_poured)
+set_tests_properties(kill_and_resume_while_pouring_is_bit_identical PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
 
 # SIGKILL at every other write call through flushes of run.h5 (strace fault injection), each run
 # resumed to its end. Writes 3290-3390 of this scene's run hold the flushes in which new

@@ -12,14 +12,17 @@
 #include <numbers>
 #include <string>
 
+#include "sim/io/checkpoint.hpp"
 #include "sim/physics/time_step.hpp"
 #include "sim/scene/poured_cone.hpp"
 #include "sim/scene/random_fill.hpp"
 #include "sim/scene/scene_error.hpp"
 #include "sim/scene/scene_parser.hpp"
 #include "sim/simulation.hpp"
+#include "tests/temp_files.hpp"
 
 using namespace sandpile;
+using sandpile::testing::temp_path;
 
 namespace {
 
@@ -79,8 +82,9 @@ TEST(InsertionPlan, DueTimesFollowTheNumberRate) {
   EXPECT_NEAR(plan.total_mass, 50 * mass_of(kDiameter), 1e-15);
   // The default interval: the 0.05 m the region spans along the stream, crossed at 1 m/s.
   EXPECT_NEAR(s.insertion->spec.every, 0.05, 1e-15);
-  // Nothing comes to rest before the last sphere is due.
-  EXPECT_DOUBLE_EQ(s.rest_check_not_before, 0.1 + 49.0 / 200.0);
+  // Nothing comes to rest before the event that places the last sphere, due at 0.1 + 49 / 200 = 0.345 s:
+  // events every 0.05 s from 0.1 s, so the one at 0.35 s.
+  EXPECT_NEAR(s.rest_check_not_before, 0.35, 1e-12);
 }
 
 TEST(InsertionPlan, UntilEndsTheStreamAndAMassRateDeliversItsMassOnTime) {
@@ -223,33 +227,98 @@ TEST(Insertion, TheStreamCrossesAPlaneBelowAtTheAskedRate) {
   EXPECT_EQ(scene.insertion->plan.size(), 600u);
 }
 
-TEST(Insertion, AStateTakenMidStreamContinuesBitForBit) {
+TEST(Insertion, AStateTakenMidStreamContinuesBitForBitThroughACheckpointFile) {
+  // Listed spheres first (ids 0 and 1) and a stream after them, so the stream's ids (from 2) differ
+  // from the number of spheres present when the state is taken.
   const std::string stream = "region = { type = \"box\", min = [-0.03, -0.03, 0.1], max = [0.03, 0.03, 0.12] }\n"
                              "velocity = [0.0, 0.0, -0.5]\nrate = 300.0\ncount = 60\n";
-  const Scene scene = parse_scene(scene_text(stream), "resume.toml");
+  const std::string listed = "diameter = 0.01\ncount = 0\n[[particles.list]]\nposition = [0.05, 0.0, 0.005]\ndiameter = 0.01\n"
+                             "[[particles.list]]\nposition = [-0.05, 0.0, 0.005]\ndiameter = 0.01";
+  const Scene scene = parse_scene(scene_text(stream, listed), "resume.toml");
   Simulation whole = simulation_of(scene);
   while (whole.time() < 0.08) whole.advance();
-  const SimulationState mid = whole.export_state();
+  // Through a file, and into a Simulation built from the saved spheres, as `sandpile run --resume` does.
+  const auto file = temp_path("insertion-checkpoint.h5");
+  write_checkpoint(file, Checkpoint{scene.source_text, scene.source_path, whole.export_state(), {}});
+  const SimulationState mid = read_checkpoint(file).simulation;
   EXPECT_GT(mid.insertion.inserted, 0u);
   EXPECT_LT(mid.insertion.inserted, 60u);
-  Simulation resumed = simulation_of(scene);
+  EXPECT_EQ(mid.insertion.inserted, whole.inserter()->inserted());
+  EXPECT_EQ(mid.insertion.last_event, whole.inserter()->progress().last_event);
+  EXPECT_EQ(mid.initial_count, 2u);
+  std::vector<ParticleSpec> saved;
+  for (std::size_t i = 0; i < mid.particles.size(); ++i) {
+    saved.push_back(ParticleSpec{mid.particles.position[i], mid.particles.velocity[i], mid.particles.angular_velocity[i],
+                                 2.0 * mid.particles.radius[i]});
+  }
+  Simulation resumed(scene, saved, whole.time_step());
   resumed.import_state(mid);
+  EXPECT_EQ(resumed.id_count(), 62u);
   for (int k = 0; k < 4000; ++k) {
     whole.advance();
     resumed.advance();
   }
   ASSERT_EQ(whole.particles().size(), resumed.particles().size());
-  EXPECT_EQ(whole.inserter()->inserted(), resumed.inserter()->inserted());
+  EXPECT_EQ(whole.inserter()->inserted(), 60u);
+  EXPECT_EQ(resumed.inserter()->inserted(), 60u);
   for (std::size_t i = 0; i < whole.particles().size(); ++i) {
     ASSERT_EQ(whole.particles().id[i], resumed.particles().id[i]);
     ASSERT_EQ(whole.particles().position[i], resumed.particles().position[i]);
     ASSERT_EQ(whole.particles().velocity[i], resumed.particles().velocity[i]);
   }
-  // A state with more inserted than the stream holds belongs to another scene.
-  SimulationState wrong = mid;
-  wrong.insertion.inserted = 61;
-  Simulation other = simulation_of(scene);
-  EXPECT_THROW(other.import_state(wrong), std::runtime_error);
+  // A state with more inserted than the stream holds, or than were due by its last event, belongs
+  // to another scene.
+  for (const auto& [inserted, last_event] : {std::pair<std::uint64_t, std::int64_t>{61, mid.insertion.last_event},
+                                             {mid.insertion.inserted + 20, mid.insertion.last_event},
+                                             {mid.insertion.inserted, -1}}) {
+    SimulationState wrong = mid;
+    wrong.insertion.inserted = inserted;
+    wrong.insertion.last_event = last_event;
+    Simulation other = simulation_of(scene);
+    EXPECT_THROW(other.import_state(wrong), std::runtime_error) << inserted << " " << last_event;
+  }
+}
+
+TEST(Insertion, AWallThroughTheRegionKeepsItsSpheresOnItsSide) {
+  // The floor (z = 0) cuts the region, which reaches 2 cm below it, and a tube (a thin shell of radius
+  // 0.025 about the z axis) runs through it: no sphere may be placed behind the floor, nor touching
+  // either wall. Without gravity the spheres stay where they were placed.
+  const std::string stream = "region = { type = \"box\", min = [-0.04, -0.04, -0.02], max = [0.04, 0.04, 0.03] }\n"
+                             "velocity = [0.0, 0.0, 0.0]\nrate = 2000.0\ncount = 20\nevery = 0.01\n";
+  std::string text = scene_text(stream, "diameter = 0.01\ncount = 0", "[0.0, 0.0, 0.0]");
+  text.replace(text.find("[insertion]"), 11,
+               "[[walls]]\ntype = \"cylinder\"\nname = \"tube\"\nbase_centre = [0.0, 0.0, -0.05]\naxis = [0.0, 0.0, 1.0]\n"
+               "radius = 0.025\nlength = 0.1\nside = \"both\"\n[insertion]");
+  const Scene scene = parse_scene(text, "walls.toml");
+  Simulation sim = simulation_of(scene);
+  while (sim.time() < 0.02) sim.advance();
+  const ParticleArrays& p = sim.particles();
+  ASSERT_EQ(p.size(), 20u);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_GE(p.position[i].z(), kDiameter / 2) << i;  // in front of the floor, not touching it
+    EXPECT_GE(std::abs(std::hypot(p.position[i].x(), p.position[i].y()) - 0.025), kDiameter / 2) << i;
+  }
+}
+
+TEST(InsertionScene, AThinRegionIsRefusedWhereItsBatchCannotBePlaced) {
+  // A box 6 x 6 d and 1.2 d deep: centres within a 5 x 5 d slab 0.2 d deep, where spheres place as
+  // discs in a plane. Random sequential addition of discs jams at 0.547 of the plane (Feder 1980):
+  // at most about 0.547 x 25 / (pi / 4) = 17 spheres. 24 per event fill 0.29 of the box, below the
+  // volume bound, but cannot be placed.
+  const std::string thin = "region = { type = \"box\", min = [-0.03, -0.03, 0.2], max = [0.03, 0.03, 0.212] }\n"
+                           "velocity = [0.0, 0.0, -1.0]\nrate = 2000.0\ncount = 100\n";
+  try {
+    parse_scene(scene_text(thin), "thin.toml");
+    FAIL() << "a batch that cannot be placed was accepted";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("[insertion] rate"), std::string::npos) << m;
+    EXPECT_NE(m.find("could be placed in the empty region"), std::string::npos) << m;
+  }
+  // The same region at a quarter of the rate (6 per event) is accepted.
+  const std::string sparse = "region = { type = \"box\", min = [-0.03, -0.03, 0.2], max = [0.03, 0.03, 0.212] }\n"
+                             "velocity = [0.0, 0.0, -1.0]\nrate = 500.0\ncount = 100\n";
+  EXPECT_NO_THROW(parse_scene(scene_text(sparse), "sparse.toml"));
 }
 
 TEST(PouredCone, ContainerBuildsTheBaseTheSinkAndAStreamFromTheOutlet) {
@@ -279,7 +348,9 @@ TEST(PouredCone, ContainerBuildsTheBaseTheSinkAndAStreamFromTheOutlet) {
   EXPECT_DOUBLE_EQ(s.heap_base->radius, 0.10);
   ASSERT_TRUE(s.sink_below_height);
   EXPECT_DOUBLE_EQ(*s.sink_below_height, -0.05);
-  EXPECT_DOUBLE_EQ(s.rest_check_not_before, 499.0 / 400.0);
+  // The at-rest stop waits for the event that places the last sphere, due at 499 / 400 s: events
+  // every 0.04 s, so the one at 1.28 s.
+  EXPECT_NEAR(s.rest_check_not_before, 1.28, 1e-12);
   ASSERT_EQ(s.walls.size(), 1u);
   EXPECT_EQ(s.walls[0].shape, WallShape::disc);
   // The time step counts the fall from the outlet's top to the base (0.32 m) at the outlet speed.

@@ -211,3 +211,72 @@ TEST(BasePressure, RefusesWhatItCannotMeasure) {
   endless.y_max = INFINITY;
   EXPECT_THROW(base_pressure(row_on_plate(), endless, options()), std::invalid_argument);
 }
+
+namespace {
+
+void add_sphere_at(Frame& f, const Vec3& x) {
+  f.id.push_back(std::int64_t(f.id.size()));
+  f.position.push_back(x);
+  f.velocity.push_back(Vec3::Zero());
+  f.angular_velocity.push_back(Vec3::Zero());
+  f.radius.push_back(kR);
+}
+
+}  // namespace
+
+TEST(BasePressureRound, EachRingIsItsContactsForceOverItsArea) {
+  // A disc base of radius 0.025 at z = 0.1 round the axis x = 0.3, y = -0.2. Spheres at distances 0.002,
+  // 0.012, 0.013 and 0.022 from it (rings of 1 cm: 0, 1, 1, 2) pressed with 2, 3, 4 and 5 N; one more
+  // beyond the edge and one whose contact is not on the base (a side wall) are left out.
+  const HeapAxis axis{0.3, -0.2, 0.1, 0.025};
+  Frame f;
+  const double distances[] = {0.002, 0.012, 0.013, 0.022};
+  const double forces[] = {2.0, 3.0, 4.0, 5.0};
+  for (int k = 0; k < 4; ++k) {
+    const double angle = 0.7 * k;  // any direction round the axis
+    const Vec3 foot(0.3 + distances[k] * std::cos(angle), -0.2 + distances[k] * std::sin(angle), 0.1);
+    add_sphere_at(f, foot + Vec3(0, 0, kR));
+    add_wall_contact(f, std::size_t(k), foot, {0, 0, forces[k]});
+  }
+  add_sphere_at(f, Vec3(0.3 + 0.03, -0.2, 0.1 + kR));  // off the base
+  add_wall_contact(f, 4, {0.33, -0.2, 0.1}, {0, 0, 7.0});
+  add_sphere_at(f, Vec3(0.3, -0.2 + 0.02, 0.13));  // touching a wall beside it, not the base
+  add_wall_contact(f, 5, {0.3, -0.2 + 0.02 + kR, 0.13}, {0, -1.0, 0});
+  const BasePressure b = base_pressure_round(f, axis, options());
+  ASSERT_EQ(b.profile.size(), 3u);  // 0-1, 1-2, 2-2.5 cm: the last ring cut at the edge
+  EXPECT_NEAR(b.profile[2].to, 0.025, 1e-15);
+  const double expected_force[] = {2.0, 7.0, 5.0};
+  const double area[] = {std::numbers::pi * 1e-4, std::numbers::pi * (4e-4 - 1e-4), std::numbers::pi * (6.25e-4 - 4e-4)};
+  for (int m = 0; m < 3; ++m) {
+    EXPECT_NEAR(b.profile[m].force, expected_force[m], 1e-12) << m;
+    EXPECT_NEAR(b.profile[m].pressure, expected_force[m] / area[m], 1e-6) << m;
+  }
+  EXPECT_EQ(b.plate_contacts, 4u);
+  EXPECT_NEAR(b.plate_normal_force, 14.0, 1e-12);
+  // The heap: the five spheres above the base within its radius (not the one beyond the edge).
+  EXPECT_NEAR(b.heap_weight, 5 * sphere_weight(), 1e-12);
+  // The peak is the middle ring's 7 N over 9.42e-4 m^2 (7427 Pa; the last ring has 7074 Pa), against the
+  // centre's 2 N over 3.14e-4 m^2 (6366 Pa).
+  EXPECT_NEAR(b.peak_pressure, 7.0 / area[1], 1e-6);
+  EXPECT_NEAR(b.centre_to_peak_ratio, (2.0 / area[0]) / (7.0 / area[1]), 1e-9);
+}
+
+TEST(BasePressureRound, AUniformLoadGivesTheSamePressureInEveryRing) {
+  // A square grid of contacts 1 mm apart, each 0.01 N, on a floor without edge: every ring's pressure
+  // is 0.01 N per mm^2 (1e4 Pa) up to the grid's discreteness, which a ring of 1 cm holds to a few
+  // per cent (the rings' areas grow as 2 pi r: the outer ones average more points).
+  const HeapAxis axis{0.0, 0.0, 0.0};
+  Frame f;
+  for (int i = -45; i <= 45; ++i) {
+    for (int j = -45; j <= 45; ++j) {
+      const Vec3 foot(0.001 * i, 0.001 * j, 0.0);
+      if (foot.norm() > 0.0449) continue;
+      add_sphere_at(f, foot + Vec3(0, 0, kR));
+      add_wall_contact(f, f.id.size() - 1, foot, {0, 0, 0.01});
+    }
+  }
+  const BasePressure b = base_pressure_round(f, axis, options());
+  ASSERT_EQ(b.profile.size(), 5u);  // the farthest contact (4.49 cm) rounded up to a ring of 1 cm
+  for (std::size_t m = 0; m + 1 < b.profile.size(); ++m) EXPECT_NEAR(b.profile[m].pressure, 1e4, 0.06e4) << m;
+  EXPECT_THROW(base_pressure_round(f, axis, options(0.0)), std::invalid_argument);
+}

@@ -97,6 +97,59 @@ BasePressure base_pressure(const Frame& frame, const PlateGeometry& plate, const
   return out;
 }
 
+BasePressure base_pressure_round(const Frame& frame, const HeapAxis& axis, const BasePressureOptions& o) {
+  if (!(o.bin_width > 0.0)) throw std::invalid_argument("base pressure: the bin width must be positive");
+  if (!(o.density > 0.0)) throw std::invalid_argument("base pressure: the density must be positive");
+  if (!(o.gravity > 0.0)) throw std::invalid_argument("base pressure: gravity must be positive");
+  const auto from_axis = [&](const Vec3& x) { return std::hypot(x.x() - axis.x, x.y() - axis.y); };
+  BasePressure out;
+  std::unordered_map<std::int64_t, std::size_t> row;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    const Vec3& x = frame.position[i];
+    if (!(x.z() > axis.base && from_axis(x) <= axis.edge_radius)) continue;
+    row.emplace(frame.id[i], i);
+    const double r = frame.radius[i];
+    out.heap_weight += o.density * 4.0 / 3.0 * std::numbers::pi * r * r * r * o.gravity;
+  }
+  // The base's contacts: (distance from the axis, upward force).
+  std::vector<std::pair<double, double>> on_base;
+  for (const FrameContact& c : frame.contacts) {
+    if (!c.with_wall) continue;
+    const auto found = row.find(c.a);
+    if (found == row.end()) continue;
+    const double tolerance = 1e-6 * frame.radius[found->second];
+    const double r = from_axis(c.point);
+    if (std::abs(c.point.z() - axis.base) > tolerance || r > axis.edge_radius + tolerance) continue;
+    on_base.push_back({std::min(r, axis.edge_radius), (c.normal_force + c.tangential_force).z()});
+  }
+  double reach = axis.edge_radius;
+  if (!std::isfinite(reach)) {
+    reach = 0.0;
+    for (const auto& [r, up] : on_base) reach = std::max(reach, r);
+    reach = std::max(1.0, std::ceil(reach / o.bin_width - 1e-9)) * o.bin_width;
+  }
+  const std::size_t bins = std::max<std::size_t>(1, std::size_t(std::ceil(reach / o.bin_width - 1e-9)));
+  for (std::size_t b = 0; b < bins; ++b) {
+    PressureBin bin;
+    bin.from = double(b) * o.bin_width;
+    bin.to = std::min(double(b + 1) * o.bin_width, reach);
+    out.profile.push_back(bin);
+  }
+  for (const auto& [r, up] : on_base) {
+    const std::size_t b = std::min(std::size_t(r / o.bin_width), bins - 1);
+    out.profile[b].force += up;
+    ++out.profile[b].contacts;
+    out.plate_normal_force += up;
+    ++out.plate_contacts;
+  }
+  for (PressureBin& bin : out.profile) {
+    const double area = std::numbers::pi * (bin.to * bin.to - bin.from * bin.from);
+    bin.pressure = area > 0.0 ? bin.force / area : 0.0;
+  }
+  std::tie(out.peak_pressure, out.centre_to_peak_ratio) = peak_and_ratio(out.profile);
+  return out;
+}
+
 PooledBasePressure pool_base_pressure(const std::vector<BasePressure>& frames) {
   PooledBasePressure pooled;
   pooled.frames = frames.size();

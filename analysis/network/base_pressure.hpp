@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/axisymmetric_heap.hpp"
 #include "analysis/fields/kernel.hpp"
 #include "analysis/frame.hpp"
 
@@ -14,13 +15,13 @@ namespace sandpile {
 
 struct BasePressureOptions {
   double bin_width = 0.0;  // m, of distance from the centre
-  double centre_x = 0.0;   // m, the heap's centre line
+  double centre_x = 0.0;   // m, the heap's centre line (the slot's; a heap round an axis has its axis)
   double density = 0.0;    // kg/m^3, for the heap's weight
   double gravity = 9.81;   // m/s^2
 };
 
 struct PressureBin {
-  double from = 0.0, to = 0.0;  // m from the centre line, both sides together
+  double from = 0.0, to = 0.0;  // m from the centre line, both sides together (round an axis: the ring's radii)
   double force = 0.0;           // N: upward force of the plate's contacts in the bin
   double pressure = 0.0;        // Pa: force over the bin's plate area (both sides, the plate's depth)
   std::size_t contacts = 0;
@@ -49,6 +50,14 @@ struct BasePressure {
 // reaches them.
 BasePressure base_pressure(const Frame& frame, const PlateGeometry& plate, const BasePressureOptions& options,
                            const CoarseGrainingKernel* kernel = nullptr);
+
+// A heap round a vertical axis (the lifted cylinder, the poured cone): the same in rings round the
+// axis, a ring's pressure its force over its area pi (to^2 - from^2). The heap's spheres are those
+// with their centre above the base's top within its edge radius; a contact is the base's when its
+// point lies on the top (within 1e-6 of a sphere radius) within that radius. The rings reach the
+// base's edge (the last one cut there), or on a base without edge the farthest base contact,
+// rounded up to a ring. Throws std::invalid_argument as base_pressure does.
+BasePressure base_pressure_round(const Frame& frame, const HeapAxis& axis, const BasePressureOptions& options);
 
 // The largest bin's pressure of a profile, and the first bin's over it (0 without pressure).
 std::pair<double, double> peak_and_ratio(const std::vector<PressureBin>& profile);

@@ -365,6 +365,10 @@ void SnapshotWriter::write_frame(const Simulation& sim) {
   std::vector<std::int64_t> ids(m.rows, -1);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::size_t row = p.id[i];
+    if (row >= m.rows) {
+      throw std::runtime_error(m.path.string() + ": particle id " + std::to_string(row) + " has no row in the file's " +
+                               std::to_string(m.rows) + " (it belongs to another run)");
+    }
     for (int k = 0; k < 3; ++k) {
       x[3 * row + k] = p.position[i][k];
       v[3 * row + k] = p.velocity[i][k];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -64,6 +65,23 @@ Vec3 InsertionRegion::upper_corner() const {
   return base_centre.cwiseMax(base_centre + height * axis) + reach;
 }
 
+std::int64_t InsertionSpec::first_event_covering(double due) const {
+  // The smallest e with due <= start + e every, the runtime's own comparison, from a guess at it.
+  const double guess = std::ceil((due - start) / every);
+  if (!(guess < 9.0e18)) return std::numeric_limits<std::int64_t>::max();
+  std::int64_t e = std::max<std::int64_t>(0, std::int64_t(guess));
+  while (e > 0 && due <= event_time(e - 1)) --e;
+  while (due > event_time(e)) ++e;
+  return e;
+}
+
+std::mt19937_64 insertion_event_engine(std::uint64_t seed, std::int64_t event) {
+  const std::uint64_t e = std::uint64_t(event);
+  std::seed_seq sequence{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(0x696E73),
+                         std::uint32_t(e), std::uint32_t(e >> 32)};
+  return std::mt19937_64(sequence);
+}
+
 std::size_t InsertionPlan::due_by(double time) const {
   return std::size_t(std::upper_bound(due.begin(), due.end(), time) - due.begin());
 }
@@ -82,6 +100,9 @@ InsertionPlan plan_insertion(const InsertionSpec& spec, double density, std::uin
   std::optional<NumberSizeLaw> law;
   if (spec.size_distribution) law.emplace(*spec.size_distribution);
   InsertionPlan plan;
+  const std::size_t expected = std::size_t(std::min(most_spheres(spec, density), double(kMaxInsertedSpheres)));
+  plan.diameters.reserve(expected);
+  plan.due.reserve(expected);
   double mass_before = 0.0;
   for (std::uint64_t k = 0; k < kMaxInsertedSpheres; ++k) {
     // Sphere k falls due once the stream has delivered what comes before it: k spheres at the
@@ -98,22 +119,38 @@ InsertionPlan plan_insertion(const InsertionSpec& spec, double density, std::uin
 }
 
 BatchLoad largest_batch(const InsertionSpec& spec, const InsertionPlan& plan) {
-  // Event e = 0, 1, ... at start + e every places the spheres due in the interval it closes:
-  // sphere k first at event ceil((due_k - start) / every). Spheres of one event are a run of the plan.
+  // Spheres of one event are a run of the plan (due times do not decrease).
   BatchLoad load;
   double largest_volume = 0.0, volume = 0.0;
-  std::size_t batch = 0;
-  double event = -1.0;
+  std::size_t batch = 0, first = 0;
+  std::int64_t event = -1;
   for (std::size_t k = 0; k < plan.size(); ++k) {
-    const double e = std::ceil((plan.due[k] - spec.start) / spec.every);
-    if (e != event) event = e, volume = 0.0, batch = 0;
+    const std::int64_t e = spec.first_event_covering(plan.due[k]);
+    if (e != event) event = e, volume = 0.0, batch = 0, first = k;
     volume += std::numbers::pi * std::pow(plan.diameters[k], 3) / 6.0;
     ++batch;
-    load.largest_batch = std::max(load.largest_batch, batch);
+    if (batch > load.largest_batch) load.largest_batch = batch, load.first = first, load.event = e;
     largest_volume = std::max(largest_volume, volume);
   }
   load.solid_fraction = largest_volume / spec.region.volume();
   return load;
+}
+
+std::size_t placed_in_empty_region(const InsertionSpec& spec, const InsertionPlan& plan, const BatchLoad& load,
+                                   std::uint64_t seed) {
+  if (load.largest_batch == 0) return 0;
+  const auto begin = plan.diameters.begin() + std::ptrdiff_t(load.first);
+  OccupancyGrid grid(*std::max_element(begin, begin + std::ptrdiff_t(load.largest_batch)));
+  std::mt19937_64 engine = insertion_event_engine(seed, load.event);
+  std::size_t placed = 0;
+  for (std::size_t k = load.first; k < load.first + load.largest_batch; ++k) {
+    const double r = 0.5 * plan.diameters[k];
+    const auto x = draw_clear_centre(spec.region, grid, r, engine, [](const Vec3&) { return true; });
+    if (!x) break;
+    grid.add(*x, r);
+    ++placed;
+  }
+  return placed;
 }
 
 }  // namespace sandpile

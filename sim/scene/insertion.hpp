@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "sim/physics/vector.hpp"
+#include "sim/scene/occupancy_grid.hpp"
 #include "sim/scene/size_distribution.hpp"
+#include "sim/scene/unit_uniform.hpp"
 
 namespace sandpile {
 
@@ -37,6 +39,24 @@ struct InsertionRegion {
   Vec3 upper_corner() const;
 };
 
+// Tries per sphere before it waits for the next event (LIGGGHTS's fix insert's maxattempt is of
+// this order).
+constexpr int kInsertionTriesPerSphere = 1000;
+
+// Up to kInsertionTriesPerSphere centres for a sphere of radius r drawn uniformly in the region; the first
+// clear of the grid's spheres and accepted by `clear` (the walls), or nothing. The runtime places
+// with it, and the scene's check of its largest batch dry-runs it in the empty region.
+template <class Clear>
+std::optional<Vec3> draw_clear_centre(const InsertionRegion& region, const OccupancyGrid& grid, double r,
+                                      std::mt19937_64& engine, Clear clear) {
+  for (int tries = 0; tries < kInsertionTriesPerSphere; ++tries) {
+    const double u1 = unit_uniform(engine), u2 = unit_uniform(engine), u3 = unit_uniform(engine);
+    const auto x = region.centre(r, u1, u2, u3);
+    if (x && !grid.overlaps(*x, r) && clear(*x)) return x;
+  }
+  return std::nullopt;
+}
+
 // The stream as the scene states it.
 struct InsertionSpec {
   InsertionRegion region;
@@ -51,7 +71,16 @@ struct InsertionSpec {
   // The spheres' sizes: [particles]'s diameter or size distribution.
   double diameter = 0.0;
   std::optional<SizeDistributionSpec> size_distribution;
+
+  // Event e happens at start + e every and places the spheres due by then; the first event that
+  // covers a due time. The runtime and the scene's checks share these, so they group alike.
+  double event_time(std::int64_t event) const { return start + double(event) * every; }
+  std::int64_t first_event_covering(double due) const;
 };
+
+// Event k's engine: its own seed sequence from the scene's seed and k, so a resumed run draws
+// what the uninterrupted one drew without storing an engine.
+std::mt19937_64 insertion_event_engine(std::uint64_t seed, std::int64_t event);
 
 // Every sphere of the stream, in the order of their ids: sphere k's diameter and the time it
 // falls due (non-decreasing). Drawn from the scene's seed on a stream of its own, so the fill
@@ -77,15 +106,24 @@ InsertionPlan plan_insertion(const InsertionSpec& spec, double density, std::uin
 // scene refuses a stream whose batches could not be placed without overlap.
 struct BatchLoad {
   std::size_t largest_batch = 0;
+  std::size_t first = 0;        // the largest batch: plan entries first .. first + largest_batch - 1
+  std::int64_t event = 0;       // and its event
   double solid_fraction = 0.0;  // the largest batch's sphere volume over the region's volume
 };
 BatchLoad largest_batch(const InsertionSpec& spec, const InsertionPlan& plan);
+// How many of the largest batch the runtime's placement puts into the empty region (from that
+// event's engine): a thin region jams below the volume bound (centres in a slab place as discs).
+std::size_t placed_in_empty_region(const InsertionSpec& spec, const InsertionPlan& plan, const BatchLoad& load,
+                                   std::uint64_t seed);
 
 struct Insertion {
   InsertionSpec spec;
   InsertionPlan plan;
-  // When the last sphere is due (s): the at-rest stop is not checked before it.
-  double last_due() const { return plan.due.empty() ? spec.start : plan.due.back(); }
+  // When the event that places the last sphere comes, if none waits (s): the at-rest stop is not
+  // checked before it (and not while a sphere is still to pour).
+  double last_event_time() const {
+    return plan.due.empty() ? spec.start : spec.event_time(spec.first_event_covering(plan.due.back()));
+  }
 };
 
 }  // namespace sandpile

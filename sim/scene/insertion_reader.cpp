@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/scene/scene_limits.hpp"
+
 namespace sandpile {
 namespace {
 
@@ -34,26 +36,48 @@ InsertionRegion read_region(TableReader t) {
 
 }  // namespace
 
-Insertion planned_insertion(TableReader& t, const InsertionSpec& spec, const Scene& scene, const std::string& rate_key) {
+Insertion planned_insertion(TableReader& t, const InsertionSpec& spec, const Scene& scene, const StreamKeys& keys) {
   const double largest = spec.size_distribution ? truncation(*spec.size_distribution).max : spec.diameter;
+  // The sizes first (a size distribution's were checked where it was read): a plan is drawn below.
+  if (!spec.size_distribution && !(spec.diameter >= SceneLimits::min_diameter && spec.diameter <= SceneLimits::max_diameter)) {
+    std::ostringstream e;
+    e << "spheres of a diameter within [" << SceneLimits::min_diameter << ", " << SceneLimits::max_diameter
+      << "] m ([particles] diameter is " << spec.diameter << " m)";
+    t.fail(keys.region, e.str());
+  }
   if (!spec.region.holds_sphere(0.5 * largest)) {
     std::ostringstream e;
     e << "a region that holds the largest sphere, " << largest << " m across";
-    t.fail("region", e.str());
+    t.fail(keys.region, e.str());
   }
   if (!(most_spheres(spec, scene.material.density) < double(kMaxInsertedSpheres))) {
-    t.fail(spec.count ? "count" : "until", "a stream of fewer than " + std::to_string(kMaxInsertedSpheres) +
-                                                " spheres in all (rate times the time from start to until)");
+    t.fail(keys.count, "a stream of fewer than " + std::to_string(kMaxInsertedSpheres) +
+                           " spheres in all (rate times the time from start to until)");
   }
   Insertion insertion{spec, plan_insertion(spec, scene.material.density, scene.seed)};
+  // Events are counted in a double: their number must stay far below 2^53.
+  if (!insertion.plan.due.empty() && !((insertion.plan.due.back() - spec.start) / spec.every < 1e12)) {
+    t.fail(keys.every, "an interval of at least 1e-12 of the stream's duration (s between insertion events)");
+  }
   const BatchLoad load = largest_batch(spec, insertion.plan);
-  // One sphere at a time always fits a region that holds it (checked above).
-  if (load.largest_batch > 1 && load.solid_fraction > kMaxBatchFraction) {
+  const auto crowded = [&](const std::string& why) {
     std::ostringstream e;
     e << "a stream whose batches fit its region: every " << spec.every << " s up to " << load.largest_batch
-      << " spheres fall due, " << load.solid_fraction << " of the region's volume, and random placement without "
-      << "overlap is limited to " << kMaxBatchFraction << "; lower the rate, insert more often (every), or enlarge the region";
-    t.fail(rate_key, e.str());
+      << " spheres fall due, " << load.solid_fraction << " of the region's volume, and " << why
+      << "; lower the rate, insert more often (" << keys.every << "), or enlarge the region";
+    t.fail(keys.rate, e.str());
+  };
+  // One sphere at a time always fits a region that holds it (checked above).
+  if (load.largest_batch > 1 && load.solid_fraction > kMaxBatchFraction) {
+    std::ostringstream why;
+    why << "random placement without overlap is limited to " << kMaxBatchFraction;
+    crowded(why.str());
+  }
+  // A thin region jams below that bound (its centres lie in a slab: discs in a plane jam at 0.55 of
+  // it): the largest batch is placed in the empty region as the run would place it.
+  const std::size_t placed = placed_in_empty_region(spec, insertion.plan, load, scene.seed);
+  if (placed < load.largest_batch) {
+    crowded("only " + std::to_string(placed) + " of them could be placed in the empty region without overlap");
   }
   return insertion;
 }
@@ -98,9 +122,12 @@ void read_insertion(TableReader t, Scene& scene) {
     spec.every = spec.region.extent_along(spec.velocity / speed) / speed;
   }
   t.finish();
-  scene.insertion = planned_insertion(t, spec, scene, rate_key);
-  // Nothing comes to rest before the last sphere has arrived.
-  scene.rest_check_not_before = std::max(scene.rest_check_not_before, scene.insertion->last_due());
+  StreamKeys keys;
+  keys.rate = rate_key;
+  keys.count = spec.count ? "count" : "until";
+  scene.insertion = planned_insertion(t, spec, scene, keys);
+  // Nothing comes to rest before the last sphere has been placed.
+  scene.rest_check_not_before = std::max(scene.rest_check_not_before, scene.insertion->last_event_time());
 }
 
 }  // namespace sandpile

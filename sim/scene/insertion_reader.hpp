@@ -8,9 +8,13 @@ namespace sandpile {
 
 void read_insertion(TableReader t, Scene& scene);
 
+// The keys of `t` a refused stream is blamed on: [insertion]'s own, or the poured_cone container's.
+struct StreamKeys {
+  std::string region = "region", rate = "rate", count = "count", every = "every";
+};
+
 // The plan of `spec` for `scene` (its density and seed), refused through `t` where a batch could
 // not be placed: shared by [insertion] and the poured_cone container, which builds its own spec.
-Insertion planned_insertion(TableReader& t, const InsertionSpec& spec, const Scene& scene,
-                            const std::string& rate_key);
+Insertion planned_insertion(TableReader& t, const InsertionSpec& spec, const Scene& scene, const StreamKeys& keys);
 
 }  // namespace sandpile

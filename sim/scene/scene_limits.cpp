@@ -121,6 +121,13 @@ void check_step_count(const Scene& scene, double time_step) {
       << " (raise time_step or lower end_time)";
     throw SceneError(s.str());
   }
+  // Insertion events closer than a step would merge, and a batch would hold what several fell due.
+  if (scene.insertion && scene.insertion->spec.every < time_step) {
+    std::ostringstream expected;
+    expected << "at least the time step, " << time_step << " s (events closer than a step would merge)";
+    refuse(scene, "[insertion] every (or a poured_cone's 2 d of stream at outlet_speed)", scene.insertion->spec.every,
+           expected.str());
+  }
   // The run counts sampling intervals in steps too.
   const struct {
     const char* key;

@@ -355,8 +355,13 @@ void read_poured_cone(TableReader& t, Scene& scene) {
   if (count == 0) t.fail("kind", "a [particles] count above 0: the number of spheres poured");
   scene.fill->count = 0;  // poured, not filled
   build_poured_cone(test, d, scene);
-  scene.insertion = planned_insertion(t, poured_cone_stream(test, d, count, scene), scene, rate_key);
-  scene.rest_check_not_before = std::max(scene.rest_check_not_before, scene.insertion->last_due());
+  StreamKeys keys;
+  keys.region = "outlet_diameter";
+  keys.rate = rate_key;
+  keys.count = "kind";  // the count is [particles]'s
+  keys.every = "outlet_speed";  // an event per 2 d of stream at the outlet speed
+  scene.insertion = planned_insertion(t, poured_cone_stream(test, d, count, scene), scene, keys);
+  scene.rest_check_not_before = std::max(scene.rest_check_not_before, scene.insertion->last_event_time());
 }
 
 void read_container(TableReader t, Scene& scene) {
@@ -512,6 +517,20 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
     TableReader sink = required_table(root, "sink");
     scene.sink_below_height = sink.number("below_height", "a height in m");
     sink.finish();
+  }
+  if (scene.insertion && scene.sink_below_height) {
+    const double lowest = scene.insertion->spec.region.lower_corner().z();
+    if (lowest < *scene.sink_below_height) {
+      std::ostringstream e;
+      e << scene.source_path << ": [insertion] region reaches z = " << lowest << " m, below the sink at "
+        << *scene.sink_below_height << " m, which would take its spheres away as they appear: expected a region above it";
+      throw SceneError(e.str());
+    }
+  }
+  if (scene.insertion && scene.insertion->last_event_time() > scene.end_time) {
+    scene.warnings.push_back(scene.source_path + ": the [insertion] stream's last sphere is due after [run] end_time (" +
+                             std::to_string(scene.insertion->last_event_time()) + " s > " +
+                             std::to_string(scene.end_time) + " s): the run ends before it has poured everything");
   }
   read_output(required_table(root, "output"), scene);
   if (root.has("start")) read_start(required_table(root, "start"), scene);
