@@ -13,6 +13,9 @@ target_link_libraries(sandpile PRIVATE sandpile_frontend sandpile_sim sandpile_a
                       nlohmann_json::nlohmann_json)
 # The executable lives at build/sandpile, where the README and scripts call it.
 set_target_properties(sandpile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Each command file includes CLI11 (header only, and slow to compile): compiled as two unity files
+# of 9 commands each, one per core, CLI11 is parsed twice instead of 17 times.
+set_target_properties(sandpile PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)
 # The figure script is run from the source tree, where users find it to copy and edit.
 target_compile_definitions(sandpile PRIVATE SANDPILE_FIGURE_SCRIPT="${PROJECT_SOURCE_DIR}/viz/figures/make_figures.py"
                            SANDPILE_PYTHON_MODULE_DIR="${PROJECT_BINARY_DIR}/python"

@@ -13,13 +13,13 @@
 namespace sandpile::cli {
 namespace {
 
-struct Arguments {
+struct ChainsArguments {
   FrameSource source;
   ChainsOptions options;
   std::string out, vtp;
 };
 
-void run_chains(Arguments& args) {
+void run_chains(ChainsArguments& args) {
   args.source.require_run_contacts("force chains");
   const ChainsReport report = chains_report(args.source, args.source.load(), args.options);
   if (!args.vtp.empty()) write_chains_vtp(report.chains, args.vtp);
@@ -31,7 +31,7 @@ void run_chains(Arguments& args) {
 }  // namespace
 
 void add_chains_command(CLI::App& app) {
-  auto args = std::make_shared<Arguments>();
+  auto args = std::make_shared<ChainsArguments>();
   CLI::App* command = app.add_subcommand(
       "chains", "force chains of a frame's contacts after Peters et al. 2005: paths of highly stressed particles along "
                 "their major principal stress (JSON; VTK polylines with --vtp; docs/NETWORK.md)");

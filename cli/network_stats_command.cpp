@@ -13,7 +13,7 @@
 namespace sandpile::cli {
 namespace {
 
-struct Arguments {
+struct NetworkStatsArguments {
   FrameSource source;
   NetworkOptions options;
   std::string out, pdf_out, particle_stress_out;
@@ -25,7 +25,7 @@ void write_file(const std::string& path, const std::string& text) {
 }
 
 // Several run files are seeds of one heap: each is measured as its own source, and pooled.
-void run_pooled(Arguments& args) {
+void run_pooled(NetworkStatsArguments& args) {
   if (!args.pdf_out.empty() || !args.particle_stress_out.empty()) {
     throw std::runtime_error("--pdf-out and --particle-stress-out take one frame; with several run files the JSON has "
                              "each one's P(f) and the pooled one");
@@ -43,7 +43,7 @@ void run_pooled(Arguments& args) {
   else write_file(args.out, text);
 }
 
-void run_network_stats(Arguments& args) {
+void run_network_stats(NetworkStatsArguments& args) {
   args.options.particle_stress = !args.particle_stress_out.empty();
   args.options.voronoi = !args.no_voronoi;
   if (args.source.seed_sources().size() > 1) return run_pooled(args);
@@ -62,7 +62,7 @@ void run_network_stats(Arguments& args) {
 }  // namespace
 
 void add_network_stats_command(CLI::App& app) {
-  auto args = std::make_shared<Arguments>();
+  auto args = std::make_shared<NetworkStatsArguments>();
   CLI::App* command = app.add_subcommand(
       "network-stats", "coordination, rattlers, fabric, packing fraction, P(f) and its fits, strong network, friction "
                        "mobilisation, Love-Weber stress of a frame's contacts (JSON; docs/NETWORK.md); several run.h5 "

@@ -16,7 +16,7 @@
 namespace sandpile::cli {
 namespace {
 
-struct Arguments {
+struct StressArguments {
   FrameSource source;
   StressOptions options;
   std::string out;
@@ -27,7 +27,7 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   if (!(std::ofstream(path) << text)) throw std::runtime_error(path.string() + ": cannot write");
 }
 
-void run_stress(Arguments& args) {
+void run_stress(StressArguments& args) {
   const std::string& input = args.source.input();
   args.source.require_run_contacts("contact stress");
   std::vector<Frame> frames = args.all_frames ? args.source.load_series() : std::vector<Frame>{args.source.load()};
@@ -76,7 +76,7 @@ void run_stress(Arguments& args) {
 }  // namespace
 
 void add_stress_command(CLI::App& app) {
-  auto args = std::make_shared<Arguments>();
+  auto args = std::make_shared<StressArguments>();
   CLI::App* command = app.add_subcommand(
       "stress", "coarse-grained density, velocity and stress fields of a frame on a grid (VTK image data), with their "
                 "momentum balance and the walls' traction on the base (DIR/stress.json; docs/NETWORK.md)");
