@@ -19,12 +19,13 @@ void add_base_pressure_command(CLI::App& app) {
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
-      "base-pressure", "pressure on the plate under the heap against distance from its centre, and the "
+      "base-pressure", "pressure on the plate under the heap against distance from its centre (in rings round the "
+                       "axis for a heap round an axis: the lifted cylinder, the poured cone, or --axis), and the "
                        "centre-to-peak ratio (JSON; several run.h5 files are pooled as seeds; docs/NETWORK.md)");
   args->source.add_options(*command);
   command->add_option("--bin", args->request.bin, "bin width of distance from the centre, in diameters")
       ->capture_default_str();
-  command->add_option("--centre", args->request.centre, "the heap's centre line x (m; default: the plate's centre)");
+  command->add_option("--centre", args->request.centre, "the heap's centre line x (m; default: the plate's centre; the slot's only)");
   command->add_option("--density", args->request.density, "particle density, kg/m^3 (default: the scene's)");
   command->add_option("--gravity", args->request.gravity, "|g|, m/s^2 (default: the scene's, else 9.81)");
   command->add_flag("--field", args->request.field,

@@ -70,7 +70,9 @@ Json base_pressure_report(const std::vector<SourcedFrame>& frames, const BasePre
       if (measured.empty()) {
         diameter = typical_diameter(*m.frame, *axis);
         first_axis = axis;
-      } else if (!(first_axis && *axis == *first_axis)) {
+      } else if (!first_axis) {
+        throw std::runtime_error(input + ": a heap round an axis, and the first input's is a slot's; pool frames of one scene");
+      } else if (!(*axis == *first_axis)) {
         throw std::runtime_error(input + ": its heap's axis or base differs from the first input's; pool frames of one scene");
       }
       o.bin_width = request.bin * diameter;
@@ -84,7 +86,7 @@ Json base_pressure_report(const std::vector<SourcedFrame>& frames, const BasePre
         throw std::runtime_error(input + ": " + e.what());
       }
     } else {
-      if (first_axis) throw std::runtime_error(input + ": a slot's run, and the first input's heap stands round an axis");
+      if (first_axis) throw std::runtime_error(input + ": a slot's heap, and the first input's heap stands round an axis; pool frames of one scene");
       const PlateGeometry plate = m.source->plate_geometry();
       if (measured.empty()) {
         diameter = typical_diameter(*m.frame, plate);

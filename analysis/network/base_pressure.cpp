@@ -60,7 +60,8 @@ BasePressure base_pressure(const Frame& frame, const PlateGeometry& plate, const
     const auto found = row.find(c.a);
     if (found == row.end()) continue;
     const double tolerance = 1e-6 * frame.radius[found->second];
-    if (std::abs(c.point.z() - plate.top) > tolerance || c.point.x() < plate.x_min || c.point.x() > plate.x_max) continue;
+    // Written as what must hold, so a NaN point is left out too.
+    if (!(std::abs(c.point.z() - plate.top) <= tolerance && c.point.x() >= plate.x_min && c.point.x() <= plate.x_max)) continue;
     const double up = (c.normal_force + c.tangential_force).z();
     ++out.plate_contacts;
     if (kernel) {
@@ -101,6 +102,9 @@ BasePressure base_pressure_round(const Frame& frame, const HeapAxis& axis, const
   if (!(o.bin_width > 0.0)) throw std::invalid_argument("base pressure: the bin width must be positive");
   if (!(o.density > 0.0)) throw std::invalid_argument("base pressure: the density must be positive");
   if (!(o.gravity > 0.0)) throw std::invalid_argument("base pressure: gravity must be positive");
+  if (!(std::isfinite(axis.x) && std::isfinite(axis.y) && std::isfinite(axis.base) && axis.edge_radius > 0.0)) {
+    throw std::invalid_argument("base pressure: the heap's axis needs finite x, y and base and a positive edge radius");
+  }
   const auto from_axis = [&](const Vec3& x) { return std::hypot(x.x() - axis.x, x.y() - axis.y); };
   BasePressure out;
   std::unordered_map<std::int64_t, std::size_t> row;
@@ -119,7 +123,7 @@ BasePressure base_pressure_round(const Frame& frame, const HeapAxis& axis, const
     if (found == row.end()) continue;
     const double tolerance = 1e-6 * frame.radius[found->second];
     const double r = from_axis(c.point);
-    if (std::abs(c.point.z() - axis.base) > tolerance || r > axis.edge_radius + tolerance) continue;
+    if (!(std::abs(c.point.z() - axis.base) <= tolerance && r <= axis.edge_radius + tolerance)) continue;  // NaN: out
     on_base.push_back({std::min(r, axis.edge_radius), (c.normal_force + c.tangential_force).z()});
   }
   double reach = axis.edge_radius;
@@ -127,6 +131,9 @@ BasePressure base_pressure_round(const Frame& frame, const HeapAxis& axis, const
     reach = 0.0;
     for (const auto& [r, up] : on_base) reach = std::max(reach, r);
     reach = std::max(1.0, std::ceil(reach / o.bin_width - 1e-9)) * o.bin_width;
+  }
+  if (!(reach / o.bin_width <= 1e6)) {
+    throw std::invalid_argument("base pressure: more than 1e6 rings out to the farthest base contact; expected a bin of about d");
   }
   const std::size_t bins = std::max<std::size_t>(1, std::size_t(std::ceil(reach / o.bin_width - 1e-9)));
   for (std::size_t b = 0; b < bins; ++b) {
