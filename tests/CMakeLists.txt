@@ -235,6 +235,10 @@ set_tests_properties(python_snippet_of_docs PROPERTIES LABELS integration FIXTUR
 # still add up, with gravity, to each sphere's force. Its own run, on one thread (where those steps
 # happen) and with checkpoints off the frames' steps, so each kind of step that reads contacts is
 # kept for its own reason.
+add_test(NAME base_pressure_in_rings_under_a_poured_cone
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/round_base_pressure_check.py $<TARGET_FILE:sandpile>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/poured_small.toml ${CMAKE_CURRENT_BINARY_DIR}/round_base_pressure)
+set_tests_properties(base_pressure_in_rings_under_a_poured_cone PROPERTIES LABELS integration)
 add_test(NAME frames_list_the_contacts_of_their_step
          COMMAND bash -c "set -e; out=${CMAKE_CURRENT_BINARY_DIR}/contact_forces_run; \
 $<TARGET_FILE:sandpile> run ${PROJECT_SOURCE_DIR}/data/scenes/zhou2001_ci.toml --out $out --threads 1 --progress 0 \
