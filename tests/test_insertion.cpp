@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "sim/io/checkpoint.hpp"
 #include "sim/physics/time_step.hpp"
@@ -66,6 +67,17 @@ double smallest_gap(const ParticleArrays& p, std::uint32_t first_new = 0) {
     }
   }
   return gap;
+}
+
+// Parses `text` as `name`, which must be refused with a message holding every fragment.
+void expect_refused(const std::string& text, const std::string& name, const std::vector<std::string>& fragments) {
+  try {
+    parse_scene(text, name);
+    ADD_FAILURE() << name << " was accepted";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    for (const std::string& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "no \"" << f << "\" in: " << m;
+  }
 }
 
 }  // namespace
@@ -307,14 +319,7 @@ TEST(InsertionScene, AThinRegionIsRefusedWhereItsBatchCannotBePlaced) {
   // volume bound, but cannot be placed.
   const std::string thin = "region = { type = \"box\", min = [-0.03, -0.03, 0.2], max = [0.03, 0.03, 0.212] }\n"
                            "velocity = [0.0, 0.0, -1.0]\nrate = 2000.0\ncount = 100\n";
-  try {
-    parse_scene(scene_text(thin), "thin.toml");
-    FAIL() << "a batch that cannot be placed was accepted";
-  } catch (const SceneError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("[insertion] rate"), std::string::npos) << m;
-    EXPECT_NE(m.find("could be placed in the empty region"), std::string::npos) << m;
-  }
+  expect_refused(scene_text(thin), "thin.toml", {"[insertion] rate", "could be placed in the empty region"});
   // The same region at a quarter of the rate (6 per event) is accepted.
   const std::string sparse = "region = { type = \"box\", min = [-0.03, -0.03, 0.2], max = [0.03, 0.03, 0.212] }\n"
                              "velocity = [0.0, 0.0, -1.0]\nrate = 500.0\ncount = 100\n";
@@ -363,14 +368,5 @@ TEST(InsertionScene, AStreamItsRegionCannotHoldIsRefusedWithTheKey) {
   // 2.5e-5 m^3 of spheres in 4.32e-5 m^3, 0.58 of the region's volume.
   const std::string crowded = "region = { type = \"box\", min = [-0.03, -0.03, 0.2], max = [0.03, 0.03, 0.212] }\n"
                               "velocity = [0.0, 0.0, -1.0]\nrate = 4000.0\ncount = 100\n";
-  try {
-    parse_scene(scene_text(crowded), "crowded.toml");
-    FAIL() << "a crowded stream was accepted";
-  } catch (const SceneError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("crowded.toml"), std::string::npos) << m;
-    EXPECT_NE(m.find("[insertion] rate"), std::string::npos) << m;
-    EXPECT_NE(m.find("48 spheres"), std::string::npos) << m;
-    EXPECT_NE(m.find("0.58"), std::string::npos) << m;
-  }
+  expect_refused(scene_text(crowded), "crowded.toml", {"crowded.toml", "[insertion] rate", "48 spheres", "0.58"});
 }

@@ -36,6 +36,18 @@ InsertionRegion read_region(TableReader t) {
 
 }  // namespace
 
+std::string read_stream_rate(TableReader& t, const std::string& number_key, InsertionSpec& spec) {
+  if (t.has(number_key) == t.has("mass_rate")) {
+    t.fail(number_key, "one of " + number_key + " (spheres per second) or mass_rate (kg/s)");
+  }
+  if (t.has(number_key)) {
+    spec.number_rate = t.positive(number_key, "spheres per second");
+    return number_key;
+  }
+  spec.mass_rate = t.positive("mass_rate", "kg/s");
+  return "mass_rate";
+}
+
 Insertion planned_insertion(TableReader& t, const InsertionSpec& spec, const Scene& scene, const StreamKeys& keys) {
   const double largest = spec.size_distribution ? truncation(*spec.size_distribution).max : spec.diameter;
   // The sizes first (a size distribution's were checked where it was read): a plan is drawn below.
@@ -96,10 +108,7 @@ void read_insertion(TableReader t, Scene& scene) {
   spec.velocity = t.vector_or("velocity", "m/s, the spheres' velocity as they appear", Vec3::Zero());
   if (t.has("start")) spec.start = t.non_negative("start", "s, when the first sphere is due");
 
-  if (t.has("rate") == t.has("mass_rate")) t.fail("rate", "one of rate (spheres per second) or mass_rate (kg/s)");
-  const std::string rate_key = t.has("rate") ? "rate" : "mass_rate";
-  if (t.has("rate")) spec.number_rate = t.positive("rate", "spheres per second");
-  else spec.mass_rate = t.positive("mass_rate", "kg/s");
+  const std::string rate_key = read_stream_rate(t, "rate", spec);
 
   if (t.has("count") == t.has("until")) t.fail("count", "one of count (spheres in all) or until (s, the last due time)");
   if (t.has("count")) {

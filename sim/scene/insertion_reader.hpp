@@ -8,6 +8,10 @@ namespace sandpile {
 
 void read_insertion(TableReader t, Scene& scene);
 
+// Reads exactly one of `number_key` (spheres per second) or "mass_rate" (kg/s) into the spec's rate;
+// returns the key given, for the checks to blame.
+std::string read_stream_rate(TableReader& t, const std::string& number_key, InsertionSpec& spec);
+
 // The keys of `t` a refused stream is blamed on: [insertion]'s own, or the poured_cone container's.
 struct StreamKeys {
   std::string region = "region", rate = "rate", count = "count", every = "every";

@@ -2,7 +2,8 @@
 
 namespace sandpile {
 
-InsertionSpec poured_cone_stream(const PouredCone& test, double d, std::uint64_t count, const Scene& scene) {
+InsertionSpec poured_cone_stream(const PouredCone& test, double d, std::uint64_t count, const Scene& scene,
+                                 const InsertionSpec& rate) {
   InsertionSpec spec;
   spec.region.shape = InsertionRegion::Shape::cylinder;
   spec.region.base_centre = Vec3(0.0, 0.0, test.drop_height * d);
@@ -12,8 +13,8 @@ InsertionSpec poured_cone_stream(const PouredCone& test, double d, std::uint64_t
   spec.velocity = Vec3(0.0, 0.0, -test.outlet_speed);
   spec.start = test.pour_from;
   spec.every = spec.region.height / test.outlet_speed;
-  spec.number_rate = test.pour_rate;
-  spec.mass_rate = test.mass_rate;
+  spec.number_rate = rate.number_rate;
+  spec.mass_rate = rate.mass_rate;
   spec.count = count;
   spec.diameter = scene.fill->diameter;
   spec.size_distribution = scene.fill->size_distribution;

@@ -16,7 +16,6 @@ struct PouredCone {
   double drop_height = 0.0;      // d, from the base up to the outlet
   double outlet_diameter = 0.0;  // d, the stream's diameter as it leaves the outlet
   double outlet_speed = 0.0;     // m/s, downwards
-  std::optional<double> pour_rate, mass_rate;  // one of them: spheres/s or kg/s
   // Optional.
   double pour_from = 0.0;  // s, when the first sphere leaves the outlet
 };
@@ -26,8 +25,9 @@ struct PouredCone {
 constexpr double kOutletRegionLength = 2.0;
 
 // The stream's spec for `count` spheres of the scene's sizes (d the scene's d): the outlet region
-// above the base's centre, the velocity, the rate.
-InsertionSpec poured_cone_stream(const PouredCone& test, double d, std::uint64_t count, const Scene& scene);
+// above the base's centre and the velocity; `rate` holds the rate the scene gave.
+InsertionSpec poured_cone_stream(const PouredCone& test, double d, std::uint64_t count, const Scene& scene,
+                                 const InsertionSpec& rate);
 
 // Adds the base with the sink below it and the heap's base to `scene`, for spheres of diameter d.
 void build_poured_cone(const PouredCone& test, double d, Scene& scene);

@@ -338,12 +338,8 @@ void read_poured_cone(TableReader& t, Scene& scene) {
   test.drop_height = t.positive("drop_height", "units of d, from the base up to the funnel's outlet");
   test.outlet_diameter = t.positive("outlet_diameter", "units of d, the stream's diameter at the outlet");
   test.outlet_speed = t.positive("outlet_speed", "m/s, the stream's speed leaving the outlet (downwards)");
-  if (t.has("pour_rate") == t.has("mass_rate")) {
-    t.fail("pour_rate", "one of pour_rate (spheres per second) or mass_rate (kg/s)");
-  }
-  const std::string rate_key = t.has("pour_rate") ? "pour_rate" : "mass_rate";
-  if (t.has("pour_rate")) test.pour_rate = t.positive("pour_rate", "spheres per second");
-  else test.mass_rate = t.positive("mass_rate", "kg/s");
+  InsertionSpec rate;
+  const std::string rate_key = read_stream_rate(t, "pour_rate", rate);
   if (t.has("pour_from")) test.pour_from = t.non_negative("pour_from", "s, when the first sphere leaves the outlet");
   if (test.outlet_diameter < 1.0) t.fail("outlet_diameter", "at least 1 (units of d: a sphere must pass)");
   if (test.drop_height < kOutletRegionLength) {
@@ -360,7 +356,7 @@ void read_poured_cone(TableReader& t, Scene& scene) {
   keys.rate = rate_key;
   keys.count = "kind";  // the count is [particles]'s
   keys.every = "outlet_speed";  // an event per 2 d of stream at the outlet speed
-  scene.insertion = planned_insertion(t, poured_cone_stream(test, d, count, scene), scene, keys);
+  scene.insertion = planned_insertion(t, poured_cone_stream(test, d, count, scene, rate), scene, keys);
   scene.rest_check_not_before = std::max(scene.rest_check_not_before, scene.insertion->last_event_time());
 }
 
