@@ -128,20 +128,7 @@ Json base_pressure_report(const std::vector<SourcedFrame>& frames, const BasePre
                       {"centre_to_peak_ratio", b.centre_to_peak_ratio}});
     if (request.field) inputs.back()["field_centre_to_peak_ratio"] = from_field.back().centre_to_peak_ratio;
   }
-  if (first_axis && !std::isfinite(first_axis->edge_radius)) {
-    // On a floor without edge each seed's rings reach its own farthest contact: beyond it a seed's
-    // rings are empty (no force, no pressure), so the seeds are pooled over the longest profile.
-    std::size_t rings = 0;
-    for (const BasePressure& b : measured) rings = std::max(rings, b.profile.size());
-    for (BasePressure& b : measured) {
-      while (b.profile.size() < rings) {
-        PressureBin empty;  // ring k from k w to (k + 1) w, as base_pressure_round() makes them
-        empty.from = double(b.profile.size()) * (request.bin * diameter);
-        empty.to = double(b.profile.size() + 1) * (request.bin * diameter);
-        b.profile.push_back(empty);
-      }
-    }
-  }
+  if (first_axis && !std::isfinite(first_axis->edge_radius)) extend_to_longest_profile(measured, request.bin * diameter);
   const PooledBasePressure pooled = pool_base_pressure(measured);
   const BasePressure& mean = pooled.mean;
   const Json profile = profile_json(pooled, "contacts");

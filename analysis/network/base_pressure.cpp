@@ -157,6 +157,19 @@ BasePressure base_pressure_round(const Frame& frame, const HeapAxis& axis, const
   return out;
 }
 
+void extend_to_longest_profile(std::vector<BasePressure>& frames, double bin_width) {
+  std::size_t rings = 0;
+  for (const BasePressure& b : frames) rings = std::max(rings, b.profile.size());
+  for (BasePressure& b : frames) {
+    while (b.profile.size() < rings) {
+      PressureBin empty;  // ring k from k w to (k + 1) w, as base_pressure_round() makes them
+      empty.from = double(b.profile.size()) * bin_width;
+      empty.to = double(b.profile.size() + 1) * bin_width;
+      b.profile.push_back(empty);
+    }
+  }
+}
+
 PooledBasePressure pool_base_pressure(const std::vector<BasePressure>& frames) {
   PooledBasePressure pooled;
   pooled.frames = frames.size();

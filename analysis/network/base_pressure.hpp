@@ -75,4 +75,10 @@ struct PooledBasePressure {
 };
 PooledBasePressure pool_base_pressure(const std::vector<BasePressure>& frames);
 
+// Seeds of a heap round an axis on a floor without edge: each seed's rings reach its own farthest
+// contact, and beyond it its rings are empty (no force, no pressure). Extends every profile with
+// empty rings of `bin_width` to the longest, as base_pressure_round() would have made them, so the
+// seeds pool.
+void extend_to_longest_profile(std::vector<BasePressure>& frames, double bin_width);
+
 }  // namespace sandpile
